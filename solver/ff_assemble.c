@@ -1,0 +1,266 @@
+/* ff_assemble: the weak forms, P1 velocity and P1 density on triangles.
+ *
+ * Velocity step.  For every test field w (P1, vector) the residual is
+ *   R(v; w) = int 2 eps(v):eps(w)                              viscous
+ *           - int f_fr(v) . w                                  friction
+ *           + int g_pred div w                                 pressure
+ *           + theta dt int c div(v - v_old) div w              implicit pressure
+ *           + L_pred . w                                       edge load
+ *           + theta dt sum_e (gamma_e/|e|) [(v_b - v_a - (v_old_b - v_old_a))
+ *                                   . n_e] [(w_b - w_a) . n_e]  implicit tension
+ * with c = -g'(rho) rho > 0, g_pred and L_pred the pressure and edge load
+ * extrapolated linearly from the last two steps (ff_step.c).  The two
+ * implicit terms vanish at a steady state (v = v_old), so the steady state
+ * does not depend on dt, and they vanish for a constant w, so the discrete
+ * total friction force equals the total edge load exactly.  The Jacobian is
+ * symmetric positive definite.
+ *
+ * Quadrature: the viscous and divergence terms have constant integrands
+ * (exact with one point); friction uses the degree-4 rule (exact for
+ * -eta v and -eta rho v); edge loads are exact (gamma linear along an edge,
+ * F linear: the P1 load integrals are closed-form). */
+#include <math.h>
+#include <string.h>
+
+#include "ff_quad.h"
+#include "ff_sim.h"
+
+double ff_p1_gradients(const double *x0, const double *x1, const double *x2,
+                       double g[3][2])
+{
+    double a2 = (x1[0] - x0[0]) * (x2[1] - x0[1]) -
+                (x2[0] - x0[0]) * (x1[1] - x0[1]);
+    double s = 1.0 / a2;
+    g[0][0] = (x1[1] - x2[1]) * s;
+    g[0][1] = (x2[0] - x1[0]) * s;
+    g[1][0] = (x2[1] - x0[1]) * s;
+    g[1][1] = (x0[0] - x2[0]) * s;
+    g[2][0] = (x0[1] - x1[1]) * s;
+    g[2][1] = (x1[0] - x0[0]) * s;
+    return 0.5 * a2;
+}
+
+/* int_T 2 eps(phi_a e_c) : eps(phi_b e_d) = |T| (delta_cd g_a.g_b + g_a,d g_b,c) */
+void ff_p1_viscous(double area, double g[3][2], double Ke[6][6])
+{
+    for (int a = 0; a < 3; a++)
+        for (int c = 0; c < 2; c++)
+            for (int b = 0; b < 3; b++)
+                for (int d = 0; d < 2; d++) {
+                    double dot = g[a][0] * g[b][0] + g[a][1] * g[b][1];
+                    Ke[2 * a + c][2 * b + d] =
+                        area * ((c == d ? dot : 0.0) + g[a][d] * g[b][c]);
+                }
+}
+
+static void add_block(ff_csc *K, const int *node, int nloc, const double *Ke)
+{
+    int n = 2 * nloc;
+    for (int i = 0; i < n; i++) {
+        int r = 2 * node[i / 2] + i % 2;
+        for (int j = 0; j < n; j++) {
+            int c = 2 * node[j / 2] + j % 2;
+            if (r <= c) ff_csc_add(K, r, c, Ke[i * n + j]);
+        }
+    }
+}
+
+int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
+                         const double *g_pred, const double *load_pred,
+                         double *R, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    const ff_quad_tri *q = ff_quad_tri_rule(4);
+    const double theta = sim->scene->implicit;
+    const double *vold = sim->v;
+    ff_csc_zero(&sim->K);
+    for (int i = 0; i < 2 * m->nn; i++) R[i] = load_pred[i];
+
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double g[3][2], Ke[6][6], ve[6], dve[6];
+        double area = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
+                                      m->x + 2 * tn[2], g);
+        if (!(area > 0))
+            return ff_err_set(err, FF_ENUM, "triangle %d inverted (area %g)",
+                              t, area);
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 2; c++) {
+                ve[2 * a + c] = v[2 * tn[a] + c];
+                dve[2 * a + c] = v[2 * tn[a] + c] - vold[2 * tn[a] + c];
+            }
+        ff_p1_viscous(area, g, Ke);
+        double re[6];
+        for (int i = 0; i < 6; i++) {
+            re[i] = 0;
+            for (int j = 0; j < 6; j++) re[i] += Ke[i][j] * ve[j];
+        }
+        /* pressure: g_pred P1, div w constant on T */
+        double gbar = (g_pred[tn[0]] + g_pred[tn[1]] + g_pred[tn[2]]) / 3.0;
+        double cbar = 0, rq[3];
+        for (int a = 0; a < 3; a++) {
+            double r = sim->rho[tn[a]];
+            rq[a] = r;
+            cbar += -ff_eos_dg(&sim->eos, r) * r / 3.0;
+        }
+        double div_dv = 0;
+        for (int a = 0; a < 3; a++)
+            div_dv += g[a][0] * dve[2 * a] + g[a][1] * dve[2 * a + 1];
+        double kd = theta * dt * cbar * area;
+        for (int i = 0; i < 6; i++) {
+            double gi = g[i / 2][i % 2];
+            re[i] += area * gbar * gi + kd * div_dv * gi;
+            for (int j = 0; j < 6; j++) Ke[i][j] += kd * gi * g[j / 2][j % 2];
+        }
+        /* friction: -int f(v) . w and its tangent int K phi_a phi_b */
+        for (int k = 0; k < q->n; k++) {
+            const double *l = q->l[k];
+            double wq = q->w[k] * area, vq[2] = {0, 0}, f[2], Kq[4];
+            ff_fpoint p = {0, 0, 0};
+            for (int a = 0; a < 3; a++) {
+                vq[0] += l[a] * ve[2 * a];
+                vq[1] += l[a] * ve[2 * a + 1];
+                p.x += l[a] * m->x[2 * tn[a]];
+                p.y += l[a] * m->x[2 * tn[a] + 1];
+                p.rho += l[a] * rq[a];
+            }
+            sim->friction.eval(&sim->friction, &p, vq, f, Kq);
+            for (int a = 0; a < 3; a++) {
+                re[2 * a] -= wq * l[a] * f[0];
+                re[2 * a + 1] -= wq * l[a] * f[1];
+                for (int b = 0; b < 3; b++) {
+                    double s = wq * l[a] * l[b];
+                    Ke[2 * a][2 * b] += s * Kq[0];
+                    Ke[2 * a][2 * b + 1] += s * Kq[1];
+                    Ke[2 * a + 1][2 * b] += s * Kq[2];
+                    Ke[2 * a + 1][2 * b + 1] += s * Kq[3];
+                }
+            }
+        }
+        for (int a = 0; a < 3; a++) {
+            R[2 * tn[a]] += re[2 * a];
+            R[2 * tn[a] + 1] += re[2 * a + 1];
+        }
+        add_block(&sim->K, tn, 3, &Ke[0][0]);
+    }
+
+    /* implicit tension on each edge: theta dt gamma_e/|e| n_e n_e^T on the
+     * jump of v across the edge */
+    double Yc, Ly, ymin, ymax, ctr[2];
+    ff_mesh_area(m, ctr);
+    Yc = ctr[1];
+    Ly = ff_mesh_extent_y(m, &ymin, &ymax);
+    if (sim->edge.tension > 0 && theta > 0) {
+        for (int k = 0; k < m->nb; k++) {
+            int e[2] = {m->bnd[k], m->bnd[(k + 1) % m->nb]};
+            const double *xa = m->x + 2 * e[0], *xb = m->x + 2 * e[1];
+            double d[2] = {xb[0] - xa[0], xb[1] - xa[1]};
+            double L = hypot(d[0], d[1]);
+            double nx = d[1] / L, ny = -d[0] / L;
+            double gam = sim->edge.tension *
+                         (1.0 + ff_edge_f(&sim->edge, 0.5 * (xa[1] + xb[1]), Yc, Ly));
+            double s = theta * dt * gam / L;
+            double nn[2][2] = {{nx * nx, nx * ny}, {ny * nx, ny * ny}};
+            double Ke[4][4], jump = 0;
+            for (int c = 0; c < 2; c++) {
+                double dvb = v[2 * e[1] + c] - vold[2 * e[1] + c];
+                double dva = v[2 * e[0] + c] - vold[2 * e[0] + c];
+                jump += (c == 0 ? nx : ny) * (dvb - dva);
+            }
+            for (int i = 0; i < 4; i++)
+                for (int j = 0; j < 4; j++) {
+                    double sgn = ((i < 2) == (j < 2)) ? 1.0 : -1.0;
+                    Ke[i][j] = sgn * s * nn[i % 2][j % 2];
+                }
+            for (int c = 0; c < 2; c++) {
+                double nc = c == 0 ? nx : ny;
+                R[2 * e[0] + c] -= s * jump * nc;
+                R[2 * e[1] + c] += s * jump * nc;
+            }
+            add_block(&sim->K, e, 2, &Ke[0][0]);
+        }
+    }
+    for (int i = 0; i < 2 * m->nn; i++)
+        if (!isfinite(R[i]))
+            return ff_err_set(err, FF_ENUM, "velocity residual not finite at "
+                              "node %d", i / 2);
+    return FF_OK;
+}
+
+void ff_edge_load(const ff_sim *sim, double *load)
+{
+    const ff_mesh *m = &sim->mesh;
+    double ctr[2], ymin, ymax;
+    ff_mesh_area(m, ctr);
+    double Ly = ff_mesh_extent_y(m, &ymin, &ymax), Yc = ctr[1];
+    memset(load, 0, sizeof *load * 2 * (size_t)m->nn);
+    for (int k = 0; k < m->nb; k++) {
+        int a = m->bnd[k], b = m->bnd[(k + 1) % m->nb];
+        const double *xa = m->x + 2 * a, *xb = m->x + 2 * b;
+        double d[2] = {xb[0] - xa[0], xb[1] - xa[1]};
+        double L = hypot(d[0], d[1]);
+        double t[2] = {d[0] / L, d[1] / L}, n[2] = {t[1], -t[0]};
+        if (sim->edge.tension != 0) {
+            /* int_e gamma t . d_s w ds = gamma(midpoint) t . (w_b - w_a) */
+            double gam = sim->edge.tension *
+                         (1.0 + ff_edge_f(&sim->edge, 0.5 * (xa[1] + xb[1]), Yc, Ly));
+            for (int c = 0; c < 2; c++) {
+                load[2 * a + c] -= gam * t[c];
+                load[2 * b + c] += gam * t[c];
+            }
+        }
+        if (sim->edge.traction != 0) {
+            /* -int_e F n . w ds, F linear on e: L (2 F_a + F_b)/6 at a */
+            double Fa = sim->edge.traction * (1.0 - ff_edge_f(&sim->edge, xa[1], Yc, Ly));
+            double Fb = sim->edge.traction * (1.0 - ff_edge_f(&sim->edge, xb[1], Yc, Ly));
+            for (int c = 0; c < 2; c++) {
+                load[2 * a + c] -= L * (2 * Fa + Fb) / 6.0 * n[c];
+                load[2 * b + c] -= L * (Fa + 2 * Fb) / 6.0 * n[c];
+            }
+        }
+    }
+}
+
+/* Density step, ALE conservative form with test functions moving with the
+ * mesh:  int_{x_new} rho^{n+1} q - dt int_{x_mid} rho^{n+1} (v - u) . grad q
+ *        = int_{x_old} rho^n q.
+ * The relative flux through the edge is zero (kinematic condition), and
+ * sum_i grad phi_i = 0 makes q = 1 conserve N exactly.  Consistent mass
+ * |T|/12 (1 + delta_ab); C_ab = grad phi_a . int_T phi_b (v - u), with
+ * int_T phi_b phi_k = |T|/12 (1 + delta_bk). */
+void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
+                         const double *x_new, const double *rho_old, double *b)
+{
+    const ff_mesh *m = &sim->mesh;
+    ff_csc_zero(&sim->D);
+    memset(b, 0, sizeof *b * (size_t)m->nn);
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double xm[3][2], g[3][2], gd[3][2], w[3][2];
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 2; c++) {
+                xm[a][c] = 0.5 * (x_old[2 * tn[a] + c] + x_new[2 * tn[a] + c]);
+                w[a][c] = sim->v[2 * tn[a] + c] - sim->u[2 * tn[a] + c];
+            }
+        double Am = ff_p1_gradients(xm[0], xm[1], xm[2], g);
+        double An = ff_p1_gradients(x_new + 2 * tn[0], x_new + 2 * tn[1],
+                                    x_new + 2 * tn[2], gd);
+        double Ao = ff_p1_gradients(x_old + 2 * tn[0], x_old + 2 * tn[1],
+                                    x_old + 2 * tn[2], gd);
+        for (int a = 0; a < 3; a++) {
+            double bo = 0;
+            for (int bb = 0; bb < 3; bb++) {
+                double mass = (a == bb ? 2.0 : 1.0) / 12.0;
+                bo += Ao * mass * rho_old[tn[bb]];
+                /* int phi_b w = Am/12 (w_b + sum_k w_k) */
+                double iw[2];
+                for (int c = 0; c < 2; c++)
+                    iw[c] = Am / 12.0 *
+                            (w[bb][c] + w[0][c] + w[1][c] + w[2][c]);
+                double cab = g[a][0] * iw[0] + g[a][1] * iw[1];
+                ff_csc_add(&sim->D, tn[a], tn[bb], An * mass - dt * cab);
+            }
+            b[tn[a]] += bo;
+        }
+    }
+}

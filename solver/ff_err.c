@@ -1,0 +1,31 @@
+#include "ff_err.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+int ff_err_set(ff_err *err, int code, const char *fmt, ...)
+{
+    if (err) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+        va_end(ap);
+        err->code = code;
+    }
+    return code;
+}
+
+int ff_err_prefix(ff_err *err, const char *where)
+{
+    char tmp[sizeof err->msg];
+    size_t nw = strlen(where), nm = strlen(err->msg);
+    if (nw > sizeof tmp - 3) nw = sizeof tmp - 3;
+    if (nm > sizeof tmp - 3 - nw) nm = sizeof tmp - 3 - nw;
+    memcpy(tmp, where, nw);
+    memcpy(tmp + nw, ": ", 2);
+    memcpy(tmp + nw + 2, err->msg, nm);
+    tmp[nw + 2 + nm] = '\0';
+    memcpy(err->msg, tmp, sizeof tmp);
+    return err->code;
+}

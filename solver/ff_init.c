@@ -1,0 +1,129 @@
+/* ff_init: the initial state, the alpha = 0 steady state of the scene's own
+ * edge condition.  A disk of radius R holding N = pi R0^2 rho0 cells has
+ * rho = 1/R^2; the normal edge balance sigma_nn = g(rho) = -(1-lambda) nu/R
+ * + lambda F0 becomes, multiplying by R^{2p},
+ *     q(R) = (1 - lambda F0) R^{2p} + (1 - lambda) nu R^{2p-1} - 1 = 0,
+ * increasing in R with q(0) = -1: one positive root when lambda F0 < 1.
+ * For the tension edge and p = 3/2 this is the cubic R^3 + nu R^2 - 1 = 0
+ * (R0^3 - R*^3 = nu R*^2), solved in closed form by GSL. */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_poly.h>
+#include <gsl/gsl_roots.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ff_sim.h"
+
+typedef struct {
+    double p, a, b; /* q(R) = a R^{2p} + b R^{2p-1} - 1 */
+} rest_eq;
+
+static double rest_q(double R, void *par)
+{
+    const rest_eq *e = par;
+    return e->a * pow(R, 2 * e->p) + e->b * pow(R, 2 * e->p - 1) - 1.0;
+}
+
+int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err)
+{
+    rest_eq e = {s->eos_exp, 1.0 - s->lambda * s->F0, (1.0 - s->lambda) * s->nu};
+    if (!(e.a > 0))
+        return ff_err_set(err, FF_EINPUT, "%s: lambda F0 = %g >= 1: the edge "
+                          "traction exceeds the bulk modulus, no rest state",
+                          s->path, s->lambda * s->F0);
+    if (s->edge == FF_EDGE_TENSION && s->eos_exp == 1.5) {
+        double r[3];
+        int n = gsl_poly_solve_cubic(s->nu, 0.0, -1.0, &r[0], &r[1], &r[2]);
+        for (int k = n - 1; k >= 0; k--)
+            if (r[k] > 0) { *R_star = r[k]; return FF_OK; }
+        return ff_err_set(err, FF_ENUM, "gsl_poly_solve_cubic: no positive "
+                          "root for nu = %g", s->nu);
+    }
+    double hi = 1.0;
+    while (rest_q(hi, &e) < 0 && hi < 1e6) hi *= 2;
+    gsl_function F = {rest_q, &e};
+    gsl_root_fsolver *sol = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!sol) return ff_err_set(err, FF_ENOMEM, "gsl_root_fsolver_alloc");
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    int st = gsl_root_fsolver_set(sol, &F, 0.0, hi);
+    double R = 0;
+    for (int it = 0; st == GSL_SUCCESS && it < 200; it++) {
+        st = gsl_root_fsolver_iterate(sol);
+        R = gsl_root_fsolver_root(sol);
+        double lo = gsl_root_fsolver_x_lower(sol), up = gsl_root_fsolver_x_upper(sol);
+        if (gsl_root_test_interval(lo, up, 0.0, 1e-15) == GSL_SUCCESS) break;
+    }
+    gsl_root_fsolver_free(sol);
+    gsl_set_error_handler(old);
+    if (st != GSL_SUCCESS || !(R > 0))
+        return ff_err_set(err, FF_ENUM, "rest radius: brent failed (%s)",
+                          gsl_strerror(st));
+    *R_star = R;
+    return FF_OK;
+}
+
+int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
+{
+    memset(sim, 0, sizeof *sim);
+    sim->scene = s;
+    sim->eos.p = s->eos_exp;
+    FF_TRY(ff_friction_init(&sim->friction, s, err));
+    ff_edge_init(&sim->edge, s);
+    FF_TRY(ff_rest_radius(s, &sim->R_star, err));
+    sim->rho_star = 1.0 / (sim->R_star * sim->R_star);
+
+    int rest = s->init == FF_INIT_REST;
+    double R = rest ? sim->R_star : 1.0;
+    ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed};
+    FF_TRY(ff_mesh_disk(&spec, &sim->mesh, err));
+    FF_TRY(ff_mesh_copy(&sim->mesh, &sim->ref, err));
+
+    size_t nn = (size_t)sim->mesh.nn, nb = (size_t)sim->mesh.nb;
+    sim->v = calloc(2 * nn, sizeof(double));
+    sim->rho = malloc(nn * sizeof(double));
+    sim->g_prev = malloc(nn * sizeof(double));
+    sim->load_prev = calloc(2 * nn, sizeof(double));
+    sim->work = calloc(10 * nn, sizeof(double));
+    sim->load = calloc(2 * nn, sizeof(double));
+    sim->u = calloc(2 * nn, sizeof(double));
+    sim->nrm = calloc(2 * nb, sizeof(double));
+    sim->tau = calloc(nb, sizeof(double));
+    sim->x_old = calloc(2 * nn, sizeof(double));
+    sim->rho_old = calloc(nn, sizeof(double));
+    if (!sim->v || !sim->rho || !sim->g_prev || !sim->load_prev || !sim->work ||
+        !sim->load || !sim->u || !sim->nrm || !sim->tau || !sim->x_old ||
+        !sim->rho_old)
+        return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
+    double rho0 = rest ? sim->rho_star : 1.0;
+    for (size_t i = 0; i < nn; i++) {
+        sim->rho[i] = rho0;
+        sim->g_prev[i] = ff_eos_g(&sim->eos, rho0);
+    }
+    ff_edge_load(sim, sim->load_prev);
+
+    FF_TRY(ff_csc_mesh(&sim->K, &sim->mesh, 2, 1, err));
+    FF_TRY(ff_chol_init(&sim->chol, err));
+    FF_TRY(ff_chol_analyze(&sim->chol, &sim->K, err));
+    FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
+    FF_TRY(ff_lu_analyze(&sim->lu, &sim->D, err));
+    FF_TRY(ff_motion_init(sim, err));
+    ff_diag_compute(sim, sim->mesh.x, sim->rho, 0.0);
+    return FF_OK;
+}
+
+void ff_sim_free(ff_sim *sim)
+{
+    ff_mesh_free(&sim->mesh);
+    ff_mesh_free(&sim->ref);
+    free(sim->v); free(sim->rho); free(sim->g_prev); free(sim->load_prev);
+    free(sim->work); free(sim->load); free(sim->u); free(sim->nrm);
+    free(sim->tau); free(sim->x_old); free(sim->rho_old);
+    ff_csc_free(&sim->K);
+    ff_csc_free(&sim->D);
+    ff_csc_free(&sim->Lap);
+    ff_chol_free(&sim->chol);
+    ff_chol_free(&sim->lap_chol);
+    ff_lu_free(&sim->lu);
+    memset(sim, 0, sizeof *sim);
+}

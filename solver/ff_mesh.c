@@ -1,0 +1,424 @@
+#include "ff_mesh.h"
+
+#include <gmshc.h>
+
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Run a gmsh call that sets ierr; if nonzero, record the error and leave. */
+#define GMSH(call)                         \
+    do {                                   \
+        call;                              \
+        if (ierr) {                        \
+            rc = gmsh_error(err, #call);   \
+            goto done;                     \
+        }                                  \
+    } while (0)
+
+/* FF_ELIB "gmsh: <function name of call>: <last gmsh error message>". */
+static int gmsh_error(ff_err *err, const char *call)
+{
+    char *msg = NULL;
+    int ierr = 0;
+    gmshLoggerGetLastError(&msg, &ierr);
+    ff_err_set(err, FF_ELIB, "gmsh: %.*s: %s", (int)strcspn(call, " ("), call,
+               (!ierr && msg && *msg) ? msg : "unknown error");
+    gmshFree(msg);
+    return FF_ELIB;
+}
+
+/* Nodes and 3-node triangles as gmsh returns them (tags, 3 coords a node). */
+typedef struct {
+    size_t *ntag, *etag, *enode, nn, nxyz, ne, nen;
+    double *xyz, *uv;
+    size_t nuv;
+} raw_mesh;
+
+static void raw_free(raw_mesh *r)
+{
+    gmshFree(r->ntag);
+    gmshFree(r->xyz);
+    gmshFree(r->uv);
+    gmshFree(r->etag);
+    gmshFree(r->enode);
+    memset(r, 0, sizeof *r);
+}
+
+/* Whether the spec asks for size h_edge < h within `layer` of the circle. */
+static int refined(const ff_mesh_spec *s)
+{
+    return s->h_edge < s->h && s->layer > 0;
+}
+
+/* Intervals per quarter arc: max(2, ceil((pi R / 2) / h_b)), h_b the boundary size. */
+static double arc_intervals(const ff_mesh_spec *s)
+{
+    double n = ceil(0.5 * 3.14159265358979323846 * s->R / (refined(s) ? s->h_edge : s->h));
+    return n < 2 ? 2 : n;
+}
+
+/* Mesh.Algorithm values that triangulate: 8 (Frontal-Delaunay for quads)
+ * segfaults in gmsh 4.8.4, 3 stops at the boundary-only initial mesh, and
+ * unknown values silently fall back to 1. */
+static int algorithm_ok(int a)
+{
+    return a == 1 || a == 2 || a == 5 || a == 6 || a == 7 || a == 9;
+}
+
+/* Disk r <= R as 4 quarter arcs with n+1 equally spaced nodes each, element
+ * size h_edge -> h over distance `layer` from the circle, or h throughout. */
+static int gmsh_disk(const ff_mesh_spec *s, raw_mesh *r, ff_err *err)
+{
+    int ierr = 0, rc = 0, live = 0, refine = refined(s);
+    double h_bnd = refine ? s->h_edge : s->h;
+    int n = (int)arc_intervals(s);
+    int arcs[4] = {1, 2, 3, 4}, loop = 1;
+    double curves[4] = {1, 2, 3, 4};
+
+    memset(r, 0, sizeof *r);
+    GMSH(gmshInitialize(0, NULL, 0, &ierr));
+    live = 1;
+    GMSH(gmshOptionSetNumber("General.Terminal", 0, &ierr));
+    GMSH(gmshOptionSetNumber("General.ExpertMode", 1, &ierr));
+    GMSH(gmshOptionSetNumber("General.NumThreads", 1, &ierr));
+    GMSH(gmshOptionSetNumber("Mesh.RandomSeed", s->seed, &ierr));
+    GMSH(gmshOptionSetNumber("Mesh.Algorithm", s->algorithm, &ierr));
+    GMSH(gmshOptionSetNumber("Mesh.MeshSizeExtendFromBoundary", 0, &ierr));
+    GMSH(gmshOptionSetNumber("Mesh.MeshSizeFromPoints", 0, &ierr));
+    GMSH(gmshOptionSetNumber("Mesh.MeshSizeFromCurvature", 0, &ierr));
+    GMSH(gmshOptionSetNumber("Mesh.MeshSizeMin", refine ? s->h_edge : s->h, &ierr));
+    GMSH(gmshOptionSetNumber("Mesh.MeshSizeMax", s->h, &ierr));
+    GMSH(gmshModelAdd("disk", &ierr));
+
+    GMSH(gmshModelGeoAddPoint(0, 0, 0, s->h, 5, &ierr));
+    GMSH(gmshModelGeoAddPoint(s->R, 0, 0, h_bnd, 1, &ierr));
+    GMSH(gmshModelGeoAddPoint(0, s->R, 0, h_bnd, 2, &ierr));
+    GMSH(gmshModelGeoAddPoint(-s->R, 0, 0, h_bnd, 3, &ierr));
+    GMSH(gmshModelGeoAddPoint(0, -s->R, 0, h_bnd, 4, &ierr));
+    for (int k = 0; k < 4; k++)
+        GMSH(gmshModelGeoAddCircleArc(k + 1, 5, (k + 1) % 4 + 1, k + 1, 0, 0, 0, &ierr));
+    GMSH(gmshModelGeoAddCurveLoop(arcs, 4, loop, 0, &ierr));
+    GMSH(gmshModelGeoAddPlaneSurface(&loop, 1, 1, &ierr));
+    for (int k = 0; k < 4; k++)
+        GMSH(gmshModelGeoMeshSetTransfiniteCurve(k + 1, n + 1, "Progression", 1, &ierr));
+    GMSH(gmshModelGeoSynchronize(&ierr));
+
+    if (refine) {
+        GMSH(gmshModelMeshFieldAdd("Distance", 1, &ierr));
+        GMSH(gmshModelMeshFieldSetNumbers(1, "CurvesList", curves, 4, &ierr));
+        GMSH(gmshModelMeshFieldSetNumber(1, "NumPointsPerCurve", 400, &ierr));
+        GMSH(gmshModelMeshFieldAdd("Threshold", 2, &ierr));
+        GMSH(gmshModelMeshFieldSetNumber(2, "InField", 1, &ierr));
+        GMSH(gmshModelMeshFieldSetNumber(2, "SizeMin", s->h_edge, &ierr));
+        GMSH(gmshModelMeshFieldSetNumber(2, "SizeMax", s->h, &ierr));
+        GMSH(gmshModelMeshFieldSetNumber(2, "DistMin", 0, &ierr));
+        GMSH(gmshModelMeshFieldSetNumber(2, "DistMax", s->layer, &ierr));
+        GMSH(gmshModelMeshFieldSetAsBackgroundMesh(2, &ierr));
+    }
+
+    GMSH(gmshModelMeshGenerate(2, &ierr));
+    GMSH(gmshModelMeshGetNodes(&r->ntag, &r->nn, &r->xyz, &r->nxyz,
+         &r->uv, &r->nuv, -1, -1, 0, 0, &ierr));
+    GMSH(gmshModelMeshGetElementsByType(2, &r->etag, &r->ne,
+         &r->enode, &r->nen, -1, 0, 1, &ierr));
+    live = 0;
+    GMSH(gmshFinalize(&ierr));
+done:
+    if (live) gmshFinalize(&ierr);
+    if (rc) raw_free(r);
+    return rc;
+}
+
+/* Directed triangle edge a -> b, keyed by its unordered pair (lo, hi). */
+typedef struct {
+    int lo, hi, a, b;
+} edge;
+
+static int edge_cmp(const void *p, const void *q)
+{
+    const edge *e = p, *f = q;
+    if (e->lo != f->lo) return e->lo < f->lo ? -1 : 1;
+    if (e->hi != f->hi) return e->hi < f->hi ? -1 : 1;
+    return 0;
+}
+
+/* Boundary loop from edges used by one triangle only, each directed a -> b
+ * with the domain on its left, started at the lowest (then leftmost) node. */
+static int build_loop(ff_mesh *m, ff_err *err)
+{
+    int ne = 3 * m->nt, nb = 0, rc = 0, start = -1;
+    edge *e = malloc((size_t)ne * sizeof *e);
+    int *next = malloc((size_t)m->nn * sizeof *next);
+    int *nin = calloc((size_t)m->nn, sizeof *nin);
+
+    if (!e || !next || !nin) {
+        rc = ff_err_set(err, FF_ENOMEM, "ff_mesh_disk: out of memory");
+        goto done;
+    }
+    for (int t = 0; t < m->nt; t++)
+        for (int k = 0; k < 3; k++) {
+            int a = m->tri[3 * t + k], b = m->tri[3 * t + (k + 1) % 3];
+            e[3 * t + k] = (edge){a < b ? a : b, a < b ? b : a, a, b};
+        }
+    qsort(e, (size_t)ne, sizeof *e, edge_cmp);
+    for (int i = 0; i < m->nn; i++) next[i] = -1;
+    for (int i = 0, j; i < ne; i = j) {
+        for (j = i + 1; j < ne && edge_cmp(&e[i], &e[j]) == 0; j++) {}
+        if (j - i > 2) {
+            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: edge (%d,%d) shared by %d triangles",
+                            e[i].lo, e[i].hi, j - i);
+            goto done;
+        }
+        if (j - i == 2) continue;
+        if (next[e[i].a] >= 0) {
+            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: boundary node %d has two successors",
+                            e[i].a);
+            goto done;
+        }
+        next[e[i].a] = e[i].b;
+        nin[e[i].b]++;
+        nb++;
+    }
+    for (int i = 0; i < m->nn; i++) {
+        if ((next[i] >= 0) != (nin[i] == 1) || nin[i] > 1) {
+            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: node %d is not on a simple boundary loop", i);
+            goto done;
+        }
+        if (next[i] < 0) continue;
+        if (start < 0 || m->x[2 * i + 1] < m->x[2 * start + 1]
+            || (m->x[2 * i + 1] == m->x[2 * start + 1] && m->x[2 * i] < m->x[2 * start]))
+            start = i;
+    }
+    if (nb < 3) {
+        rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: %d boundary edges", nb);
+        goto done;
+    }
+    m->nb = nb;
+    m->bnd = malloc((size_t)nb * sizeof *m->bnd);
+    if (!m->bnd) {
+        rc = ff_err_set(err, FF_ENOMEM, "ff_mesh_disk: out of memory");
+        goto done;
+    }
+    for (int i = 0; i < m->nn; i++) m->bpos[i] = -1;
+    for (int k = 0, v = start; k < nb; k++, v = next[v]) {
+        if (m->bpos[v] >= 0) {
+            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: boundary loop closes after %d of %d nodes",
+                            k, nb);
+            goto done;
+        }
+        m->bnd[k] = v;
+        m->bpos[v] = k;
+    }
+done:
+    free(e);
+    free(next);
+    free(nin);
+    return rc;
+}
+
+/* Mesh from gmsh output: used nodes renumbered 0.. in gmsh order, CCW triangles. */
+static int build_mesh(const raw_mesh *r, ff_mesh *m, ff_err *err)
+{
+    size_t maxtag = 0;
+    int *idx = NULL, rc = 0;
+
+    if (r->ne == 0 || r->nen != 3 * r->ne || r->nxyz != 3 * r->nn)
+        return ff_err_set(err, FF_ELIB, "ff_mesh_disk: gmsh returned %zu nodes, %zu triangles",
+                          r->nn, r->ne);
+    if (r->nn > (size_t)(INT_MAX / 3) || r->ne > (size_t)(INT_MAX / 3))
+        return ff_err_set(err, FF_ELIB, "ff_mesh_disk: mesh too large");
+    for (size_t i = 0; i < r->nn; i++)
+        if (r->ntag[i] > maxtag) maxtag = r->ntag[i];
+    idx = malloc((maxtag + 1) * sizeof *idx);
+    m->nt = (int)r->ne;
+    m->tri = malloc(r->nen * sizeof *m->tri);
+    m->x = malloc(2 * r->nn * sizeof *m->x);
+    m->bpos = malloc(r->nn * sizeof *m->bpos);
+    if (!idx || !m->tri || !m->x || !m->bpos) {
+        rc = ff_err_set(err, FF_ENOMEM, "ff_mesh_disk: out of memory");
+        goto done;
+    }
+    for (size_t t = 0; t <= maxtag; t++) idx[t] = -1;
+    for (size_t i = 0; i < r->nen; i++) {
+        if (r->enode[i] > maxtag) {
+            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: triangle node tag %zu unknown",
+                            r->enode[i]);
+            goto done;
+        }
+        idx[r->enode[i]] = -2;
+    }
+    for (size_t i = 0; i < r->nn; i++) {
+        size_t tag = r->ntag[i];
+        if (idx[tag] != -2) continue;
+        idx[tag] = m->nn;
+        m->x[2 * m->nn] = r->xyz[3 * i];
+        m->x[2 * m->nn + 1] = r->xyz[3 * i + 1];
+        m->nn++;
+    }
+    for (size_t i = 0; i < r->nen; i++) {
+        if (idx[r->enode[i]] < 0) {
+            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: triangle node tag %zu has no coordinates",
+                            r->enode[i]);
+            goto done;
+        }
+        m->tri[i] = idx[r->enode[i]];
+    }
+    for (int t = 0; t < m->nt; t++) {
+        int *v = m->tri + 3 * t;
+        double a = ff_mesh_tri_area(m, t);
+        if (a < 0) {
+            int s = v[1];
+            v[1] = v[2];
+            v[2] = s;
+        } else if (!(a > 0)) {
+            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: triangle %d has area %g", t, a);
+            goto done;
+        }
+    }
+    rc = build_loop(m, err);
+done:
+    free(idx);
+    return rc;
+}
+
+/* Triangulated disk |x| <= R (see ff_mesh_spec). */
+int ff_mesh_disk(const ff_mesh_spec *spec, ff_mesh *m, ff_err *err)
+{
+    raw_mesh r;
+    int rc;
+
+    memset(m, 0, sizeof *m);
+    if (!(spec->R > 0) || !(spec->h > 0) || !isfinite(spec->R) || !isfinite(spec->h))
+        return ff_err_set(err, FF_EINPUT, "ff_mesh_disk: need R > 0 and h > 0 (R = %g, h = %g)",
+                          spec->R, spec->h);
+    if (refined(spec) && !(spec->h_edge > 0))
+        return ff_err_set(err, FF_EINPUT, "ff_mesh_disk: need h_edge > 0 (h_edge = %g)",
+                          spec->h_edge);
+    if (!(arc_intervals(spec) <= 1e6))
+        return ff_err_set(err, FF_EINPUT, "ff_mesh_disk: boundary size too small for R = %g",
+                          spec->R);
+    if (!algorithm_ok(spec->algorithm))
+        return ff_err_set(err, FF_EINPUT,
+                          "ff_mesh_disk: Mesh.Algorithm %d not one of 1, 2, 5, 6, 7, 9",
+                          spec->algorithm);
+    rc = gmsh_disk(spec, &r, err);
+    if (rc) return rc;
+    rc = build_mesh(&r, m, err);
+    raw_free(&r);
+    if (rc) ff_mesh_free(m);
+    return rc;
+}
+
+/* Release all arrays and zero m. */
+void ff_mesh_free(ff_mesh *m)
+{
+    free(m->x);
+    free(m->tri);
+    free(m->bnd);
+    free(m->bpos);
+    memset(m, 0, sizeof *m);
+}
+
+/* Copy of n bytes at p in fresh memory (never NULL for n = 0 unless out of memory). */
+static void *memdup(const void *p, size_t n)
+{
+    void *q = malloc(n ? n : 1);
+    if (q && n) memcpy(q, p, n);
+    return q;
+}
+
+/* dst := src with its own arrays (dst's previous contents are not freed). */
+int ff_mesh_copy(const ff_mesh *src, ff_mesh *dst, ff_err *err)
+{
+    size_t nn = (size_t)src->nn, nt = (size_t)src->nt, nb = (size_t)src->nb;
+    ff_mesh c = {src->nn, src->nt, src->nb,
+                 memdup(src->x, 2 * nn * sizeof *src->x),
+                 memdup(src->tri, 3 * nt * sizeof *src->tri),
+                 memdup(src->bnd, nb * sizeof *src->bnd),
+                 memdup(src->bpos, nn * sizeof *src->bpos)};
+
+    if (!c.x || !c.tri || !c.bnd || !c.bpos) {
+        ff_mesh_free(&c);
+        return ff_err_set(err, FF_ENOMEM, "ff_mesh_copy: out of memory (%d nodes)", src->nn);
+    }
+    *dst = c;
+    return 0;
+}
+
+/* A_t = ((x1 - x0) x (x2 - x0)) / 2. */
+double ff_mesh_tri_area(const ff_mesh *m, int t)
+{
+    const int *v = m->tri + 3 * t;
+    const double *p = m->x + 2 * v[0], *q = m->x + 2 * v[1], *r = m->x + 2 * v[2];
+    return 0.5 * ((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+}
+
+/* |Omega| = sum A_t; centre = sum A_t (x0 + x1 + x2) / 3 / |Omega|. */
+double ff_mesh_area(const ff_mesh *m, double centre[2])
+{
+    double area = 0, cx = 0, cy = 0;
+
+    for (int t = 0; t < m->nt; t++) {
+        const int *v = m->tri + 3 * t;
+        double a = ff_mesh_tri_area(m, t);
+        area += a;
+        cx += a * (m->x[2 * v[0]] + m->x[2 * v[1]] + m->x[2 * v[2]]) / 3;
+        cy += a * (m->x[2 * v[0] + 1] + m->x[2 * v[1] + 1] + m->x[2 * v[2] + 1]) / 3;
+    }
+    if (centre) {
+        centre[0] = area != 0 ? cx / area : 0;
+        centre[1] = area != 0 ? cy / area : 0;
+    }
+    return area;
+}
+
+/* min_t 4 sqrt(3) A_t / (l01^2 + l12^2 + l20^2). */
+double ff_mesh_quality_min(const ff_mesh *m)
+{
+    double qmin = HUGE_VAL;
+
+    for (int t = 0; t < m->nt; t++) {
+        double l2 = 0;
+        for (int k = 0; k < 3; k++) {
+            const double *p = m->x + 2 * m->tri[3 * t + k];
+            const double *q = m->x + 2 * m->tri[3 * t + (k + 1) % 3];
+            l2 += (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]);
+        }
+        double qt = l2 > 0 ? 4 * sqrt(3.0) * ff_mesh_tri_area(m, t) / l2 : 0;
+        if (qt < qmin) qmin = qt;
+    }
+    return qmin;
+}
+
+/* max_k y(bnd[k]) - min_k y(bnd[k]). */
+double ff_mesh_extent_y(const ff_mesh *m, double *ymin, double *ymax)
+{
+    double lo = m->nb ? HUGE_VAL : 0, hi = m->nb ? -HUGE_VAL : 0;
+
+    for (int k = 0; k < m->nb; k++) {
+        double y = m->x[2 * m->bnd[k] + 1];
+        if (y < lo) lo = y;
+        if (y > hi) hi = y;
+    }
+    if (ymin) *ymin = lo;
+    if (ymax) *ymax = hi;
+    return hi - lo;
+}
+
+/* hmean = sum_k |x(bnd[k+1]) - x(bnd[k])| / nb, hmax = max_k of the same. */
+void ff_mesh_edge_lengths(const ff_mesh *m, double *hmean, double *hmax)
+{
+    double sum = 0, big = 0;
+
+    for (int k = 0; k < m->nb; k++) {
+        const double *p = m->x + 2 * m->bnd[k];
+        const double *q = m->x + 2 * m->bnd[(k + 1) % m->nb];
+        double l = hypot(q[0] - p[0], q[1] - p[1]);
+        sum += l;
+        if (l > big) big = l;
+    }
+    if (hmean) *hmean = m->nb ? sum / m->nb : 0;
+    if (hmax) *hmax = big;
+}

@@ -1,0 +1,78 @@
+/* ff_model: the constitutive pieces of the active-cluster model, each a
+ * per-scene choice behind a small interface (dimensionless units
+ * R0 = k = mu = rho0 = 1):
+ *   equation of state   g(rho) = 1 - rho^p         (sigma = g I + 2 eps(v))
+ *   friction law        f_fr(v; x, rho)            (force balance
+ *                                                   div sigma + f_fr = 0)
+ *   edge activity       gamma(s) = (1 - lambda) nu [1 + f(s)]
+ *                       F(s)     = lambda F0 [1 - f(s)],
+ *                       f(s) = 2 alpha (y(s) - Yc) / Ly. */
+#ifndef FF_MODEL_H
+#define FF_MODEL_H
+
+#include "ff_err.h"
+#include "ff_scene.h"
+
+/* ---- equation of state ---------------------------------------------- */
+
+typedef struct {
+    double p; /* exponent: 1.5 for g, 2 for g2 */
+} ff_eos;
+
+/* g(rho) = 1 - rho^p */
+double ff_eos_g(const ff_eos *e, double rho);
+/* g'(rho) = -p rho^(p-1) */
+double ff_eos_dg(const ff_eos *e, double rho);
+/* uniform rest density of a disk under edge stress: solves
+ * g(rho*) = sigma_nn with rho* = 1/R*^2, i.e. returns rho for g(rho) = s. */
+double ff_eos_inverse(const ff_eos *e, double s);
+
+/* ---- friction laws -------------------------------------------------- */
+
+/* What a friction law may depend on at a quadrature point. */
+typedef struct {
+    double x, y; /* position                  */
+    double rho;  /* density                   */
+} ff_fpoint;
+
+typedef struct ff_friction ff_friction;
+
+/* A friction law: the traction f(v) and its tangent K = -df/dv (2x2,
+ * row-major, symmetric positive semi-definite for the isotropic laws). */
+struct ff_friction {
+    const char *name;
+    int linear; /* f linear in v: a step needs one Newton iteration */
+    void (*eval)(const ff_friction *fr, const ff_fpoint *p, const double v[2],
+                 double f[2], double K[4]);
+    /* the friction used by the Lighthill efficiency (the passive part for
+     * laws with an active part); NULL means eval */
+    void (*passive)(const ff_friction *fr, const ff_fpoint *p,
+                    const double v[2], double f[2]);
+    double eta;  /* friction coefficient zeta (dimensionless eta)       */
+};
+
+/* Build the scene's friction law. */
+int ff_friction_init(ff_friction *fr, const ff_scene *s, ff_err *err);
+
+/* Traction of the passive friction at v (eval when passive is NULL). */
+void ff_friction_passive(const ff_friction *fr, const ff_fpoint *p,
+                         const double v[2], double f[2]);
+
+/* ---- edge activity -------------------------------------------------- */
+
+typedef struct {
+    double tension;  /* (1 - lambda) nu: mean line tension on the edge  */
+    double traction; /* lambda F0: mean normal traction on the edge     */
+    double alpha;    /* gradient                                        */
+} ff_edge;
+
+void ff_edge_init(ff_edge *ed, const ff_scene *s);
+
+/* f(y) = 2 alpha (y - Yc) / Ly */
+static inline double ff_edge_f(const ff_edge *ed, double y, double Yc,
+                               double Ly)
+{
+    return 2.0 * ed->alpha * (y - Yc) / Ly;
+}
+
+#endif

@@ -1,0 +1,116 @@
+/* ff_motion: how the mesh moves (ALE).
+ *
+ * Edge node i moves with
+ *     u_i = Vf e_y + n_i n_i . (v_i - Vf e_y) + tau_i t_i,
+ * i.e. with the fluid's normal speed (kinematic condition, n_i the normal of
+ * the polygon at the vertex, parallel to the derivative of the enclosed area
+ * with respect to x_i), plus a rigid translation with the frame velocity Vf
+ * and a tangential slide tau_i that restores equal arc-length spacing.
+ * Interior nodes follow u - Vf e_y extended harmonically: the reference
+ * mesh's Laplacian with the edge values as Dirichlet data (factorised once).
+ * At a steady state in the frame that moves with Vf = V, every node moves
+ * rigidly with V e_y, so the mesh is steady in that frame. */
+#include <math.h>
+#include <string.h>
+
+#include "ff_sim.h"
+
+void ff_vertex_normals(const ff_mesh *m, double *nrm)
+{
+    for (int k = 0; k < m->nb; k++) {
+        const double *xp = m->x + 2 * m->bnd[(k + m->nb - 1) % m->nb];
+        const double *xn = m->x + 2 * m->bnd[(k + 1) % m->nb];
+        double d[2] = {xn[0] - xp[0], xn[1] - xp[1]};
+        double L = hypot(d[0], d[1]);
+        nrm[2 * k] = d[1] / L;
+        nrm[2 * k + 1] = -d[0] / L;
+    }
+}
+
+/* Tangential speeds tau_k that move each edge node a fraction `rate` of the
+ * way to equal arc-length spacing within one step, with no net slide
+ * (sum of displacements zero). */
+static void redistribution(const ff_mesh *m, double rate, double dt,
+                           double *tau)
+{
+    int nb = m->nb;
+    double s = 0, mean_s = 0, L;
+    tau[0] = 0;
+    for (int k = 1; k < nb; k++) {
+        const double *xa = m->x + 2 * m->bnd[k - 1], *xb = m->x + 2 * m->bnd[k];
+        s += hypot(xb[0] - xa[0], xb[1] - xa[1]);
+        tau[k] = s;
+    }
+    const double *xa = m->x + 2 * m->bnd[nb - 1], *xb = m->x + 2 * m->bnd[0];
+    L = s + hypot(xb[0] - xa[0], xb[1] - xa[1]);
+    for (int k = 0; k < nb; k++) mean_s += tau[k] / nb;
+    double off = mean_s - L * (nb - 1) / (2.0 * nb);
+    for (int k = 0; k < nb; k++)
+        tau[k] = rate * (off + k * L / nb - tau[k]) / dt;
+}
+
+/* Reference Laplacian int grad phi_a . grad phi_b with identity rows and
+ * columns at edge nodes (harmonic extension with Dirichlet data). */
+int ff_motion_init(ff_sim *sim, ff_err *err)
+{
+    const ff_mesh *m = &sim->ref;
+    FF_TRY(ff_csc_mesh(&sim->Lap, m, 1, 1, err));
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double g[3][2];
+        double A = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
+                                   m->x + 2 * tn[2], g);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++) {
+                if (m->bpos[tn[a]] >= 0 || m->bpos[tn[b]] >= 0) continue;
+                double k = A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]);
+                ff_csc_add(&sim->Lap, tn[a], tn[b], k);
+            }
+    }
+    for (int k = 0; k < m->nb; k++) ff_csc_add(&sim->Lap, m->bnd[k], m->bnd[k], 1.0);
+    FF_TRY(ff_chol_init(&sim->lap_chol, err));
+    FF_TRY(ff_chol_analyze(&sim->lap_chol, &sim->Lap, err));
+    return ff_chol_factor(&sim->lap_chol, &sim->Lap, err);
+}
+
+int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
+                     ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh, *r = &sim->ref;
+    double Vf = sim->Vf;
+    ff_vertex_normals(m, sim->nrm);
+    redistribution(m, sim->scene->redist, dt, sim->tau);
+    double *ub = sim->work, *rhs = sim->work + m->nn, *sol = sim->work + 2 * m->nn;
+    memset(u, 0, sizeof *u * 2 * (size_t)m->nn);
+    for (int k = 0; k < m->nb; k++) {
+        int i = m->bnd[k];
+        const double *n = sim->nrm + 2 * k;
+        double t[2] = {-n[1], n[0]};
+        double vn = n[0] * v[2 * i] + n[1] * (v[2 * i + 1] - Vf);
+        u[2 * i] = vn * n[0] + sim->tau[k] * t[0];
+        u[2 * i + 1] = vn * n[1] + sim->tau[k] * t[1];
+    }
+    /* harmonic extension of each component of u - Vf e_y */
+    for (int c = 0; c < 2; c++) {
+        memset(rhs, 0, sizeof *rhs * (size_t)m->nn);
+        for (int i = 0; i < m->nn; i++) ub[i] = u[2 * i + c];
+        for (int t = 0; t < r->nt; t++) {
+            const int *tn = r->tri + 3 * t;
+            double g[3][2];
+            double A = ff_p1_gradients(r->x + 2 * tn[0], r->x + 2 * tn[1],
+                                       r->x + 2 * tn[2], g);
+            for (int a = 0; a < 3; a++) {
+                if (r->bpos[tn[a]] >= 0) continue;
+                for (int b = 0; b < 3; b++)
+                    if (r->bpos[tn[b]] >= 0)
+                        rhs[tn[a]] -= A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]) *
+                                      ub[tn[b]];
+            }
+        }
+        for (int k = 0; k < m->nb; k++) rhs[m->bnd[k]] = ub[m->bnd[k]];
+        FF_TRY(ff_chol_solve(&sim->lap_chol, rhs, sol, err));
+        for (int i = 0; i < m->nn; i++) u[2 * i + c] = sol[i];
+    }
+    for (int i = 0; i < m->nn; i++) u[2 * i + 1] += Vf;
+    return FF_OK;
+}

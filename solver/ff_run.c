@@ -1,0 +1,119 @@
+/* ffsim: simulate one scene in time and write its HDF5 result.
+ *
+ *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q]
+ *
+ * Exit status: 0 success, 2 bad input (nothing written), 3 library
+ * failure, 4 numerical failure (no output file is left behind). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ff_h5.h"
+#include "ff_scene.h"
+#include "ff_sim.h"
+
+static const char *const columns[] = {
+    "t", "dt", "V", "Vgeo", "Vx", "Xc", "Yc", "N", "area", "radius", "E",
+    "vc_max", "v_max", "res_rho", "res_shape", "res_V", "force_ratio",
+    "rho_min", "rho_max", "quality", "newton"};
+#define NCOL ((int)(sizeof columns / sizeof columns[0]))
+
+static void series_row(const ff_diag *d, double *row)
+{
+    double r[NCOL] = {d->t, d->dt, d->V, d->Vgeo, d->Vx, d->Xc, d->Yc, d->N,
+                      d->area, d->radius, d->E, d->vc_max, d->v_max,
+                      d->res_rho, d->res_shape, d->res_V, d->force_ratio,
+                      d->rho_min, d->rho_max, d->quality, d->newton};
+    memcpy(row, r, sizeof r);
+}
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... "
+                    "[-q]\n");
+    return FF_EINPUT;
+}
+
+static int write_final(ff_h5 *h, const ff_sim *sim, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    FF_TRY(ff_h5_write_mesh(h, "final", m, err));
+    FF_TRY(ff_h5_write_array(h, "final", "v", sim->v, m->nn, 2, err));
+    FF_TRY(ff_h5_write_array(h, "final", "rho", sim->rho, m->nn, 1, err));
+    FF_TRY(ff_h5_attr_real(h, "final", "t", sim->t, err));
+    FF_TRY(ff_h5_attr_int(h, "final", "steps", sim->step, err));
+    FF_TRY(ff_h5_attr_real(h, "final", "V", sim->diag.V, err));
+    FF_TRY(ff_h5_attr_real(h, "final", "E", sim->diag.E, err));
+    FF_TRY(ff_h5_attr_real(h, "/", "R_star", sim->R_star, err));
+    FF_TRY(ff_h5_attr_real(h, "/", "rho_star", sim->rho_star, err));
+    const ff_timing *tm = &sim->time;
+    FF_TRY(ff_h5_attr_real(h, "timing", "assemble", tm->assemble, err));
+    FF_TRY(ff_h5_attr_real(h, "timing", "factor", tm->factor, err));
+    FF_TRY(ff_h5_attr_real(h, "timing", "solve", tm->solve, err));
+    FF_TRY(ff_h5_attr_real(h, "timing", "mesh", tm->mesh, err));
+    FF_TRY(ff_h5_attr_real(h, "timing", "density", tm->density, err));
+    FF_TRY(ff_h5_attr_int(h, "timing", "factorizations", sim->chol.n_factor, err));
+    return FF_OK;
+}
+
+static int run(const ff_scene *s, const char *out, int argc, char **argv,
+               int quiet, ff_err *err)
+{
+    ff_sim sim;
+    ff_h5 *h = NULL;
+    int rc = ff_sim_init(&sim, s, err);
+    if (!rc) rc = ff_h5_open(&h, out, err);
+    if (!rc) rc = ff_h5_write_scene(h, s, err);
+    if (!rc) rc = ff_h5_write_provenance(h, argc, argv, err);
+    if (!rc) rc = ff_h5_series_begin(h, "series", NCOL, columns, err);
+    double row[NCOL];
+    if (!rc) {
+        series_row(&sim.diag, row);
+        rc = ff_h5_series_append(h, row, err);
+    }
+    while (!rc && sim.t < s->t_end * (1 - 1e-12) && sim.step < s->steps_max) {
+        double dt = fmin(s->dt, s->t_end - sim.t);
+        rc = ff_sim_step(&sim, dt, err);
+        if (!rc && (sim.step % s->series_every == 0 || sim.t >= s->t_end * (1 - 1e-12))) {
+            series_row(&sim.diag, row);
+            rc = ff_h5_series_append(h, row, err);
+        }
+    }
+    if (!rc) rc = write_final(h, &sim, err);
+    if (!rc) {
+        rc = ff_h5_commit(h, err);
+        h = NULL;
+    }
+    if (!rc && !quiet)
+        fprintf(stderr, "ffsim: %s: %ld steps to t = %g, V = %.6e, E = %.6e, "
+                "%d nodes\n", out, sim.step, sim.t, sim.diag.V, sim.diag.E,
+                sim.mesh.nn);
+    ff_h5_abort(h);
+    ff_sim_free(&sim);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    const char *scene_path = NULL, *out = NULL;
+    char *over[64];
+    int n_over = 0, quiet = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(argv[i], "-s") && i + 1 < argc && n_over < 64)
+            over[n_over++] = argv[++i];
+        else if (!strcmp(argv[i], "-q")) quiet = 1;
+        else if (argv[i][0] != '-' && !scene_path) scene_path = argv[i];
+        else return usage();
+    }
+    if (!scene_path || !out) return usage();
+    ff_scene s;
+    ff_err err = {0, ""};
+    int rc = ff_scene_load(&s, scene_path, over, n_over, &err);
+    if (!rc) rc = run(&s, out, argc, argv, quiet, &err);
+    if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
+    ff_scene_free(&s);
+    return rc;
+}

@@ -1,0 +1,341 @@
+/* ff_scene: scene files.  One table lists every key; inih tokenises the file
+ * and this module types, range-checks and records each value. */
+#include "ff_scene.h"
+
+#include <ini.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* A key of the table: where it lives in ff_scene and what it may hold.
+ * Reals and ints must lie in [lo, hi]; lo_open/hi_open make the bound
+ * strict.  A choice stores its index into an enum field. */
+typedef struct {
+    const char *section;
+    const char *name;
+    ff_key_type type;
+    size_t offset;
+    int required;
+    double def;
+    double lo, hi;
+    int lo_open, hi_open;
+    const char *const *choices; /* NULL-terminated, for FF_KEY_CHOICE */
+    const char *doc;
+} key_def;
+
+static const char *const edge_names[] = {"tension", "traction", "mixed", NULL};
+static const char *const friction_names[] = {"uniform", "density", NULL};
+static const char *const init_names[] = {"rest", "reference", NULL};
+
+#define OFF(f) offsetof(ff_scene, f)
+#define INF HUGE_VAL
+
+static const key_def keys[] = {
+    {"model", "nu", FF_KEY_REAL, OFF(nu), 1, 0, 0, INF, 0, 0, NULL,
+     "mean line tension gamma0/(k R0)"},
+    {"model", "alpha", FF_KEY_REAL, OFF(alpha), 1, 0, -INF, INF, 0, 0, NULL,
+     "line-tension gradient; |alpha| <= 1 keeps gamma >= 0"},
+    {"model", "zeta", FF_KEY_REAL, OFF(zeta), 1, 0, 0, INF, 1, 0, NULL,
+     "friction R0^2 eta/mu"},
+    {"model", "edge", FF_KEY_CHOICE, OFF(edge), 0, FF_EDGE_TENSION, 0, 0, 0, 0,
+     edge_names, "edge condition: tension, traction or mixed"},
+    {"model", "lambda", FF_KEY_REAL, OFF(lambda), 0, 0, 0, 1, 0, 0, NULL,
+     "weight of the traction edge: (1-lambda) tension + lambda traction"},
+    {"model", "F0", FF_KEY_REAL, OFF(F0), 0, -1, -INF, INF, 0, 0, NULL,
+     "mean edge traction F0/k; default (-1) means nu, i.e. F0 = gamma0/R0"},
+    {"model", "eos_exponent", FF_KEY_REAL, OFF(eos_exp), 0, 1.5, 0, INF, 1, 0,
+     NULL, "p in g(rho) = 1 - rho^p: 1.5 (g, default) or 2 (g2)"},
+    {"model", "friction", FF_KEY_CHOICE, OFF(friction), 0, FF_FRICTION_UNIFORM,
+     0, 0, 0, 0, friction_names, "friction law: uniform (-eta v) or density "
+     "(-eta rho v)"},
+    {"mesh", "h", FF_KEY_REAL, OFF(h), 1, 0, 0, 1, 1, 0, NULL,
+     "bulk element size"},
+    {"mesh", "h_edge", FF_KEY_REAL, OFF(h_edge), 0, -1, -INF, 1, 0, 0, NULL,
+     "element size at the edge; default (-1) means h"},
+    {"mesh", "layer", FF_KEY_REAL, OFF(layer), 0, 0, 0, 1, 0, 0, NULL,
+     "width of the size transition from h_edge to h"},
+    {"mesh", "seed", FF_KEY_INT, OFF(mesh_seed), 0, 1, 0, 1e9, 0, 0, NULL,
+     "gmsh random seed"},
+    {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, INF, 1, 0, NULL,
+     "time step (units of mu/k)"},
+    {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, INF, 0, 0, NULL,
+     "end time"},
+    {"time", "steps_max", FF_KEY_INT, OFF(steps_max), 0, 1000000, 1, 1e9, 0, 0,
+     NULL, "maximum number of steps"},
+    {"time", "redistribution", FF_KEY_REAL, OFF(redist), 0, 1, 0, 1, 0, 0, NULL,
+     "fraction of the arc-length imbalance of edge nodes removed per step"},
+    {"time", "implicit", FF_KEY_REAL, OFF(implicit), 0, 1, 0, 100, 0, 0, NULL,
+     "theta, weight of the implicit (steady-consistent) pressure and tension "
+     "terms; 0 is explicit"},
+    {"time", "init", FF_KEY_CHOICE, OFF(init), 0, FF_INIT_REST, 0, 0, 0, 0,
+     init_names, "initial state: rest (alpha = 0 steady disk R*, rho*) or "
+     "reference (R0, rho0)"},
+    {"output", "series_every", FF_KEY_INT, OFF(series_every), 0, 1, 1, 1e9, 0,
+     0, NULL, "write one time-series row every this many steps"},
+};
+
+#define NKEYS ((int)(sizeof keys / sizeof keys[0]))
+
+typedef struct {
+    ff_scene *s;
+    ff_err *err;
+    const char *file;
+    const int *line; /* current line, counted by the reader */
+    int failed;
+} parse_ctx;
+
+static double *real_at(ff_scene *s, const key_def *k)
+{
+    return (double *)((char *)s + k->offset);
+}
+
+static int *int_at(ff_scene *s, const key_def *k)
+{
+    return (int *)((char *)s + k->offset);
+}
+
+static int find_key(const char *section, const char *name)
+{
+    for (int i = 0; i < NKEYS; i++)
+        if (!strcmp(keys[i].section, section) && !strcmp(keys[i].name, name))
+            return i;
+    return -1;
+}
+
+/* Set key k from text; on error fill err with "file:line: key: reason". */
+static int assign(ff_scene *s, int k, const char *value, const char *file,
+                  int line, ff_err *err)
+{
+    const key_def *d = &keys[k];
+    char where[600];
+    if (line > 0)
+        snprintf(where, sizeof where, "%s:%d: %s.%s", file, line, d->section,
+                 d->name);
+    else
+        snprintf(where, sizeof where, "%s: %s.%s", file, d->section, d->name);
+
+    if (d->type == FF_KEY_CHOICE) {
+        for (int c = 0; d->choices[c]; c++)
+            if (!strcasecmp(value, d->choices[c])) {
+                *int_at(s, d) = c;
+                s->line[k] = line > 0 ? line : -1;
+                return FF_OK;
+            }
+        char list[256] = "";
+        for (int c = 0; d->choices[c]; c++) {
+            strncat(list, c ? ", " : "", sizeof list - strlen(list) - 1);
+            strncat(list, d->choices[c], sizeof list - strlen(list) - 1);
+        }
+        return ff_err_set(err, FF_EINPUT, "%s: '%s' is not one of: %s", where,
+                          value, list);
+    }
+
+    char *end = NULL;
+    double x = strtod(value, &end);
+    while (end && (*end == ' ' || *end == '\t')) end++;
+    if (end == value || !end || *end != '\0' || !isfinite(x))
+        return ff_err_set(err, FF_EINPUT, "%s: '%s' is not a finite number",
+                          where, value);
+    if (d->type == FF_KEY_INT && x != floor(x))
+        return ff_err_set(err, FF_EINPUT, "%s: '%s' is not an integer", where,
+                          value);
+    int below = d->lo_open ? !(x > d->lo) : !(x >= d->lo);
+    int above = d->hi_open ? !(x < d->hi) : !(x <= d->hi);
+    if (below || above)
+        return ff_err_set(err, FF_EINPUT, "%s: %g is outside %s%g, %g%s",
+                          where, x, d->lo_open ? "(" : "[", d->lo, d->hi,
+                          d->hi_open ? ")" : "]");
+    if (d->type == FF_KEY_INT)
+        *int_at(s, d) = (int)x;
+    else
+        *real_at(s, d) = x;
+    s->line[k] = line > 0 ? line : -1;
+    return FF_OK;
+}
+
+static int on_pair(void *user, const char *section, const char *name,
+                   const char *value)
+{
+    parse_ctx *c = user;
+    if (c->failed) return 0;
+    int k = find_key(section, name);
+    if (k < 0) {
+        ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: unknown key", c->file,
+                   *c->line, section, name);
+        c->failed = 1;
+        return 0;
+    }
+    if (c->s->line[k]) {
+        ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: given twice (first on "
+                   "line %d)", c->file, *c->line, section, name, c->s->line[k]);
+        c->failed = 1;
+        return 0;
+    }
+    if (assign(c->s, k, value, c->file, *c->line, c->err)) {
+        c->failed = 1;
+        return 0;
+    }
+    return 1;
+}
+
+/* inih reader that counts lines, so the handler knows where it is. */
+typedef struct {
+    FILE *f;
+    int *line;
+} line_reader;
+
+static char *read_line(char *str, int num, void *stream)
+{
+    line_reader *r = stream;
+    char *p = fgets(str, num, r->f);
+    if (p) (*r->line)++;
+    return p;
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    size_t got;
+    while (buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0) {
+        n += got;
+        if (n + 1 >= cap) {
+            char *nb = realloc(buf, cap *= 2);
+            if (!nb) { free(buf); buf = NULL; }
+            else buf = nb;
+        }
+    }
+    fclose(f);
+    if (buf) buf[n] = '\0';
+    return buf;
+}
+
+static void set_defaults(ff_scene *s)
+{
+    for (int k = 0; k < NKEYS; k++) {
+        if (keys[k].type == FF_KEY_REAL)
+            *real_at(s, &keys[k]) = keys[k].def;
+        else
+            *int_at(s, &keys[k]) = (int)keys[k].def;
+    }
+}
+
+/* Cross-key rules and derived defaults, checked after everything is read. */
+static const char *where(const ff_scene *s, const char *section,
+                         const char *name, char *buf, size_t n)
+{
+    int ln = s->line[find_key(section, name)];
+    if (ln > 0) snprintf(buf, n, "%s:%d: %s.%s", s->path, ln, section, name);
+    else if (ln < 0) snprintf(buf, n, "command line: %s.%s", section, name);
+    else snprintf(buf, n, "%s:0: %s.%s", s->path, section, name);
+    return buf;
+}
+
+static int finish(ff_scene *s, ff_err *err)
+{
+    char w[600];
+    if (s->edge != FF_EDGE_TRACTION && fabs(s->alpha) > 1)
+        return ff_err_set(err, FF_EINPUT, "%s: |alpha| = %g > 1 makes the "
+                          "line tension negative on part of the edge",
+                          where(s, "model", "alpha", w, sizeof w),
+                          fabs(s->alpha));
+    if (s->edge == FF_EDGE_TENSION) s->lambda = 0;
+    if (s->edge == FF_EDGE_TRACTION) s->lambda = 1;
+    if (s->edge != FF_EDGE_MIXED && s->line[find_key("model", "lambda")])
+        return ff_err_set(err, FF_EINPUT, "%s: only meaningful with "
+                          "model.edge = mixed",
+                          where(s, "model", "lambda", w, sizeof w));
+    if (s->edge == FF_EDGE_TENSION && s->line[find_key("model", "F0")])
+        return ff_err_set(err, FF_EINPUT, "%s: a tension edge has no "
+                          "traction", where(s, "model", "F0", w, sizeof w));
+    if (s->F0 == -1 && !s->line[find_key("model", "F0")]) s->F0 = s->nu;
+    if (s->h_edge == -1 && !s->line[find_key("mesh", "h_edge")])
+        s->h_edge = s->h;
+    if (!(s->h_edge > 0) || s->h_edge > s->h)
+        return ff_err_set(err, FF_EINPUT, "%s: %g must lie in (0, mesh.h = "
+                          "%g]", where(s, "mesh", "h_edge", w, sizeof w),
+                          s->h_edge, s->h);
+    return FF_OK;
+}
+
+int ff_scene_load(ff_scene *s, const char *path, char **overrides,
+                  int n_overrides, ff_err *err)
+{
+    memset(s, 0, sizeof *s);
+    set_defaults(s);
+    snprintf(s->path, sizeof s->path, "%s", path);
+
+    FILE *f = fopen(path, "r");
+    if (!f) return ff_err_set(err, FF_EINPUT, "%s:0: cannot open", path);
+    int line = 0;
+    line_reader r = {f, &line};
+    /* inih reads a line, then calls the handler for it, so `line` is the
+     * line of the pair being handled. */
+    parse_ctx c = {s, err, path, &line, 0};
+    int rc = ini_parse_stream(read_line, &r, on_pair, &c);
+    fclose(f);
+    if (c.failed) return FF_EINPUT;
+    if (rc > 0)
+        return ff_err_set(err, FF_EINPUT, "%s:%d: syntax error", path, rc);
+    if (rc < 0) return ff_err_set(err, FF_EINPUT, "%s:0: cannot read", path);
+
+    for (int i = 0; i < n_overrides; i++)
+        FF_TRY(ff_scene_set(s, overrides[i], err));
+
+    for (int k = 0; k < NKEYS; k++)
+        if (keys[k].required && !s->line[k])
+            return ff_err_set(err, FF_EINPUT, "%s:0: %s.%s: required key "
+                              "missing (%s)", path, keys[k].section,
+                              keys[k].name, keys[k].doc);
+    FF_TRY(finish(s, err));
+    s->text = slurp(path);
+    if (!s->text) return ff_err_set(err, FF_ENOMEM, "%s: cannot keep text", path);
+    return FF_OK;
+}
+
+int ff_scene_set(ff_scene *s, const char *assignment, ff_err *err)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", assignment);
+    char *eq = strchr(buf, '='), *dot = strchr(buf, '.');
+    if (!eq || !dot || dot > eq)
+        return ff_err_set(err, FF_EINPUT, "command line: '%s': expected "
+                          "section.key=value", assignment);
+    *eq = '\0';
+    *dot = '\0';
+    int k = find_key(buf, dot + 1);
+    if (k < 0)
+        return ff_err_set(err, FF_EINPUT, "command line: %s.%s: unknown key",
+                          buf, dot + 1);
+    return assign(s, k, eq + 1, "command line", 0, err);
+}
+
+int ff_scene_foreach(const ff_scene *s,
+                     int (*fn)(const ff_key_view *k, void *ctx), void *ctx)
+{
+    for (int k = 0; k < NKEYS; k++) {
+        const key_def *d = &keys[k];
+        ff_key_view v = {d->section, d->name, d->doc, d->type, 0, 0, NULL,
+                         s->line[k] != 0};
+        if (d->type == FF_KEY_REAL) {
+            v.real = *(const double *)((const char *)s + d->offset);
+        } else {
+            v.integer = *(const int *)((const char *)s + d->offset);
+            v.real = v.integer;
+            if (d->type == FF_KEY_CHOICE) v.str = d->choices[v.integer];
+        }
+        FF_TRY(fn(&v, ctx));
+    }
+    return FF_OK;
+}
+
+void ff_scene_free(ff_scene *s)
+{
+    free(s->text);
+    s->text = NULL;
+}

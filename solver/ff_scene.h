@@ -1,0 +1,82 @@
+/* ff_scene: a scene is every parameter of one simulation, read from an INI
+ * file (parsed with inih) and optionally overridden on the command line.
+ *
+ * Every key the program understands is listed once, in the table in
+ * ff_scene.c, with its section, type, default, admissible range and a one-
+ * line meaning.  Validation, the defaults actually used and the HDF5
+ * attributes are all generated from that table. */
+#ifndef FF_SCENE_H
+#define FF_SCENE_H
+
+#include "ff_err.h"
+
+typedef enum { FF_EDGE_TENSION, FF_EDGE_TRACTION, FF_EDGE_MIXED } ff_edge_kind;
+typedef enum { FF_FRICTION_UNIFORM, FF_FRICTION_DENSITY } ff_friction_kind;
+typedef enum { FF_INIT_REST, FF_INIT_REFERENCE } ff_init_kind;
+
+typedef struct {
+    /* [model] -- dimensionless: R0 = k = mu = rho0 = 1 */
+    double nu;        /* gamma0 / (k R0), mean line tension               */
+    double alpha;     /* tension gradient                                  */
+    double zeta;      /* R0^2 eta / mu, friction                           */
+    double lambda;    /* weight of the traction edge in a mixed edge       */
+    double F0;        /* mean peripheral traction F0 / k (mixed: = nu)     */
+    double eos_exp;   /* exponent p of g(rho) = 1 - rho^p                  */
+    ff_edge_kind edge;
+    ff_friction_kind friction;
+    /* [mesh] */
+    double h;         /* bulk element size                                 */
+    double h_edge;    /* element size at the edge                          */
+    double layer;     /* width of the refined edge layer                   */
+    int mesh_seed;    /* gmsh random seed                                  */
+    /* [time] */
+    double dt;        /* time step                                         */
+    double t_end;     /* end time                                          */
+    int steps_max;    /* hard cap on the number of steps                   */
+    double redist;    /* tangential redistribution rate of edge nodes      */
+    double implicit;  /* theta: weight of the implicit pressure and tension */
+    ff_init_kind init;
+    /* [output] */
+    int series_every; /* write a time-series row every this many steps     */
+
+    /* bookkeeping */
+    char path[512];   /* scene file it was read from                        */
+    char *text;       /* the scene file verbatim (owned)                    */
+    int line[64];     /* line of table key k in path; -1: command line;
+                         0: not given (default used)                     */
+} ff_scene;
+
+/* Kinds of values in the key table. */
+typedef enum { FF_KEY_REAL, FF_KEY_INT, FF_KEY_CHOICE } ff_key_type;
+
+/* A key as seen by ff_scene_foreach: its section, name, type, current value
+ * (real and int value both filled; for a choice, int is the index and str
+ * the name), whether it came from the file or is a default. */
+typedef struct {
+    const char *section;
+    const char *name;
+    const char *doc;
+    ff_key_type type;
+    double real;
+    int integer;
+    const char *str;
+    int given;
+} ff_key_view;
+
+/* Fill s with defaults, then read path; overrides are "section.key=value"
+ * strings applied after the file.  On failure err->msg reads
+ * "FILE:LINE: key: what is wrong" (LINE 0 for a missing key, "command line"
+ * as FILE for an override) and FF_EINPUT is returned. */
+int ff_scene_load(ff_scene *s, const char *path, char **overrides,
+                  int n_overrides, ff_err *err);
+
+/* Apply one "section.key=value" override after loading. */
+int ff_scene_set(ff_scene *s, const char *assignment, ff_err *err);
+
+/* Call fn for every key of the table, in table order. */
+int ff_scene_foreach(const ff_scene *s,
+                     int (*fn)(const ff_key_view *k, void *ctx), void *ctx);
+
+void ff_scene_free(ff_scene *s);
+
+#endif

@@ -1,0 +1,129 @@
+/* ff_sim: one simulation -- the model built from a scene, the moving mesh
+ * and its fields, and the solver workspace.  The time step is in ff_step.c,
+ * the weak forms in ff_assemble.c, the mesh motion in ff_motion.c. */
+#ifndef FF_SIM_H
+#define FF_SIM_H
+
+#include "ff_err.h"
+#include "ff_mesh.h"
+#include "ff_model.h"
+#include "ff_scene.h"
+#include "ff_sparse.h"
+
+/* Observables of the state after a step (ff_diag.c). */
+typedef struct {
+    double t;        /* time                                                */
+    double V;        /* centre-of-mass velocity int rho v_y / int rho       */
+    double Vx;       /* same, x component                                   */
+    double Vgeo;     /* speed of the geometric centre over the last step    */
+    double Xc, Yc;   /* geometric centre                                    */
+    double N;        /* cell number int rho dS                              */
+    double area;     /* |Omega|                                             */
+    double radius;   /* sqrt(|Omega| / pi)                                  */
+    double E;        /* Lighthill efficiency                                */
+    double vc_max;   /* max |v - V e_y| over nodes                          */
+    double v_max;    /* max |v| over nodes                                  */
+    double res_rho;  /* max |rho^{n+1} - rho^n| / (dt mean rho)             */
+    double res_shape;/* max |(v - V e_y) . n| over edge nodes (comoving
+                        normal speed of the edge)                           */
+    double res_V;    /* |V^{n+1} - V^n| / dt                                */
+    double force_ratio; /* |int f_fr dS| / int |f_fr| dS                    */
+    double rho_min, rho_max;
+    double quality;  /* minimum triangle quality                            */
+    int newton;      /* Newton iterations of the last step                  */
+    double dt;       /* step just taken                                     */
+} ff_diag;
+
+/* Wall time spent per phase (seconds, cumulative). */
+typedef struct {
+    double assemble, factor, solve, mesh, density, diag;
+} ff_timing;
+
+typedef struct {
+    const ff_scene *scene;
+    ff_eos eos;
+    ff_friction friction;
+    ff_edge edge;
+    double R_star, rho_star; /* alpha = 0 rest state of the scene's edge  */
+
+    ff_mesh mesh;            /* current mesh (moves)                       */
+    ff_mesh ref;             /* initial mesh: reference for the extension  */
+    double *v;               /* 2 nn velocity from the last step           */
+    double *rho;             /* nn density                                 */
+    double *g_prev;          /* nn g(rho) one step back (extrapolation)    */
+    double *load_prev;       /* 2 nn edge load one step back               */
+    double t, dt_prev;
+    double Vf;               /* frame velocity along y (previous V)        */
+    long step;
+
+    /* workspace */
+    ff_csc K;                /* velocity Jacobian (upper, 2x2 blocks)      */
+    ff_chol chol;
+    ff_csc D;                /* density matrix (full)                      */
+    ff_lu lu;
+    ff_csc Lap;              /* reference Laplacian on interior nodes      */
+    ff_chol lap_chol;
+    int *interior;           /* nn: index among interior nodes or -1       */
+    int n_interior;
+    double *work;            /* scratch, 10 nn                             */
+    double *load;            /* 2 nn edge load at the current geometry     */
+    double *u;               /* 2 nn mesh velocity                         */
+    double *nrm;             /* 2 nb vertex normals                        */
+    double *tau;             /* nb tangential redistribution speeds        */
+    double *x_old;           /* 2 nn positions before the step             */
+    double *rho_old;         /* nn density before the step                 */
+    ff_timing time;
+    ff_diag diag;
+} ff_sim;
+
+/* Build the model, mesh the rest disk with gmsh, set the initial state. */
+int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err);
+
+/* Advance by dt.  On failure the state is left as before the step. */
+int ff_sim_step(ff_sim *sim, double dt, ff_err *err);
+
+void ff_sim_free(ff_sim *sim);
+
+/* ---- pieces, exposed for the tests ------------------------------------ */
+
+/* alpha = 0 rest state: R* with g(1/R*^2) = -(1-lambda) nu / R* + lambda F0
+ * (for the tension edge with p = 3/2 the cubic R*^3 + nu R*^2 - 1 = 0). */
+int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err);
+
+/* Observables after a step of length dt (fills sim->diag): the flow
+ * integrals pair v with the positions x_old and density rho_old it was
+ * solved on; geometry and N use the current mesh and density. */
+void ff_diag_compute(ff_sim *sim, const double *x_old, const double *rho_old,
+                     double dt);
+
+/* Assembly of the velocity step (ff_assemble.c): Jacobian into sim->K and
+ * residual R(v) at v into R (2 nn). */
+int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
+                         const double *g_pred, const double *load_pred,
+                         double *R, ff_err *err);
+
+/* Edge load at the current geometry: for each node, the discrete
+ * sum_e gamma_e t_e . (w_b - w_a) - int_e F n . w ds (2 nn). */
+void ff_edge_load(const ff_sim *sim, double *load);
+
+/* Density matrix M(x_new) - dt C(x_mid, v - u) into sim->D and right-hand
+ * side M(x_old) rho_old into b. */
+void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
+                         const double *x_new, const double *rho_old,
+                         double *b);
+
+/* Mesh velocity u (2 nn) for the velocity v (ff_motion.c). */
+int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
+                     ff_err *err);
+/* Factorise the reference Laplacian used by ff_mesh_velocity. */
+int ff_motion_init(ff_sim *sim, ff_err *err);
+/* Outward unit vertex normals of the edge loop (2 nb). */
+void ff_vertex_normals(const ff_mesh *m, double *nrm);
+
+/* Element kernels (ff_assemble.c): gradients of the P1 basis, returns the
+ * signed area; 6x6 viscous matrix int 2 eps(u):eps(w). */
+double ff_p1_gradients(const double *x0, const double *x1, const double *x2,
+                       double g[3][2]);
+void ff_p1_viscous(double area, double g[3][2], double Ke[6][6]);
+
+#endif
