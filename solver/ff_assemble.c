@@ -1,19 +1,23 @@
 /* ff_assemble: the weak forms, P1 velocity and P1 density on triangles.
  *
- * Velocity step.  For every test field w (P1, vector) the residual is
- *   R(v; w) = int 2 eps(v):eps(w)                              viscous
- *           - int f_fr(v) . w                                  friction
- *           + int g_pred div w                                 pressure
- *           + theta dt int c div(v - v_old) div w              implicit pressure
- *           + L_pred . w                                       edge load
- *           + theta dt sum_e (gamma_e/|e|) [(v_b - v_a - (v_old_b - v_old_a))
- *                                   . n_e] [(w_b - w_a) . n_e]  implicit tension
- * with c = -g'(rho) rho > 0, g_pred and L_pred the pressure and edge load
- * extrapolated linearly from the last two steps (ff_step.c).  The two
- * implicit terms vanish at a steady state (v = v_old), so the steady state
- * does not depend on dt, and they vanish for a constant w, so the discrete
- * total friction force equals the total edge load exactly.  The Jacobian is
- * symmetric positive definite.
+ * Velocity.  For every P1 test field w the backward-Euler residual is
+ *   R(v; w) = int 2 eps(v):eps(w)                 viscous
+ *           - int f_fr(v) . w                     friction
+ *           + int g(rho^{n+1}) div w              pressure at the new density
+ *           + L(x^{n+1}) . w                      edge load on the new edge
+ * with the integrals over the mesh at the start of the step, and the edge
+ * load L(x) . w = sum_e gamma_e t_e . (w_b - w_a) - int_e F n . w ds.
+ * rho^{n+1} and x^{n+1} depend on v through the density step and the mesh
+ * motion; ff_step.c iterates on them.  The matrix used for that iteration
+ * is symmetric positive definite:
+ *   K = viscous + friction tangent
+ *     + theta dt int c div v div w,                  c = -g'(rho) rho > 0
+ *     + theta dt sum_e (gamma_e/|e|) [(v_b - v_a).n_e] [(w_b - w_a).n_e],
+ * the last two the linear responses of pressure and tension to the motion
+ * over one step.  They only steer the iteration: a converged step solves
+ * R = 0 whatever theta, so steady states do not depend on dt.  Both vanish
+ * for a constant w, so the discrete total friction force equals the total
+ * edge load at every iterate.
  *
  * Quadrature: the viscous and divergence terms have constant integrands
  * (exact with one point); friction uses the degree-4 rule (exact for
@@ -66,50 +70,43 @@ static void add_block(ff_csc *K, const int *node, int nloc, const double *Ke)
 }
 
 int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
-                         const double *g_pred, const double *load_pred,
-                         double *R, ff_err *err)
+                         const double *g_new, const double *load_new,
+                         double *R, int with_matrix, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     const double theta = sim->scene->implicit;
-    const double *vold = sim->v;
-    ff_csc_zero(&sim->K);
-    for (int i = 0; i < 2 * m->nn; i++) R[i] = load_pred[i];
+    if (with_matrix) ff_csc_zero(&sim->K);
+    for (int i = 0; i < 2 * m->nn; i++) R[i] = load_new[i];
 
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
-        double g[3][2], Ke[6][6], ve[6], dve[6];
+        double g[3][2], Ke[6][6], ve[6];
         double area = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
                                       m->x + 2 * tn[2], g);
         if (!(area > 0))
             return ff_err_set(err, FF_ENUM, "triangle %d inverted (area %g)",
                               t, area);
         for (int a = 0; a < 3; a++)
-            for (int c = 0; c < 2; c++) {
-                ve[2 * a + c] = v[2 * tn[a] + c];
-                dve[2 * a + c] = v[2 * tn[a] + c] - vold[2 * tn[a] + c];
-            }
+            for (int c = 0; c < 2; c++) ve[2 * a + c] = v[2 * tn[a] + c];
         ff_p1_viscous(area, g, Ke);
         double re[6];
         for (int i = 0; i < 6; i++) {
             re[i] = 0;
             for (int j = 0; j < 6; j++) re[i] += Ke[i][j] * ve[j];
         }
-        /* pressure: g_pred P1, div w constant on T */
-        double gbar = (g_pred[tn[0]] + g_pred[tn[1]] + g_pred[tn[2]]) / 3.0;
+        /* pressure: g P1, div w constant on T */
+        double gbar = (g_new[tn[0]] + g_new[tn[1]] + g_new[tn[2]]) / 3.0;
         double cbar = 0, rq[3];
         for (int a = 0; a < 3; a++) {
             double r = sim->rho[tn[a]];
             rq[a] = r;
             cbar += -ff_eos_dg(&sim->eos, r) * r / 3.0;
         }
-        double div_dv = 0;
-        for (int a = 0; a < 3; a++)
-            div_dv += g[a][0] * dve[2 * a] + g[a][1] * dve[2 * a + 1];
         double kd = theta * dt * cbar * area;
         for (int i = 0; i < 6; i++) {
             double gi = g[i / 2][i % 2];
-            re[i] += area * gbar * gi + kd * div_dv * gi;
+            re[i] += area * gbar * gi;
             for (int j = 0; j < 6; j++) Ke[i][j] += kd * gi * g[j / 2][j % 2];
         }
         /* friction: -int f(v) . w and its tangent int K phi_a phi_b */
@@ -141,7 +138,7 @@ int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
             R[2 * tn[a]] += re[2 * a];
             R[2 * tn[a] + 1] += re[2 * a + 1];
         }
-        add_block(&sim->K, tn, 3, &Ke[0][0]);
+        if (with_matrix) add_block(&sim->K, tn, 3, &Ke[0][0]);
     }
 
     /* implicit tension on each edge: theta dt gamma_e/|e| n_e n_e^T on the
@@ -150,7 +147,7 @@ int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
     ff_mesh_area(m, ctr);
     Yc = ctr[1];
     Ly = ff_mesh_extent_y(m, &ymin, &ymax);
-    if (sim->edge.tension > 0 && theta > 0) {
+    if (with_matrix && sim->edge.tension > 0 && theta > 0) {
         for (int k = 0; k < m->nb; k++) {
             int e[2] = {m->bnd[k], m->bnd[(k + 1) % m->nb]};
             const double *xa = m->x + 2 * e[0], *xb = m->x + 2 * e[1];
@@ -161,22 +158,12 @@ int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
                          (1.0 + ff_edge_f(&sim->edge, 0.5 * (xa[1] + xb[1]), Yc, Ly));
             double s = theta * dt * gam / L;
             double nn[2][2] = {{nx * nx, nx * ny}, {ny * nx, ny * ny}};
-            double Ke[4][4], jump = 0;
-            for (int c = 0; c < 2; c++) {
-                double dvb = v[2 * e[1] + c] - vold[2 * e[1] + c];
-                double dva = v[2 * e[0] + c] - vold[2 * e[0] + c];
-                jump += (c == 0 ? nx : ny) * (dvb - dva);
-            }
+            double Ke[4][4];
             for (int i = 0; i < 4; i++)
                 for (int j = 0; j < 4; j++) {
                     double sgn = ((i < 2) == (j < 2)) ? 1.0 : -1.0;
                     Ke[i][j] = sgn * s * nn[i % 2][j % 2];
                 }
-            for (int c = 0; c < 2; c++) {
-                double nc = c == 0 ? nx : ny;
-                R[2 * e[0] + c] -= s * jump * nc;
-                R[2 * e[1] + c] += s * jump * nc;
-            }
             add_block(&sim->K, e, 2, &Ke[0][0]);
         }
     }
@@ -187,9 +174,11 @@ int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
     return FF_OK;
 }
 
-void ff_edge_load(const ff_sim *sim, double *load)
+void ff_edge_load(const ff_sim *sim, const double *x, double *load)
 {
-    const ff_mesh *m = &sim->mesh;
+    ff_mesh mx = sim->mesh;
+    mx.x = (double *)x;
+    const ff_mesh *m = &mx;
     double ctr[2], ymin, ymax;
     ff_mesh_area(m, ctr);
     double Ly = ff_mesh_extent_y(m, &ymin, &ymax), Yc = ctr[1];
@@ -229,7 +218,8 @@ void ff_edge_load(const ff_sim *sim, double *load)
  * |T|/12 (1 + delta_ab); C_ab = grad phi_a . int_T phi_b (v - u), with
  * int_T phi_b phi_k = |T|/12 (1 + delta_bk). */
 void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
-                         const double *x_new, const double *rho_old, double *b)
+                         const double *x_new, const double *v, const double *u,
+                         const double *rho_old, double *b)
 {
     const ff_mesh *m = &sim->mesh;
     ff_csc_zero(&sim->D);
@@ -240,7 +230,7 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++) {
                 xm[a][c] = 0.5 * (x_old[2 * tn[a] + c] + x_new[2 * tn[a] + c]);
-                w[a][c] = sim->v[2 * tn[a] + c] - sim->u[2 * tn[a] + c];
+                w[a][c] = v[2 * tn[a] + c] - u[2 * tn[a] + c];
             }
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], g);
         double An = ff_p1_gradients(x_new + 2 * tn[0], x_new + 2 * tn[1],

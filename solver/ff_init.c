@@ -82,8 +82,6 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     size_t nn = (size_t)sim->mesh.nn, nb = (size_t)sim->mesh.nb;
     sim->v = calloc(2 * nn, sizeof(double));
     sim->rho = malloc(nn * sizeof(double));
-    sim->g_prev = malloc(nn * sizeof(double));
-    sim->load_prev = calloc(2 * nn, sizeof(double));
     sim->work = calloc(10 * nn, sizeof(double));
     sim->load = calloc(2 * nn, sizeof(double));
     sim->u = calloc(2 * nn, sizeof(double));
@@ -91,16 +89,14 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     sim->tau = calloc(nb, sizeof(double));
     sim->x_old = calloc(2 * nn, sizeof(double));
     sim->rho_old = calloc(nn, sizeof(double));
-    if (!sim->v || !sim->rho || !sim->g_prev || !sim->load_prev || !sim->work ||
+    sim->x_new = calloc(2 * nn, sizeof(double));
+    sim->rho_new = calloc(nn, sizeof(double));
+    if (!sim->v || !sim->rho || !sim->work ||
         !sim->load || !sim->u || !sim->nrm || !sim->tau || !sim->x_old ||
-        !sim->rho_old)
+        !sim->rho_old || !sim->x_new || !sim->rho_new)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
-    for (size_t i = 0; i < nn; i++) {
-        sim->rho[i] = rho0;
-        sim->g_prev[i] = ff_eos_g(&sim->eos, rho0);
-    }
-    ff_edge_load(sim, sim->load_prev);
+    for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
 
     FF_TRY(ff_csc_mesh(&sim->K, &sim->mesh, 2, 1, err));
     FF_TRY(ff_chol_init(&sim->chol, err));
@@ -116,9 +112,9 @@ void ff_sim_free(ff_sim *sim)
 {
     ff_mesh_free(&sim->mesh);
     ff_mesh_free(&sim->ref);
-    free(sim->v); free(sim->rho); free(sim->g_prev); free(sim->load_prev);
-    free(sim->work); free(sim->load); free(sim->u); free(sim->nrm);
+    free(sim->v); free(sim->rho);     free(sim->work); free(sim->load); free(sim->u); free(sim->nrm);
     free(sim->tau); free(sim->x_old); free(sim->rho_old);
+    free(sim->x_new); free(sim->rho_new);
     ff_csc_free(&sim->K);
     ff_csc_free(&sim->D);
     ff_csc_free(&sim->Lap);

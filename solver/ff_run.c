@@ -17,7 +17,7 @@
 static const char *const columns[] = {
     "t", "dt", "V", "Vgeo", "Vx", "Xc", "Yc", "N", "area", "radius", "E",
     "vc_max", "v_max", "res_rho", "res_shape", "res_V", "force_ratio",
-    "rho_min", "rho_max", "quality", "newton"};
+    "rho_min", "rho_max", "quality", "iters"};
 #define NCOL ((int)(sizeof columns / sizeof columns[0]))
 
 static void series_row(const ff_diag *d, double *row)
@@ -25,7 +25,7 @@ static void series_row(const ff_diag *d, double *row)
     double r[NCOL] = {d->t, d->dt, d->V, d->Vgeo, d->Vx, d->Xc, d->Yc, d->N,
                       d->area, d->radius, d->E, d->vc_max, d->v_max,
                       d->res_rho, d->res_shape, d->res_V, d->force_ratio,
-                      d->rho_min, d->rho_max, d->quality, d->newton};
+                      d->rho_min, d->rho_max, d->quality, d->iters};
     memcpy(row, r, sizeof r);
 }
 

@@ -68,8 +68,12 @@ static const key_def keys[] = {
     {"time", "redistribution", FF_KEY_REAL, OFF(redist), 0, 1, 0, 1, 0, 0, NULL,
      "fraction of the arc-length imbalance of edge nodes removed per step"},
     {"time", "implicit", FF_KEY_REAL, OFF(implicit), 0, 1, 0, 100, 0, 0, NULL,
-     "theta, weight of the implicit (steady-consistent) pressure and tension "
-     "terms; 0 is explicit"},
+     "theta, weight of the pressure and tension responses in the iteration "
+     "matrix of a step (steers convergence, not the converged answer)"},
+    {"time", "tol_step", FF_KEY_REAL, OFF(tol_step), 0, 1e-10, 0, 1e-2, 1, 0,
+     NULL, "a step's iteration stops when max|dv| <= tol_step max|v|"},
+    {"time", "iter_max", FF_KEY_INT, OFF(iter_max), 0, 200, 1, 1e6, 0, 0, NULL,
+     "iterations allowed per step before it is rejected"},
     {"time", "init", FF_KEY_CHOICE, OFF(init), 0, FF_INIT_REST, 0, 0, 0, 0,
      init_names, "initial state: rest (alpha = 0 steady disk R*, rho*) or "
      "reference (R0, rho0)"},

@@ -34,7 +34,10 @@ typedef struct {
     double t_end;     /* end time                                          */
     int steps_max;    /* hard cap on the number of steps                   */
     double redist;    /* tangential redistribution rate of edge nodes      */
-    double implicit;  /* theta: weight of the implicit pressure and tension */
+    double implicit;  /* theta: weight of pressure and tension responses
+                         in the step's iteration matrix                   */
+    double tol_step;  /* relative velocity change ending a step's iteration */
+    int iter_max;     /* iterations allowed per step                        */
     ff_init_kind init;
     /* [output] */
     int series_every; /* write a time-series row every this many steps     */

@@ -30,7 +30,7 @@ typedef struct {
     double force_ratio; /* |int f_fr dS| / int |f_fr| dS                    */
     double rho_min, rho_max;
     double quality;  /* minimum triangle quality                            */
-    int newton;      /* Newton iterations of the last step                  */
+    int iters;       /* iterations of the last step                         */
     double dt;       /* step just taken                                     */
 } ff_diag;
 
@@ -50,8 +50,6 @@ typedef struct {
     ff_mesh ref;             /* initial mesh: reference for the extension  */
     double *v;               /* 2 nn velocity from the last step           */
     double *rho;             /* nn density                                 */
-    double *g_prev;          /* nn g(rho) one step back (extrapolation)    */
-    double *load_prev;       /* 2 nn edge load one step back               */
     double t, dt_prev;
     double Vf;               /* frame velocity along y (previous V)        */
     long step;
@@ -70,8 +68,8 @@ typedef struct {
     double *u;               /* 2 nn mesh velocity                         */
     double *nrm;             /* 2 nb vertex normals                        */
     double *tau;             /* nb tangential redistribution speeds        */
-    double *x_old;           /* 2 nn positions before the step             */
-    double *rho_old;         /* nn density before the step                 */
+    double *x_new, *rho_new; /* the step's iterate: positions, density     */
+    double *x_old, *rho_old; /* positions and density before the last step */
     ff_timing time;
     ff_diag diag;
 } ff_sim;
@@ -96,21 +94,22 @@ int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err);
 void ff_diag_compute(ff_sim *sim, const double *x_old, const double *rho_old,
                      double dt);
 
-/* Assembly of the velocity step (ff_assemble.c): Jacobian into sim->K and
- * residual R(v) at v into R (2 nn). */
+/* Velocity step on the current mesh (ff_assemble.c): residual R(v) (2 nn)
+ * for nodal pressure g_new and edge load load_new, and, if with_matrix,
+ * the iteration matrix into sim->K. */
 int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
-                         const double *g_pred, const double *load_pred,
-                         double *R, ff_err *err);
+                         const double *g_new, const double *load_new,
+                         double *R, int with_matrix, ff_err *err);
 
-/* Edge load at the current geometry: for each node, the discrete
+/* Edge load on the edge with node positions x: for each node, the discrete
  * sum_e gamma_e t_e . (w_b - w_a) - int_e F n . w ds (2 nn). */
-void ff_edge_load(const ff_sim *sim, double *load);
+void ff_edge_load(const ff_sim *sim, const double *x, double *load);
 
 /* Density matrix M(x_new) - dt C(x_mid, v - u) into sim->D and right-hand
  * side M(x_old) rho_old into b. */
 void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
-                         const double *x_new, const double *rho_old,
-                         double *b);
+                         const double *x_new, const double *v, const double *u,
+                         const double *rho_old, double *b);
 
 /* Mesh velocity u (2 nn) for the velocity v (ff_motion.c). */
 int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
