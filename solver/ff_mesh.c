@@ -29,13 +29,18 @@ static int gmsh_error(ff_err *err, const char *call)
     return FF_ELIB;
 }
 
-/* Nodes and 3-node triangles as gmsh returns them (tags, 3 coords a node). */
+/* gmsh output: node tags, xyz (3 a node), triangle tags, triangle node tags (3 a triangle). */
 typedef struct {
-    size_t *ntag, *etag, *enode, nn, nxyz, ne, nen;
-    double *xyz, *uv;
+    size_t *ntag, nntag;
+    double *xyz;
+    size_t nxyz;
+    double *uv;
     size_t nuv;
+    size_t *etag, netag;
+    size_t *enode, nenode;
 } raw_mesh;
 
+/* Free every gmsh-allocated array in r and zero it. */
 static void raw_free(raw_mesh *r)
 {
     gmshFree(r->ntag);
@@ -59,19 +64,16 @@ static double arc_intervals(const ff_mesh_spec *s)
     return n < 2 ? 2 : n;
 }
 
-/* Mesh.Algorithm values that triangulate: 8 (Frontal-Delaunay for quads)
- * segfaults in gmsh 4.8.4, 3 stops at the boundary-only initial mesh, and
- * unknown values silently fall back to 1. */
+/* a in {1,2,5,6,7,9}: gmsh 4.8.4 segfaults on 8, stops at the boundary on 3, maps others to 1. */
 static int algorithm_ok(int a)
 {
     return a == 1 || a == 2 || a == 5 || a == 6 || a == 7 || a == 9;
 }
 
-/* Disk r <= R as 4 quarter arcs with n+1 equally spaced nodes each, element
- * size h_edge -> h over distance `layer` from the circle, or h throughout. */
+/* Disk |x| <= R: 4 arcs of n+1 nodes, size h_edge + (h - h_edge) min(1, d / layer) or h. */
 static int gmsh_disk(const ff_mesh_spec *s, raw_mesh *r, ff_err *err)
 {
-    int ierr = 0, rc = 0, live = 0, refine = refined(s);
+    int ierr = 0, rc = 0, live = 1, refine = refined(s);
     double h_bnd = refine ? s->h_edge : s->h;
     int n = (int)arc_intervals(s);
     int arcs[4] = {1, 2, 3, 4}, loop = 1;
@@ -79,7 +81,6 @@ static int gmsh_disk(const ff_mesh_spec *s, raw_mesh *r, ff_err *err)
 
     memset(r, 0, sizeof *r);
     GMSH(gmshInitialize(0, NULL, 0, &ierr));
-    live = 1;
     GMSH(gmshOptionSetNumber("General.Terminal", 0, &ierr));
     GMSH(gmshOptionSetNumber("General.ExpertMode", 1, &ierr));
     GMSH(gmshOptionSetNumber("General.NumThreads", 1, &ierr));
@@ -119,10 +120,10 @@ static int gmsh_disk(const ff_mesh_spec *s, raw_mesh *r, ff_err *err)
     }
 
     GMSH(gmshModelMeshGenerate(2, &ierr));
-    GMSH(gmshModelMeshGetNodes(&r->ntag, &r->nn, &r->xyz, &r->nxyz,
+    GMSH(gmshModelMeshGetNodes(&r->ntag, &r->nntag, &r->xyz, &r->nxyz,
          &r->uv, &r->nuv, -1, -1, 0, 0, &ierr));
-    GMSH(gmshModelMeshGetElementsByType(2, &r->etag, &r->ne,
-         &r->enode, &r->nen, -1, 0, 1, &ierr));
+    GMSH(gmshModelMeshGetElementsByType(2, &r->etag, &r->netag,
+         &r->enode, &r->nenode, -1, 0, 1, &ierr));
     live = 0;
     GMSH(gmshFinalize(&ierr));
 done:
@@ -131,11 +132,12 @@ done:
     return rc;
 }
 
-/* Directed triangle edge a -> b, keyed by its unordered pair (lo, hi). */
+/* Directed triangle edge a -> b with its unordered key (lo, hi). */
 typedef struct {
     int lo, hi, a, b;
 } edge;
 
+/* Lexicographic order on (lo, hi). */
 static int edge_cmp(const void *p, const void *q)
 {
     const edge *e = p, *f = q;
@@ -144,8 +146,7 @@ static int edge_cmp(const void *p, const void *q)
     return 0;
 }
 
-/* Boundary loop from edges used by one triangle only, each directed a -> b
- * with the domain on its left, started at the lowest (then leftmost) node. */
+/* bnd: edges a -> b of one CCW triangle only, chained from the min-(y, x) node. */
 static int build_loop(ff_mesh *m, ff_err *err)
 {
     int ne = 3 * m->nt, nb = 0, rc = 0, start = -1;
@@ -183,7 +184,8 @@ static int build_loop(ff_mesh *m, ff_err *err)
     }
     for (int i = 0; i < m->nn; i++) {
         if ((next[i] >= 0) != (nin[i] == 1) || nin[i] > 1) {
-            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: node %d is not on a simple boundary loop", i);
+            rc = ff_err_set(err, FF_ELIB,
+                            "ff_mesh_disk: node %d is not on a simple boundary loop", i);
             goto done;
         }
         if (next[i] < 0) continue;
@@ -204,8 +206,8 @@ static int build_loop(ff_mesh *m, ff_err *err)
     for (int i = 0; i < m->nn; i++) m->bpos[i] = -1;
     for (int k = 0, v = start; k < nb; k++, v = next[v]) {
         if (m->bpos[v] >= 0) {
-            rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: boundary loop closes after %d of %d nodes",
-                            k, nb);
+            rc = ff_err_set(err, FF_ELIB,
+                            "ff_mesh_disk: boundary loop closes after %d of %d nodes", k, nb);
             goto done;
         }
         m->bnd[k] = v;
@@ -218,30 +220,57 @@ done:
     return rc;
 }
 
-/* Mesh from gmsh output: used nodes renumbered 0.. in gmsh order, CCW triangles. */
-static int build_mesh(const raw_mesh *r, ff_mesh *m, ff_err *err)
+/* x(bnd[q n + j]) := rot90^q R (sin phi, -cos phi), phi = pi j / 2n (gmsh is off by ~1e-9 R). */
+static int snap_boundary(ff_mesh *m, double R, int n, ff_err *err)
+{
+    if (m->nb != 4 * n)
+        return ff_err_set(err, FF_ELIB, "ff_mesh_disk: %d boundary nodes, expected %d",
+                          m->nb, 4 * n);
+    for (int k = 0; k < m->nb; k++) {
+        double phi = 0.5 * 3.14159265358979323846 * (k % n) / n;
+        double p[2] = {R * sin(phi), -R * cos(phi)};
+        double *x = m->x + 2 * m->bnd[k];
+        for (int q = 0; q < k / n; q++) {
+            double t = p[0];
+            p[0] = -p[1];
+            p[1] = t;
+        }
+        if (!(hypot(x[0] - p[0], x[1] - p[1]) <= 1e-6 * R))
+            return ff_err_set(err, FF_ELIB, "ff_mesh_disk: boundary node %d at (%g, %g), "
+                              "expected (%g, %g)", k, x[0], x[1], p[0], p[1]);
+        x[0] = p[0];
+        x[1] = p[1];
+    }
+    for (int t = 0; t < m->nt; t++)
+        if (!(ff_mesh_tri_area(m, t) > 0))
+            return ff_err_set(err, FF_ELIB, "ff_mesh_disk: triangle %d inverted by snapping", t);
+    return 0;
+}
+
+/* m from gmsh output: nodes of triangles renumbered 0.. in gmsh order, triangles CCW. */
+static int build_mesh(const ff_mesh_spec *s, const raw_mesh *r, ff_mesh *m, ff_err *err)
 {
     size_t maxtag = 0;
     int *idx = NULL, rc = 0;
 
-    if (r->ne == 0 || r->nen != 3 * r->ne || r->nxyz != 3 * r->nn)
+    if (r->netag == 0 || r->nenode != 3 * r->netag || r->nxyz != 3 * r->nntag)
         return ff_err_set(err, FF_ELIB, "ff_mesh_disk: gmsh returned %zu nodes, %zu triangles",
-                          r->nn, r->ne);
-    if (r->nn > (size_t)(INT_MAX / 3) || r->ne > (size_t)(INT_MAX / 3))
+                          r->nntag, r->netag);
+    if (r->nntag > (size_t)(INT_MAX / 3) || r->netag > (size_t)(INT_MAX / 3))
         return ff_err_set(err, FF_ELIB, "ff_mesh_disk: mesh too large");
-    for (size_t i = 0; i < r->nn; i++)
+    for (size_t i = 0; i < r->nntag; i++)
         if (r->ntag[i] > maxtag) maxtag = r->ntag[i];
     idx = malloc((maxtag + 1) * sizeof *idx);
-    m->nt = (int)r->ne;
-    m->tri = malloc(r->nen * sizeof *m->tri);
-    m->x = malloc(2 * r->nn * sizeof *m->x);
-    m->bpos = malloc(r->nn * sizeof *m->bpos);
+    m->nt = (int)r->netag;
+    m->tri = malloc(r->nenode * sizeof *m->tri);
+    m->x = malloc(2 * r->nntag * sizeof *m->x);
+    m->bpos = malloc(r->nntag * sizeof *m->bpos);
     if (!idx || !m->tri || !m->x || !m->bpos) {
         rc = ff_err_set(err, FF_ENOMEM, "ff_mesh_disk: out of memory");
         goto done;
     }
     for (size_t t = 0; t <= maxtag; t++) idx[t] = -1;
-    for (size_t i = 0; i < r->nen; i++) {
+    for (size_t i = 0; i < r->nenode; i++) {
         if (r->enode[i] > maxtag) {
             rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: triangle node tag %zu unknown",
                             r->enode[i]);
@@ -249,7 +278,7 @@ static int build_mesh(const raw_mesh *r, ff_mesh *m, ff_err *err)
         }
         idx[r->enode[i]] = -2;
     }
-    for (size_t i = 0; i < r->nn; i++) {
+    for (size_t i = 0; i < r->nntag; i++) {
         size_t tag = r->ntag[i];
         if (idx[tag] != -2) continue;
         idx[tag] = m->nn;
@@ -257,7 +286,7 @@ static int build_mesh(const raw_mesh *r, ff_mesh *m, ff_err *err)
         m->x[2 * m->nn + 1] = r->xyz[3 * i + 1];
         m->nn++;
     }
-    for (size_t i = 0; i < r->nen; i++) {
+    for (size_t i = 0; i < r->nenode; i++) {
         if (idx[r->enode[i]] < 0) {
             rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: triangle node tag %zu has no coordinates",
                             r->enode[i]);
@@ -269,15 +298,16 @@ static int build_mesh(const raw_mesh *r, ff_mesh *m, ff_err *err)
         int *v = m->tri + 3 * t;
         double a = ff_mesh_tri_area(m, t);
         if (a < 0) {
-            int s = v[1];
+            int w = v[1];
             v[1] = v[2];
-            v[2] = s;
+            v[2] = w;
         } else if (!(a > 0)) {
             rc = ff_err_set(err, FF_ELIB, "ff_mesh_disk: triangle %d has area %g", t, a);
             goto done;
         }
     }
     rc = build_loop(m, err);
+    if (!rc) rc = snap_boundary(m, s->R, (int)arc_intervals(s), err);
 done:
     free(idx);
     return rc;
@@ -305,7 +335,7 @@ int ff_mesh_disk(const ff_mesh_spec *spec, ff_mesh *m, ff_err *err)
                           spec->algorithm);
     rc = gmsh_disk(spec, &r, err);
     if (rc) return rc;
-    rc = build_mesh(&r, m, err);
+    rc = build_mesh(spec, &r, m, err);
     raw_free(&r);
     if (rc) ff_mesh_free(m);
     return rc;
@@ -321,7 +351,7 @@ void ff_mesh_free(ff_mesh *m)
     memset(m, 0, sizeof *m);
 }
 
-/* Copy of n bytes at p in fresh memory (never NULL for n = 0 unless out of memory). */
+/* malloc'd copy of n bytes at p (a 1-byte block when n = 0). */
 static void *memdup(const void *p, size_t n)
 {
     void *q = malloc(n ? n : 1);

@@ -71,7 +71,10 @@ static const key_def keys[] = {
      "theta, weight of the pressure and tension responses in the iteration "
      "matrix of a step (steers convergence, not the converged answer)"},
     {"time", "tol_step", FF_KEY_REAL, OFF(tol_step), 0, 1e-10, 0, 1e-2, 1, 0,
-     NULL, "a step's iteration stops when max|dv| <= tol_step max|v|"},
+     NULL, "a step's iteration stops when max|dv| <= tol_step max|v| + v_floor"},
+    {"time", "v_floor", FF_KEY_REAL, OFF(v_floor), 0, 1e-13, 0, 1e-3, 0, 0,
+     NULL, "absolute velocity change below which a step's iteration has "
+     "converged (roundoff level; matters only near rest)"},
     {"time", "iter_max", FF_KEY_INT, OFF(iter_max), 0, 200, 1, 1e6, 0, 0, NULL,
      "iterations allowed per step before it is rejected"},
     {"time", "init", FF_KEY_CHOICE, OFF(init), 0, FF_INIT_REST, 0, 0, 0, 0,

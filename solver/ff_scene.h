@@ -37,6 +37,7 @@ typedef struct {
     double implicit;  /* theta: weight of pressure and tension responses
                          in the step's iteration matrix                   */
     double tol_step;  /* relative velocity change ending a step's iteration */
+    double v_floor;   /* absolute velocity change counted as converged      */
     int iter_max;     /* iterations allowed per step                        */
     ff_init_kind init;
     /* [output] */

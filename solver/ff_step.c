@@ -5,7 +5,7 @@
  *   x^k   = x^n + dt u(v^k)                       mesh motion (ff_motion.c)
  *   rho^k : (M(x^k) - dt C(x^{n+1/2}, v^k - u)) rho^k = M(x^n) rho^n
  *   v^{k+1} = v^k - K^{-1} R(v^k; g(rho^k), L(x^k))  (ff_assemble.c)
- * until max|v^{k+1} - v^k| <= tol max|v|.  K is factorised once per step
+ * until max|v^{k+1} - v^k| <= tol max|v| + v_floor.  K is factorised once per step
  * (and per iteration for a nonlinear friction law, making the iteration a
  * Newton iteration in the friction).  The converged step is implicit in the
  * pressure, the edge load and the density, so it is stable for large dt
@@ -84,7 +84,7 @@ static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
             return ff_err_set(err, FF_ENUM, "velocity not finite at iteration "
                               "%d", it);
         sim->diag.iters = it;
-        if (nd <= s->tol_step * nv || nd == 0)
+        if (nd <= s->tol_step * nv + s->v_floor)
             return advance_state(sim, dt, vk, err);
     }
     return ff_err_set(err, FF_ENUM, "no convergence in %d iterations "
