@@ -70,7 +70,8 @@ static int algorithm_ok(int a)
     return a == 1 || a == 2 || a == 5 || a == 6 || a == 7 || a == 9;
 }
 
-/* Disk |x| <= R: 4 arcs of n+1 nodes, size h_edge + (h - h_edge) min(1, d / layer) or h. */
+/* Disk |x| <= R (or its half x >= 0 when mirrored): quarter arcs of n+1
+ * nodes, size h_edge + (h - h_edge) min(1, d / layer) or h. */
 static int gmsh_disk(const ff_mesh_spec *s, raw_mesh *r, ff_err *err)
 {
     int ierr = 0, rc = 0, live = 1, refine = refined(s);
@@ -78,6 +79,7 @@ static int gmsh_disk(const ff_mesh_spec *s, raw_mesh *r, ff_err *err)
     int n = (int)arc_intervals(s);
     int arcs[4] = {1, 2, 3, 4}, loop = 1;
     double curves[4] = {1, 2, 3, 4};
+    size_t ncurves = 4;
 
     memset(r, 0, sizeof *r);
     GMSH(gmshInitialize(0, NULL, 0, &ierr));
@@ -98,17 +100,32 @@ static int gmsh_disk(const ff_mesh_spec *s, raw_mesh *r, ff_err *err)
     GMSH(gmshModelGeoAddPoint(0, s->R, 0, h_bnd, 2, &ierr));
     GMSH(gmshModelGeoAddPoint(-s->R, 0, 0, h_bnd, 3, &ierr));
     GMSH(gmshModelGeoAddPoint(0, -s->R, 0, h_bnd, 4, &ierr));
-    for (int k = 0; k < 4; k++)
-        GMSH(gmshModelGeoAddCircleArc(k + 1, 5, (k + 1) % 4 + 1, k + 1, 0, 0, 0, &ierr));
-    GMSH(gmshModelGeoAddCurveLoop(arcs, 4, loop, 0, &ierr));
-    GMSH(gmshModelGeoAddPlaneSurface(&loop, 1, 1, &ierr));
-    for (int k = 0; k < 4; k++)
-        GMSH(gmshModelGeoMeshSetTransfiniteCurve(k + 1, n + 1, "Progression", 1, &ierr));
+    if (s->mirror) {
+        /* right half: arcs 4 -> 1 -> 2 and the axis segment 2 -> 4 */
+        int half[3] = {4, 1, 5};
+        GMSH(gmshModelGeoAddCircleArc(4, 5, 1, 4, 0, 0, 0, &ierr));
+        GMSH(gmshModelGeoAddCircleArc(1, 5, 2, 1, 0, 0, 0, &ierr));
+        GMSH(gmshModelGeoAddLine(2, 4, 5, &ierr));
+        GMSH(gmshModelGeoAddCurveLoop(half, 3, loop, 0, &ierr));
+        GMSH(gmshModelGeoAddPlaneSurface(&loop, 1, 1, &ierr));
+        GMSH(gmshModelGeoMeshSetTransfiniteCurve(4, n + 1, "Progression", 1, &ierr));
+        GMSH(gmshModelGeoMeshSetTransfiniteCurve(1, n + 1, "Progression", 1, &ierr));
+        curves[0] = 4;
+        curves[1] = 1;
+        ncurves = 2;
+    } else {
+        for (int k = 0; k < 4; k++)
+            GMSH(gmshModelGeoAddCircleArc(k + 1, 5, (k + 1) % 4 + 1, k + 1, 0, 0, 0, &ierr));
+        GMSH(gmshModelGeoAddCurveLoop(arcs, 4, loop, 0, &ierr));
+        GMSH(gmshModelGeoAddPlaneSurface(&loop, 1, 1, &ierr));
+        for (int k = 0; k < 4; k++)
+            GMSH(gmshModelGeoMeshSetTransfiniteCurve(k + 1, n + 1, "Progression", 1, &ierr));
+    }
     GMSH(gmshModelGeoSynchronize(&ierr));
 
     if (refine) {
         GMSH(gmshModelMeshFieldAdd("Distance", 1, &ierr));
-        GMSH(gmshModelMeshFieldSetNumbers(1, "CurvesList", curves, 4, &ierr));
+        GMSH(gmshModelMeshFieldSetNumbers(1, "CurvesList", curves, ncurves, &ierr));
         GMSH(gmshModelMeshFieldSetNumber(1, "NumPointsPerCurve", 400, &ierr));
         GMSH(gmshModelMeshFieldAdd("Threshold", 2, &ierr));
         GMSH(gmshModelMeshFieldSetNumber(2, "InField", 1, &ierr));
@@ -247,6 +264,52 @@ static int snap_boundary(ff_mesh *m, double R, int n, ff_err *err)
     return 0;
 }
 
+/* Reflect the half mesh x >= 0 about x = 0: nodes off the axis get a
+ * mirror image, nodes on it (|x| <= 1e-10 R, snapped to x = 0) are shared,
+ * every triangle gets a mirrored twin. */
+static int mirror_half(ff_mesh *m, double R, ff_err *err)
+{
+    int nn = m->nn, nt = m->nt, add = 0;
+    int *img = malloc((size_t)nn * sizeof *img);
+    if (!img) return ff_err_set(err, FF_ENOMEM, "ff_mesh_disk: out of memory");
+    for (int i = 0; i < nn; i++) {
+        double x = m->x[2 * i];
+        if (x < -1e-10 * R) {
+            free(img);
+            return ff_err_set(err, FF_ELIB, "ff_mesh_disk: half mesh has node "
+                              "%d at x = %g < 0", i, x);
+        }
+        img[i] = x <= 1e-10 * R ? i : nn + add++;
+        if (img[i] == i) m->x[2 * i] = 0.0;
+    }
+    double *x = realloc(m->x, 2 * (size_t)(nn + add) * sizeof *x);
+    if (x) m->x = x;
+    int *tri = x ? realloc(m->tri, 6 * (size_t)nt * sizeof *tri) : NULL;
+    if (tri) m->tri = tri;
+    int *bpos = tri ? realloc(m->bpos, (size_t)(nn + add) * sizeof *bpos) : NULL;
+    if (bpos) m->bpos = bpos;
+    if (!bpos) {
+        free(img);
+        return ff_err_set(err, FF_ENOMEM, "ff_mesh_disk: out of memory");
+    }
+    for (int i = 0; i < nn; i++)
+        if (img[i] != i) {
+            m->x[2 * img[i]] = -m->x[2 * i];
+            m->x[2 * img[i] + 1] = m->x[2 * i + 1];
+        }
+    for (int t = 0; t < nt; t++) {
+        const int *v = m->tri + 3 * t;
+        int *w = m->tri + 3 * (nt + t);
+        w[0] = img[v[0]];
+        w[1] = img[v[2]];
+        w[2] = img[v[1]];
+    }
+    m->nn = nn + add;
+    m->nt = 2 * nt;
+    free(img);
+    return FF_OK;
+}
+
 /* m from gmsh output: nodes of triangles renumbered 0.. in gmsh order, triangles CCW. */
 static int build_mesh(const ff_mesh_spec *s, const raw_mesh *r, ff_mesh *m, ff_err *err)
 {
@@ -294,6 +357,7 @@ static int build_mesh(const ff_mesh_spec *s, const raw_mesh *r, ff_mesh *m, ff_e
         }
         m->tri[i] = idx[r->enode[i]];
     }
+    if (s->mirror && (rc = mirror_half(m, s->R, err))) goto done;
     for (int t = 0; t < m->nt; t++) {
         int *v = m->tri + 3 * t;
         double a = ff_mesh_tri_area(m, t);

@@ -24,7 +24,8 @@ typedef struct {
  * target element size h in the bulk and h_edge on the boundary; the size
  * grows linearly from h_edge at the edge to h at distance `layer` inside
  * (gmsh Distance + Threshold fields).  h_edge >= h or layer <= 0 means a
- * uniform size h. */
+ * uniform size h.  The boundary is a regular polygon with a vertex at
+ * (0, -R). */
 typedef struct {
     double R;      /* disk radius                                */
     double h;      /* bulk element size                          */
@@ -32,6 +33,8 @@ typedef struct {
     double layer;  /* width of the size transition from the edge */
     int algorithm; /* gmsh Mesh.Algorithm (6 = Frontal-Delaunay) */
     int seed;      /* gmsh Mesh.RandomSeed                       */
+    int mirror;    /* mesh the half x >= 0 and reflect it: exact
+                      mirror symmetry about x = 0               */
 } ff_mesh_spec;
 
 /* Mesh a disk through the gmsh C API, in process; fills m (caller frees

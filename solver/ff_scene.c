@@ -59,6 +59,10 @@ static const key_def keys[] = {
      "width of the size transition from h_edge to h"},
     {"mesh", "seed", FF_KEY_INT, OFF(mesh_seed), 0, 1, 0, 1e9, 0, 0, NULL,
      "gmsh random seed"},
+    {"mesh", "mirror", FF_KEY_INT, OFF(mirror), 0, 1, 0, 1, 0, 0, NULL,
+     "1: mesh the half x >= 0 and reflect it, so the mesh is exactly mirror-"
+     "symmetric like every scene and V_x measures only roundoff or an "
+     "instability; 0: mesh the whole disk"},
     {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, INF, 1, 0, NULL,
      "time step (units of mu/k)"},
     {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, INF, 0, 0, NULL,

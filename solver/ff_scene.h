@@ -29,6 +29,7 @@ typedef struct {
     double h_edge;    /* element size at the edge                          */
     double layer;     /* width of the refined edge layer                   */
     int mesh_seed;    /* gmsh random seed                                  */
+    int mirror;       /* 1: mesh mirror-symmetric about x = 0              */
     /* [time] */
     double dt;        /* time step                                         */
     double t_end;     /* end time                                          */

@@ -12,7 +12,7 @@
 
 #define PI 3.14159265358979323846
 
-static const ff_mesh_spec uniform = {0.9, 0.1, 0.1, 0.0, 6, 1};
+static const ff_mesh_spec uniform = {0.9, 0.1, 0.1, 0.0, 6, 1, 0};
 
 static int setup(void **state)
 {
@@ -110,8 +110,8 @@ static void test_extent_and_edges(void **state)
 
 static void test_refined_edge(void **state)
 {
-    ff_mesh_spec fine = {0.9, 0.15, 0.03, 0.3, 6, 1};
-    ff_mesh_spec coarse = {0.9, 0.15, 0.15, 0.0, 6, 1};
+    ff_mesh_spec fine = {0.9, 0.15, 0.03, 0.3, 6, 1, 0};
+    ff_mesh_spec coarse = {0.9, 0.15, 0.15, 0.0, 6, 1, 0};
     ff_mesh mf, mc;
     ff_err err = {0, ""};
     double hmean, hmax;
@@ -166,6 +166,33 @@ static void test_reproducible(void **state)
     ff_mesh_free(&again);
 }
 
+/* Mirrored mesh: every node has its image under x -> -x (to roundoff),
+ * the edge is the same regular polygon, triangles CCW with quality > 0.5. */
+static void test_mirror(void **state)
+{
+    (void)state;
+    ff_mesh_spec specs[2] = {{0.9, 0.1, 0.1, 0.0, 6, 1, 1},
+                             {0.9, 0.15, 0.03, 0.3, 6, 1, 1}};
+    for (int k = 0; k < 2; k++) {
+        ff_mesh m;
+        ff_err err = {0, ""};
+        assert_int_equal(ff_mesh_disk(&specs[k], &m, &err), 0);
+        for (int i = 0; i < m.nn; i++) {
+            double best = 1e300;
+            for (int j = 0; j < m.nn; j++)
+                best = fmin(best, hypot(m.x[2 * j] + m.x[2 * i],
+                                        m.x[2 * j + 1] - m.x[2 * i + 1]));
+            assert_true(best < 1e-14);
+        }
+        for (int t = 0; t < m.nt; t++) assert_true(ff_mesh_tri_area(&m, t) > 0);
+        assert_true(ff_mesh_quality_min(&m) > 0.5);
+        double hm, hx;
+        ff_mesh_edge_lengths(&m, &hm, &hx);
+        assert_true(hx / hm - 1 < 1e-9);
+        ff_mesh_free(&m);
+    }
+}
+
 static void test_copy(void **state)
 {
     const ff_mesh *m = *state;
@@ -190,6 +217,7 @@ int main(void)
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_reproducible),
         cmocka_unit_test(test_copy),
+        cmocka_unit_test(test_mirror),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
