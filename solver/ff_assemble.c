@@ -5,7 +5,9 @@
  *           - int f_fr(v) . w                     friction
  *           + int g(rho^{n+1}) div w              pressure at the new density
  *           + L(x^{n+1}) . w                      edge load on the new edge
- * with the integrals over the mesh at the start of the step, and the edge
+ * with the integrals over the new mesh x^{n+1} (fully implicit: with the
+ * geometry lagged to x^n the steady state is unstable for large dt), and
+ * the edge
  * load L(x) . w = sum_e gamma_e t_e . (w_b - w_a) - int_e F n . w ds.
  * rho^{n+1} and x^{n+1} depend on v through the density step and the mesh
  * motion; ff_step.c iterates on them.  The matrix used for that iteration
@@ -69,11 +71,14 @@ static void add_block(ff_csc *K, const int *node, int nloc, const double *Ke)
     }
 }
 
-int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
-                         const double *g_new, const double *load_new,
-                         double *R, int with_matrix, ff_err *err)
+int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
+                         double dt, const double *v, const double *g_new,
+                         const double *load_new, double *R, int with_matrix,
+                         ff_err *err)
 {
-    const ff_mesh *m = &sim->mesh;
+    ff_mesh mx = sim->mesh;
+    mx.x = (double *)x;
+    const ff_mesh *m = &mx;
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     const double theta = sim->scene->implicit;
     if (with_matrix) ff_csc_zero(&sim->K);
@@ -99,7 +104,7 @@ int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
         double gbar = (g_new[tn[0]] + g_new[tn[1]] + g_new[tn[2]]) / 3.0;
         double cbar = 0, rq[3];
         for (int a = 0; a < 3; a++) {
-            double r = sim->rho[tn[a]];
+            double r = rho[tn[a]];
             rq[a] = r;
             cbar += -ff_eos_dg(&sim->eos, r) * r / 3.0;
         }
@@ -212,8 +217,11 @@ void ff_edge_load(const ff_sim *sim, const double *x, double *load)
 
 /* Density step, ALE conservative form with test functions moving with the
  * mesh:  int_{x_new} rho^{n+1} q - dt int_{x_mid} rho^{n+1} (v - u) . grad q
- *        = int_{x_old} rho^n q.
- * The relative flux through the edge is zero (kinematic condition), and
+ *        = int_{x_old} rho^n q,
+ * x_mid = (x_old + x_new)/2: areas change linearly in time along a linear
+ * mesh motion, so the midpoint flux keeps a uniform density uniform exactly
+ * (geometric conservation; with the flux on x_old instead, the large-dt
+ * steady state is unstable, measured).  The relative flux through the edge is zero (kinematic condition), and
  * sum_i grad phi_i = 0 makes q = 1 conserve N exactly.  Consistent mass
  * |T|/12 (1 + delta_ab); C_ab = grad phi_a . int_T phi_b (v - u), with
  * int_T phi_b phi_k = |T|/12 (1 + delta_bk). */
@@ -253,4 +261,164 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
             b[tn[a]] += bo;
         }
     }
+}
+
+/* Jacobian of the coupled backward-Euler residual in z = (v, rho^{n+1}),
+ * three unknowns per node (v_x, v_y, rho), into sim->J:
+ *   d R_v / d v     viscous + friction tangent
+ *                   + dt sum_e (gamma_e/|e|) n_e n_e^T on edge jumps
+ *                     (the tension's response to the edge motion),
+ *   d R_v / d rho_b = g'(rho_b) int_T phi_b d_c phi_a          (on x^{n+1}),
+ *   d R_rho / d v_b = dt int_T phi_a div(rho phi_b e_c)         (on x^{n+1/2}),
+ *   d R_rho / d rho = M(x^{n+1}) - dt C(x^{n+1/2}, v - u).
+ * The density row is the derivative with the mesh following the flow's
+ * normal motion: the mesh velocity's effect on M(x^{n+1}) and on C
+ * cancels in the interior (geometric conservation) and, at the edge,
+ * removes the boundary flux that C alone would show; what is left is the
+ * Eulerian compression and advection div(rho dv).  Quadrature as above. */
+int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
+                        const double *rho, const double *x_new,
+                        const double *u, ff_err *err)
+{
+    const double *x_old = sim->mesh.x;
+    ff_mesh mx = sim->mesh;
+    mx.x = (double *)x_new;
+    const ff_mesh *m = &mx;
+    const ff_quad_tri *q = ff_quad_tri_rule(4);
+    ff_csc *J = &sim->J;
+    ff_csc_zero(J);
+    ff_vertex_normals(m, sim->nrm);
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double g[3][2], Ke[6][6], ve[6], r[3], gp[3];
+        double area = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
+                                      m->x + 2 * tn[2], g);
+        if (!(area > 0))
+            return ff_err_set(err, FF_ENUM, "triangle %d inverted (area %g)", t, area);
+        for (int a = 0; a < 3; a++) {
+            ve[2 * a] = v[2 * tn[a]];
+            ve[2 * a + 1] = v[2 * tn[a] + 1];
+            r[a] = rho[tn[a]];
+            gp[a] = ff_eos_dg(&sim->eos, r[a]);
+        }
+        ff_p1_viscous(area, g, Ke);
+        for (int k = 0; k < q->n; k++) {
+            const double *l = q->l[k];
+            double wq = q->w[k] * area, vq[2] = {0, 0}, f[2], Kq[4];
+            ff_fpoint p = {0, 0, 0};
+            for (int a = 0; a < 3; a++) {
+                vq[0] += l[a] * ve[2 * a];
+                vq[1] += l[a] * ve[2 * a + 1];
+                p.x += l[a] * m->x[2 * tn[a]];
+                p.y += l[a] * m->x[2 * tn[a] + 1];
+                p.rho += l[a] * r[a];
+            }
+            sim->friction.eval(&sim->friction, &p, vq, f, Kq);
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++)
+                    for (int c = 0; c < 2; c++)
+                        for (int d = 0; d < 2; d++)
+                            Ke[2 * a + c][2 * b + d] += wq * l[a] * l[b] * Kq[2 * c + d];
+        }
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 2; c++) {
+                int row = 3 * tn[a] + c;
+                for (int b = 0; b < 3; b++) {
+                    for (int d = 0; d < 2; d++)
+                        ff_csc_add(J, row, 3 * tn[b] + d, Ke[2 * a + c][2 * b + d]);
+                    ff_csc_add(J, row, 3 * tn[b] + 2, gp[b] * area / 3.0 * g[a][c]);
+                }
+            }
+        /* pressure on the moving edge: |T| grad phi_a is half the rotated
+         * opposite side, linear in the vertices; only edge nodes move with
+         * v (normal part), interior motion is left out */
+        double gbar = (sim->g_node[tn[0]] + sim->g_node[tn[1]] + sim->g_node[tn[2]]) / 3;
+        for (int a = 0; a < 3; a++)
+            for (int o = 1; o <= 2; o++) {
+                int b = (a + o) % 3, kb = m->bpos[tn[b]];
+                if (kb < 0) continue;
+                double sg = (o == 1 ? 0.5 : -0.5) * gbar * dt;
+                const double *nb = sim->nrm + 2 * kb;
+                /* d(|T| grad phi_a)/d x_b = sg [[0, 1], [-1, 0]] */
+                double S[2][2] = {{0, sg}, {-sg, 0}};
+                for (int c = 0; c < 2; c++)
+                    for (int d = 0; d < 2; d++) {
+                        double Sn = S[c][0] * nb[0] + S[c][1] * nb[1];
+                        ff_csc_add(J, 3 * tn[a] + c, 3 * tn[b] + d, Sn * nb[d]);
+                    }
+            }
+        /* density rows on the mid-step and new meshes */
+        double xm[3][2], gm[3][2], gd[3][2], w[3][2];
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 2; c++) {
+                xm[a][c] = 0.5 * (x_old[2 * tn[a] + c] + x_new[2 * tn[a] + c]);
+                w[a][c] = v[2 * tn[a] + c] - u[2 * tn[a] + c];
+            }
+        double Am = ff_p1_gradients(xm[0], xm[1], xm[2], gm);
+        double An = ff_p1_gradients(x_new + 2 * tn[0], x_new + 2 * tn[1],
+                                    x_new + 2 * tn[2], gd);
+        double rsum = r[0] + r[1] + r[2], grho[2] = {0, 0};
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 2; c++) grho[c] += r[a] * gm[a][c];
+        for (int a = 0; a < 3; a++) {
+            int row = 3 * tn[a] + 2;
+            double irho = Am / 12.0 * (r[a] + rsum); /* int rho phi_a */
+            for (int b = 0; b < 3; b++) {
+                double mass = (a == b ? 2.0 : 1.0) / 12.0, iw[2];
+                for (int c = 0; c < 2; c++)
+                    iw[c] = Am / 12.0 * (w[b][c] + w[0][c] + w[1][c] + w[2][c]);
+                double cab = gm[a][0] * iw[0] + gm[a][1] * iw[1];
+                ff_csc_add(J, row, 3 * tn[b] + 2, An * mass - dt * cab);
+                /* dt int phi_a div(rho phi_b e_c) */
+                for (int c = 0; c < 2; c++)
+                    ff_csc_add(J, row, 3 * tn[b] + c,
+                               dt * (irho * gm[b][c] + grho[c] * Am * mass));
+            }
+        }
+    }
+    /* edge: the tension's response to the motion of the edge */
+    double Yc, Ly, ymin, ymax, ctr[2];
+    ff_mesh_area(m, ctr);
+    Yc = ctr[1];
+    Ly = ff_mesh_extent_y(m, &ymin, &ymax);
+    if (sim->edge.tension > 0 || sim->edge.traction > 0) {
+        for (int k = 0; k < m->nb; k++) {
+            int kk[2] = {k, (k + 1) % m->nb};
+            int e[2] = {m->bnd[kk[0]], m->bnd[kk[1]]};
+            const double *xa = m->x + 2 * e[0], *xb = m->x + 2 * e[1];
+            double d[2] = {xb[0] - xa[0], xb[1] - xa[1]};
+            double L = hypot(d[0], d[1]);
+            double n[2] = {d[1] / L, -d[0] / L};
+            double gam = sim->edge.tension *
+                         (1.0 + ff_edge_f(&sim->edge, 0.5 * (xa[1] + xb[1]), Yc, Ly));
+            double s = sim->edge.tension > 0 ? dt * gam / L : 0.0;
+            /* trial: the edge nodes move with the normal part n_j n_j . v_j */
+            double pn[2][2];
+            for (int j = 0; j < 2; j++) {
+                const double *nj = sim->nrm + 2 * kk[j];
+                double c = n[0] * nj[0] + n[1] * nj[1];
+                pn[j][0] = c * nj[0];
+                pn[j][1] = c * nj[1];
+            }
+            double Fa = sim->edge.traction * (1.0 - ff_edge_f(&sim->edge, xa[1], Yc, Ly));
+            double Fb = sim->edge.traction * (1.0 - ff_edge_f(&sim->edge, xb[1], Yc, Ly));
+            double wF[2] = {(2 * Fa + Fb) / 6.0, (Fa + 2 * Fb) / 6.0};
+            for (int i = 0; i < 4; i++)
+                for (int j = 0; j < 4; j++) {
+                    int ni = i / 2, c = i % 2, nj = j / 2, dd = j % 2;
+                    double sgn = (ni == nj) ? 1.0 : -1.0;
+                    /* tension: rotation of t_e (gamma_e held fixed) */
+                    double v = sgn * s * n[c] * pn[nj][dd];
+                    /* traction: -int F n . w = rotated edge vector, linear
+                     * in the ends: d(-L n)/d x_b = [[0,-1],[1,0]] = -d/d x_a */
+                    double R90[2][2] = {{0, -1}, {1, 0}};
+                    double sb = nj ? 1.0 : -1.0;
+                    const double *nv = sim->nrm + 2 * kk[nj];
+                    double Rn = R90[c][0] * nv[0] + R90[c][1] * nv[1];
+                    v += wF[ni] * sb * dt * Rn * nv[dd];
+                    ff_csc_add(J, 3 * e[ni] + c, 3 * e[nj] + dd, v);
+                }
+        }
+    }
+    return FF_OK;
 }

@@ -83,11 +83,11 @@ void ff_diag_compute(ff_sim *sim, const double *x_old, const double *rho_old,
     const ff_mesh *m = &sim->mesh;
     double V_before = d->V, Yc_before = d->Yc, V[2], ctr[2];
 
-    centre_of_mass_velocity(m, x_old, rho_old, sim->v, V);
+    centre_of_mass_velocity(m, m->x, sim->rho, sim->v, V);
     d->V = V[1];
     d->Vx = V[0];
     double num, den, F[2], Fabs;
-    friction_integrals(sim, x_old, rho_old, d->V, &num, &den, F, &Fabs);
+    friction_integrals(sim, m->x, sim->rho, d->V, &num, &den, F, &Fabs);
     d->E = den != 0 ? num / den : 0.0;
     d->force_ratio = Fabs > 0 ? hypot(F[0], F[1]) / Fabs : 0.0;
 
@@ -118,9 +118,7 @@ void ff_diag_compute(ff_sim *sim, const double *x_old, const double *rho_old,
                               fabs(sim->rho[i] - rho_old[i]) / (dt * rmean));
     }
     d->res_shape = 0;
-    ff_mesh flow = *m;
-    flow.x = (double *)x_old;
-    ff_vertex_normals(&flow, sim->nrm);
+    ff_vertex_normals(m, sim->nrm);
     for (int k = 0; k < m->nb; k++) {
         const double *vi = sim->v + 2 * m->bnd[k], *n = sim->nrm + 2 * k;
         d->res_shape = fmax(d->res_shape,

@@ -82,7 +82,17 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     size_t nn = (size_t)sim->mesh.nn, nb = (size_t)sim->mesh.nb;
     sim->v = calloc(2 * nn, sizeof(double));
     sim->rho = malloc(nn * sizeof(double));
-    sim->work = calloc(10 * nn, sizeof(double));
+    sim->work = calloc(3 * nn, sizeof(double));
+    sim->v_it = calloc(3 * nn, sizeof(double));
+    sim->g_it = calloc(3 * nn, sizeof(double));
+    sim->dz = calloc(3 * nn, sizeof(double));
+    sim->v_step = calloc(2 * nn, sizeof(double));
+    sim->R_rho = calloc(nn, sizeof(double));
+    sim->Fz = calloc(3 * nn, sizeof(double));
+    sim->z_ok = calloc(3 * nn, sizeof(double));
+    sim->R = calloc(2 * nn, sizeof(double));
+    sim->g_node = calloc(nn, sizeof(double));
+    sim->b_rho = calloc(nn, sizeof(double));
     sim->load = calloc(2 * nn, sizeof(double));
     sim->u = calloc(2 * nn, sizeof(double));
     sim->nrm = calloc(2 * nb, sizeof(double));
@@ -93,7 +103,9 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     sim->rho_new = calloc(nn, sizeof(double));
     if (!sim->v || !sim->rho || !sim->work ||
         !sim->load || !sim->u || !sim->nrm || !sim->tau || !sim->x_old ||
-        !sim->rho_old || !sim->x_new || !sim->rho_new)
+        !sim->rho_old || !sim->x_new || !sim->rho_new || !sim->v_it ||
+        !sim->g_it || !sim->R || !sim->g_node || !sim->b_rho || !sim->dz ||
+        !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
     for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
@@ -103,7 +115,12 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     FF_TRY(ff_chol_analyze(&sim->chol, &sim->K, err));
     FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
     FF_TRY(ff_lu_analyze(&sim->lu, &sim->D, err));
+    if (s->solver == FF_SOLVER_COUPLED) {
+        FF_TRY(ff_csc_mesh(&sim->J, &sim->mesh, 3, 0, err));
+        FF_TRY(ff_lu_analyze(&sim->lu_J, &sim->J, err));
+    }
     FF_TRY(ff_motion_init(sim, err));
+    FF_TRY(ff_accel_init(&sim->accel, 3 * sim->mesh.nn, s->anderson, err));
     ff_diag_compute(sim, sim->mesh.x, sim->rho, 0.0);
     return FF_OK;
 }
@@ -114,12 +131,17 @@ void ff_sim_free(ff_sim *sim)
     ff_mesh_free(&sim->ref);
     free(sim->v); free(sim->rho);     free(sim->work); free(sim->load); free(sim->u); free(sim->nrm);
     free(sim->tau); free(sim->x_old); free(sim->rho_old);
-    free(sim->x_new); free(sim->rho_new);
+    free(sim->x_new); free(sim->rho_new); free(sim->v_it); free(sim->g_it);
+    free(sim->R); free(sim->g_node); free(sim->b_rho); free(sim->dz);
+    free(sim->v_step); free(sim->R_rho); free(sim->Fz); free(sim->z_ok);
     ff_csc_free(&sim->K);
     ff_csc_free(&sim->D);
     ff_csc_free(&sim->Lap);
+    ff_csc_free(&sim->J);
+    ff_lu_free(&sim->lu_J);
     ff_chol_free(&sim->chol);
     ff_chol_free(&sim->lap_chol);
     ff_lu_free(&sim->lu);
+    ff_accel_free(&sim->accel);
     memset(sim, 0, sizeof *sim);
 }

@@ -1,6 +1,8 @@
 /* ffsim: simulate one scene in time and write its HDF5 result.
  *
- *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q]
+ *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q] [-v]
+ *
+ * -q: no summary line; -v: trace the steady-state driver.
  *
  * Exit status: 0 success, 2 bad input (nothing written), 3 library
  * failure, 4 numerical failure (no output file is left behind). */
@@ -13,6 +15,7 @@
 #include "ff_h5.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
+#include "ff_steady.h"
 
 static const char *const columns[] = {
     "t", "dt", "V", "Vgeo", "Vx", "Xc", "Yc", "N", "area", "radius", "E",
@@ -32,7 +35,7 @@ static void series_row(const ff_diag *d, double *row)
 static int usage(void)
 {
     fprintf(stderr, "usage: ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... "
-                    "[-q]\n");
+                    "[-q] [-v]\n");
     return FF_EINPUT;
 }
 
@@ -58,12 +61,28 @@ static int write_final(ff_h5 *h, const ff_sim *sim, ff_err *err)
     return FF_OK;
 }
 
+static int write_steady(ff_h5 *h, const ff_steady_report *r, ff_err *err)
+{
+    FF_TRY(ff_h5_attr_int(h, "steady", "converged", r->converged, err));
+    FF_TRY(ff_h5_attr_str(h, "steady", "reason", r->converged ? "" : r->reason, err));
+    FF_TRY(ff_h5_attr_int(h, "steady", "steps", r->steps, err));
+    FF_TRY(ff_h5_attr_int(h, "steady", "rejected", r->rejected, err));
+    FF_TRY(ff_h5_attr_int(h, "steady", "iterations", r->iters, err));
+    FF_TRY(ff_h5_attr_int(h, "steady", "factorizations", r->factorizations, err));
+    FF_TRY(ff_h5_attr_real(h, "steady", "wall", r->wall, err));
+    FF_TRY(ff_h5_attr_real(h, "steady", "res_rho", r->res_rho, err));
+    FF_TRY(ff_h5_attr_real(h, "steady", "res_shape", r->res_shape, err));
+    FF_TRY(ff_h5_attr_real(h, "steady", "res_V", r->res_V, err));
+    return ff_h5_attr_real(h, "steady", "dt_last", r->dt_last, err);
+}
+
 static int run(const ff_scene *s, const char *out, int argc, char **argv,
-               int quiet, ff_err *err)
+               int quiet, int verbose, ff_err *err)
 {
     ff_sim sim;
     ff_h5 *h = NULL;
     int rc = ff_sim_init(&sim, s, err);
+    sim.verbose = verbose;
     if (!rc) rc = ff_h5_open(&h, out, err);
     if (!rc) rc = ff_h5_write_scene(h, s, err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, err);
@@ -73,7 +92,19 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
         series_row(&sim.diag, row);
         rc = ff_h5_series_append(h, row, err);
     }
-    while (!rc && sim.t < s->t_end * (1 - 1e-12) && sim.step < s->steps_max) {
+    ff_steady_report rep;
+    int unconverged = 0;
+    if (!rc && s->mode == FF_MODE_STEADY) {
+        rc = ff_steady_solve(&sim, &rep, err);
+        if (!rc) rc = write_steady(h, &rep, err);
+        if (!rc) {
+            series_row(&sim.diag, row);
+            rc = ff_h5_series_append(h, row, err);
+        }
+        unconverged = !rc && !rep.converged;
+    }
+    while (!rc && s->mode == FF_MODE_TRANSIENT && sim.t < s->t_end * (1 - 1e-12) &&
+           sim.step < s->steps_max) {
         double dt = fmin(s->dt, s->t_end - sim.t);
         rc = ff_sim_step(&sim, dt, err);
         if (!rc && (sim.step % s->series_every == 0 || sim.t >= s->t_end * (1 - 1e-12))) {
@@ -90,6 +121,10 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
         fprintf(stderr, "ffsim: %s: %ld steps to t = %g, V = %.6e, E = %.6e, "
                 "%d nodes\n", out, sim.step, sim.t, sim.diag.V, sim.diag.E,
                 sim.mesh.nn);
+    if (!rc && unconverged) {
+        rc = ff_err_set(err, FF_ENUM, "%s: steady state not reached (marked "
+                        "in /steady): %s", out, rep.reason);
+    }
     ff_h5_abort(h);
     ff_sim_free(&sim);
     return rc;
@@ -99,12 +134,13 @@ int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL;
     char *over[64];
-    int n_over = 0, quiet = 0;
+    int n_over = 0, quiet = 0, verbose = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(argv[i], "-s") && i + 1 < argc && n_over < 64)
             over[n_over++] = argv[++i];
         else if (!strcmp(argv[i], "-q")) quiet = 1;
+        else if (!strcmp(argv[i], "-v")) verbose++;
         else if (argv[i][0] != '-' && !scene_path) scene_path = argv[i];
         else return usage();
     }
@@ -112,7 +148,7 @@ int main(int argc, char **argv)
     ff_scene s;
     ff_err err = {0, ""};
     int rc = ff_scene_load(&s, scene_path, over, n_over, &err);
-    if (!rc) rc = run(&s, out, argc, argv, quiet, &err);
+    if (!rc) rc = run(&s, out, argc, argv, quiet, verbose, &err);
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
     return rc;

@@ -29,6 +29,8 @@ typedef struct {
 static const char *const edge_names[] = {"tension", "traction", "mixed", NULL};
 static const char *const friction_names[] = {"uniform", "density", NULL};
 static const char *const init_names[] = {"rest", "reference", NULL};
+static const char *const mode_names[] = {"transient", "steady", NULL};
+static const char *const solver_names[] = {"coupled", "spd", NULL};
 
 #define OFF(f) offsetof(ff_scene, f)
 #define INF HUGE_VAL
@@ -81,14 +83,46 @@ static const key_def keys[] = {
      "converged (roundoff level; matters only near rest)"},
     {"time", "iter_max", FF_KEY_INT, OFF(iter_max), 0, 200, 1, 1e6, 0, 0, NULL,
      "iterations allowed per step before it is rejected"},
+    {"time", "solver", FF_KEY_CHOICE, OFF(solver), 0, FF_SOLVER_COUPLED, 0, 0, 0,
+     0, solver_names, "iteration of a step: coupled (Newton in velocity and "
+     "density, UMFPACK) or spd (velocity only, CHOLMOD)"},
+    {"time", "refactor", FF_KEY_INT, OFF(refactor), 0, 1, 1, 1e6, 0, 0, NULL,
+     "coupled solver: refactorise the Jacobian every this many iterations "
+     "(1: Newton; more: chord iterations in between)"},
+    {"time", "anderson", FF_KEY_INT, OFF(anderson), 0, 10, 0, 100, 0, 0, NULL,
+     "depth of the Anderson acceleration of a step's iteration (0: off)"},
     {"time", "init", FF_KEY_CHOICE, OFF(init), 0, FF_INIT_REST, 0, 0, 0, 0,
      init_names, "initial state: rest (alpha = 0 steady disk R*, rho*) or "
      "reference (R0, rho0)"},
+    {"time", "mode", FF_KEY_CHOICE, OFF(mode), 0, FF_MODE_TRANSIENT, 0, 0, 0, 0,
+     mode_names, "transient: step dt to t_end; steady: pseudo-transient "
+     "continuation to the steady state ([steady] section)"},
+    {"steady", "dt0", FF_KEY_REAL, OFF(st_dt0), 0, 0.5, 0, INF, 1, 0, NULL,
+     "first pseudo-time step"},
+    {"steady", "dt_max", FF_KEY_REAL, OFF(st_dt_max), 0, 1e6, 0, INF, 1, 0, NULL,
+     "largest pseudo-time step"},
+    {"steady", "dt_min", FF_KEY_REAL, OFF(st_dt_min), 0, 1e-6, 0, INF, 1, 0, NULL,
+     "a point fails when rejections push dt below this"},
+    {"steady", "growth", FF_KEY_REAL, OFF(st_growth), 0, 2, 1, 100, 0, 0, NULL,
+     "dt factor after an accepted step"},
+    {"steady", "shrink", FF_KEY_REAL, OFF(st_shrink), 0, 0.25, 0, 1, 1, 1, NULL,
+     "dt factor after a rejected step"},
+    {"steady", "tol_rho", FF_KEY_REAL, OFF(st_tol_rho), 0, 1e-8, 0, INF, 1, 0,
+     NULL, "max |d rho/dt| / mean rho at convergence"},
+    {"steady", "tol_shape", FF_KEY_REAL, OFF(st_tol_shape), 0, 1e-8, 0, INF, 1,
+     0, NULL, "max normal edge speed in the cluster frame / radius"},
+    {"steady", "tol_V", FF_KEY_REAL, OFF(st_tol_V), 0, 1e-8, 0, INF, 1, 0, NULL,
+     "|dV/dt| / |V| at convergence"},
+    {"steady", "V_floor", FF_KEY_REAL, OFF(st_V_floor), 0, 1e-12, 0, INF, 1, 0,
+     NULL, "|V| below this counts as this in the relative V residual"},
+    {"steady", "steps_max", FF_KEY_INT, OFF(st_steps_max), 0, 400, 1, 1e9, 0, 0,
+     NULL, "pseudo-time steps allowed per steady state"},
     {"output", "series_every", FF_KEY_INT, OFF(series_every), 0, 1, 1, 1e9, 0,
      0, NULL, "write one time-series row every this many steps"},
 };
 
 #define NKEYS ((int)(sizeof keys / sizeof keys[0]))
+_Static_assert(sizeof keys / sizeof keys[0] <= 64, "ff_scene.line[] too short");
 
 typedef struct {
     ff_scene *s;

@@ -13,6 +13,8 @@
 typedef enum { FF_EDGE_TENSION, FF_EDGE_TRACTION, FF_EDGE_MIXED } ff_edge_kind;
 typedef enum { FF_FRICTION_UNIFORM, FF_FRICTION_DENSITY } ff_friction_kind;
 typedef enum { FF_INIT_REST, FF_INIT_REFERENCE } ff_init_kind;
+typedef enum { FF_MODE_TRANSIENT, FF_MODE_STEADY } ff_mode_kind;
+typedef enum { FF_SOLVER_COUPLED, FF_SOLVER_SPD } ff_solver_kind;
 
 typedef struct {
     /* [model] -- dimensionless: R0 = k = mu = rho0 = 1 */
@@ -40,7 +42,15 @@ typedef struct {
     double tol_step;  /* relative velocity change ending a step's iteration */
     double v_floor;   /* absolute velocity change counted as converged      */
     int iter_max;     /* iterations allowed per step                        */
+    int anderson;     /* Anderson acceleration depth (0: plain iteration)   */
     ff_init_kind init;
+    ff_mode_kind mode;
+    ff_solver_kind solver;
+    int refactor;     /* coupled: refactorise J every this many iterations  */
+    /* [steady] -- pseudo-transient continuation (ff_steady.c) */
+    double st_dt0, st_dt_max, st_dt_min, st_growth, st_shrink;
+    double st_tol_rho, st_tol_shape, st_tol_V, st_V_floor;
+    int st_steps_max;
     /* [output] */
     int series_every; /* write a time-series row every this many steps     */
 

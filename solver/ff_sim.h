@@ -8,6 +8,7 @@
 #include "ff_mesh.h"
 #include "ff_model.h"
 #include "ff_scene.h"
+#include "ff_accel.h"
 #include "ff_sparse.h"
 
 /* Observables of the state after a step (ff_diag.c). */
@@ -31,6 +32,7 @@ typedef struct {
     double rho_min, rho_max;
     double quality;  /* minimum triangle quality                            */
     int iters;       /* iterations of the last step                         */
+    long backtracks; /* iterates pulled back (cumulative)                   */
     double dt;       /* step just taken                                     */
 } ff_diag;
 
@@ -59,19 +61,29 @@ typedef struct {
     ff_chol chol;
     ff_csc D;                /* density matrix (full)                      */
     ff_lu lu;
+    ff_csc J;                /* coupled (v, rho) Jacobian, 3 dofs a node   */
+    ff_lu lu_J;
     ff_csc Lap;              /* reference Laplacian on interior nodes      */
     ff_chol lap_chol;
     int *interior;           /* nn: index among interior nodes or -1       */
     int n_interior;
-    double *work;            /* scratch, 10 nn                             */
-    double *load;            /* 2 nn edge load at the current geometry     */
+    double *work;            /* scratch of ff_mesh_velocity, 3 nn          */
+    double *v_it, *g_it, *dz;/* 3 nn each: iterate, G(iterate), update     */
+    double *v_step;          /* 2 nn: the step's velocity                  */
+    double *R_rho;           /* nn: density residual                       */
+    double *Fz;              /* 3 nn: coupled residual                     */
+    double *z_ok;            /* 3 nn: last admissible iterate              */
+    double *R, *load;        /* 2 nn each: residual, edge load             */
+    double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
     double *u;               /* 2 nn mesh velocity                         */
     double *nrm;             /* 2 nb vertex normals                        */
     double *tau;             /* nb tangential redistribution speeds        */
     double *x_new, *rho_new; /* the step's iterate: positions, density     */
     double *x_old, *rho_old; /* positions and density before the last step */
+    ff_accel accel;          /* Anderson acceleration of a step's iteration */
     ff_timing time;
     ff_diag diag;
+    int verbose;             /* >0: drivers trace their progress on stderr */
 } ff_sim;
 
 /* Build the model, mesh the rest disk with gmsh, set the initial state. */
@@ -88,24 +100,35 @@ void ff_sim_free(ff_sim *sim);
  * (for the tension edge with p = 3/2 the cubic R*^3 + nu R*^2 - 1 = 0). */
 int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err);
 
-/* Observables after a step of length dt (fills sim->diag): the flow
- * integrals pair v with the positions x_old and density rho_old it was
- * solved on; geometry and N use the current mesh and density. */
+/* Observables of the current state after a step of length dt from
+ * positions x_old and density rho_old (fills sim->diag). */
 void ff_diag_compute(ff_sim *sim, const double *x_old, const double *rho_old,
                      double dt);
 
-/* Velocity step on the current mesh (ff_assemble.c): residual R(v) (2 nn)
- * for nodal pressure g_new and edge load load_new, and, if with_matrix,
- * the iteration matrix into sim->K. */
-int ff_assemble_velocity(ff_sim *sim, double dt, const double *v,
-                         const double *g_new, const double *load_new,
-                         double *R, int with_matrix, ff_err *err);
+/* Velocity step on node positions x with density rho (ff_assemble.c):
+ * residual R(v) (2 nn) for nodal pressure g_new and edge load load_new,
+ * and, if with_matrix, the iteration matrix into sim->K. */
+int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
+                         double dt, const double *v, const double *g_new,
+                         const double *load_new, double *R, int with_matrix,
+                         ff_err *err);
+
+/* Residual F (3 nn, interleaved) of the coupled backward-Euler step at
+ * z = (v_x, v_y, rho^{n+1}) per node (ff_step.c); leaves x_new, u, the
+ * nodal pressure and the edge load of z in sim. */
+int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
+                        ff_err *err);
+
+/* Jacobian of the coupled step in (v, rho) into sim->J (ff_assemble.c). */
+int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
+                        const double *rho, const double *x_new,
+                        const double *u, ff_err *err);
 
 /* Edge load on the edge with node positions x: for each node, the discrete
  * sum_e gamma_e t_e . (w_b - w_a) - int_e F n . w ds (2 nn). */
 void ff_edge_load(const ff_sim *sim, const double *x, double *load);
 
-/* Density matrix M(x_new) - dt C(x_mid, v - u) into sim->D and right-hand
+/* Density matrix M(x_new) - dt C(x_old, v - u) into sim->D and right-hand
  * side M(x_old) rho_old into b. */
 void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
                          const double *x_new, const double *v, const double *u,

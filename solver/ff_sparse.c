@@ -210,7 +210,7 @@ int ff_lu_analyze(ff_lu *lu, const ff_csc *A, ff_err *err)
     umfpack_di_defaults(lu->control);
     lu->symbolic = lu->numeric = NULL;
     lu->n_factor = 0;
-    int st = umfpack_di_symbolic(A->n, A->n, A->p, A->i, A->x, &lu->symbolic,
+    int st = umfpack_di_symbolic(A->n, A->n, A->p, A->i, NULL, &lu->symbolic,
                                  lu->control, lu->info);
     if (st != UMFPACK_OK)
         return ff_err_set(err, FF_ELIB, "umfpack_di_symbolic: status %d", st);

@@ -1,11 +1,12 @@
 /* ff_step: one backward-Euler time step, t -> t + dt.
  *
- * Unknowns: the velocity v on the mesh x^n, the new positions x^{n+1} and
- * the new density rho^{n+1}.  Given an iterate v^k:
+ * Unknowns: the velocity v at the new positions x^{n+1} and the new
+ * density rho^{n+1}.  Given an iterate v^k:
  *   x^k   = x^n + dt u(v^k)                       mesh motion (ff_motion.c)
- *   rho^k : (M(x^k) - dt C(x^{n+1/2}, v^k - u)) rho^k = M(x^n) rho^n
+ *   rho^k : (M(x^k) - dt C(x^n, v^k - u)) rho^k = M(x^n) rho^n
  *   v^{k+1} = v^k - K^{-1} R(v^k; g(rho^k), L(x^k))  (ff_assemble.c)
- * until max|v^{k+1} - v^k| <= tol max|v| + v_floor.  K is factorised once per step
+ * until max|v^{k+1} - v^k| <= tol max|v| + v_floor, the iterates
+ * accelerated by Anderson mixing (ff_accel.c).  K is factorised once per step
  * (and per iteration for a nonlinear friction law, making the iteration a
  * Newton iteration in the friction).  The converged step is implicit in the
  * pressure, the edge load and the density, so it is stable for large dt
@@ -17,6 +18,8 @@
 #include <time.h>
 
 #include "ff_sim.h"
+
+#define BACKTRACK_MAX 12
 
 static double now(void)
 {
@@ -39,7 +42,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v, ff_err *err)
             return ff_err_set(err, FF_ENUM, "triangle %d inverted by the mesh "
                               "motion", t);
     double t1 = now();
-    double *b = sim->work + 9 * (size_t)m->nn;
+    double *b = sim->b_rho;
     ff_assemble_density(sim, dt, m->x, sim->x_new, v, sim->u, sim->rho, b);
     FF_TRY(ff_lu_factor(&sim->lu, &sim->D, err));
     FF_TRY(ff_lu_solve(&sim->lu, &sim->D, b, sim->rho_new, err));
@@ -53,20 +56,134 @@ static int advance_state(ff_sim *sim, double dt, const double *v, ff_err *err)
     return FF_OK;
 }
 
-/* The step's fixed-point / Newton iteration; leaves v in vk. */
+int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
+                        ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    size_t nn = (size_t)m->nn;
+    double *v = sim->v_step, *rho = sim->rho_new, *R = sim->R;
+    double *Rr = sim->R_rho, *b = sim->b_rho;
+    for (size_t i = 0; i < nn; i++) {
+        v[2 * i] = z[3 * i];
+        v[2 * i + 1] = z[3 * i + 1];
+        rho[i] = z[3 * i + 2];
+    }
+    double t0 = now();
+    FF_TRY(ff_mesh_velocity(sim, dt, v, sim->u, err));
+    for (size_t i = 0; i < 2 * nn; i++) sim->x_new[i] = m->x[i] + dt * sim->u[i];
+    ff_mesh mk = *m;
+    mk.x = sim->x_new;
+    for (int t = 0; t < m->nt; t++)
+        if (!(ff_mesh_tri_area(&mk, t) > 0))
+            return ff_err_set(err, FF_ENUM, "triangle %d inverted by the mesh "
+                              "motion", t);
+    for (size_t i = 0; i < nn; i++)
+        if (!(rho[i] > 0))
+            return ff_err_set(err, FF_ENUM, "density %g at node %zu not "
+                              "positive", rho[i], i);
+    double t1 = now();
+    ff_edge_load(sim, sim->x_new, sim->load);
+    for (size_t i = 0; i < nn; i++) sim->g_node[i] = ff_eos_g(&sim->eos, rho[i]);
+    FF_TRY(ff_assemble_velocity(sim, sim->x_new, rho, dt, v, sim->g_node,
+                                sim->load, R, 0, err));
+    ff_assemble_density(sim, dt, m->x, sim->x_new, v, sim->u, sim->rho, b);
+    ff_csc_mult(&sim->D, rho, Rr);
+    for (size_t i = 0; i < nn; i++) {
+        F[3 * i] = R[2 * i];
+        F[3 * i + 1] = R[2 * i + 1];
+        F[3 * i + 2] = Rr[i] - b[i];
+    }
+    sim->time.mesh += t1 - t0;
+    sim->time.assemble += now() - t1;
+    return FF_OK;
+}
+
+/* Coupled iteration in z = (v, rho^{n+1}) interleaved per node: Newton
+ * (or chord, refactorising every time.refactor iterations) on the
+ * residual of ff_coupled_residual, Anderson-accelerated; ends with the
+ * exact density solve for the converged v, so N is conserved to roundoff. */
+static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
+{
+    size_t nn = (size_t)sim->mesh.nn;
+    const ff_scene *s = sim->scene;
+    double *z = sim->v_it, *gz = sim->g_it, *dz = sim->dz, *F = sim->Fz;
+    for (size_t i = 0; i < nn; i++) {
+        z[3 * i] = sim->v[2 * i];
+        z[3 * i + 1] = sim->v[2 * i + 1];
+        z[3 * i + 2] = sim->rho[i];
+    }
+    double *z_ok = sim->z_ok;
+    ff_accel_reset(&sim->accel, 3 * (int)nn);
+    for (int it = 1; it <= s->iter_max; it++) {
+        /* an iterate that inverts the mesh or empties a node is pulled back
+         * towards the last admissible one (halving), history forgotten */
+        int rc = ff_coupled_residual(sim, dt, z, F, err);
+        for (int half = 0; rc == FF_ENUM && it > 1 && half < BACKTRACK_MAX; half++) {
+            for (size_t i = 0; i < 3 * nn; i++) z[i] = 0.5 * (z[i] + z_ok[i]);
+            if (sim->verbose > 1) fprintf(stderr, "  backtrack %d at iteration %d: %s\n", half, it, err->msg);
+            ff_accel_reset(&sim->accel, 3 * (int)nn);
+            sim->diag.backtracks++;
+            rc = ff_coupled_residual(sim, dt, z, F, err);
+        }
+        if (rc) {
+            char where[48];
+            snprintf(where, sizeof where, "iteration %d", it);
+            return ff_err_prefix(err, where);
+        }
+        memcpy(z_ok, z, 3 * nn * sizeof *z);
+        double t1 = now();
+        int refresh = (it - 1) % s->refactor == 0;
+        if (refresh)
+            FF_TRY(ff_assemble_coupled(sim, dt, sim->v_step, sim->rho_new,
+                                       sim->x_new, sim->u, err));
+        double t2 = now();
+        if (refresh) FF_TRY(ff_lu_factor(&sim->lu_J, &sim->J, err));
+        double t3 = now();
+        FF_TRY(ff_lu_solve(&sim->lu_J, &sim->J, F, dz, err));
+        sim->time.assemble += t2 - t1;
+        sim->time.factor += t3 - t2;
+        sim->time.solve += now() - t3;
+        double nv = 0, ndv = 0, nr = 0, ndr = 0;
+        for (size_t i = 0; i < nn; i++) {
+            for (int c = 0; c < 3; c++) gz[3 * i + c] = z[3 * i + c] - dz[3 * i + c];
+            nv = fmax(nv, fmax(fabs(gz[3 * i]), fabs(gz[3 * i + 1])));
+            ndv = fmax(ndv, fmax(fabs(dz[3 * i]), fabs(dz[3 * i + 1])));
+            nr = fmax(nr, fabs(gz[3 * i + 2]));
+            ndr = fmax(ndr, fabs(dz[3 * i + 2]));
+        }
+        if (!isfinite(ndv + ndr))
+            return ff_err_set(err, FF_ENUM, "iterate not finite at iteration %d", it);
+        sim->diag.iters = it;
+        if (ndv <= s->tol_step * nv + s->v_floor && ndr <= s->tol_step * nr) {
+            for (size_t i = 0; i < nn; i++) {
+                vk[2 * i] = gz[3 * i];
+                vk[2 * i + 1] = gz[3 * i + 1];
+            }
+            return advance_state(sim, dt, vk, err);
+        }
+        ff_accel_update(&sim->accel, z, gz);
+    }
+    return ff_err_set(err, FF_ENUM, "no convergence in %d iterations "
+                      "(time.iter_max)", s->iter_max);
+}
+
+/* Velocity-only iteration with the SPD matrix (CHOLMOD): x^{n+1} and
+ * rho^{n+1} follow from each iterate; leaves v in vk. */
 static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
 {
     size_t nn = (size_t)sim->mesh.nn;
-    double *g = sim->work, *load = sim->work + nn, *R = sim->work + 3 * nn;
+    double *g = sim->g_node, *load = sim->load, *R = sim->R, *gk = sim->g_it;
     const ff_scene *s = sim->scene;
     memcpy(vk, sim->v, 2 * nn * sizeof *vk);
+    ff_accel_reset(&sim->accel, 2 * (int)nn);
     for (int it = 1; it <= s->iter_max; it++) {
         FF_TRY(advance_state(sim, dt, vk, err));
         ff_edge_load(sim, sim->x_new, load);
         for (size_t i = 0; i < nn; i++) g[i] = ff_eos_g(&sim->eos, sim->rho_new[i]);
         int with_matrix = it == 1 || !sim->friction.linear;
         double t0 = now();
-        FF_TRY(ff_assemble_velocity(sim, dt, vk, g, load, R, with_matrix, err));
+        FF_TRY(ff_assemble_velocity(sim, sim->x_new, sim->rho_new, dt, vk, g,
+                                    load, R, with_matrix, err));
         double t1 = now();
         if (with_matrix) FF_TRY(ff_chol_factor(&sim->chol, &sim->K, err));
         double t2 = now();
@@ -76,16 +193,19 @@ static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
         sim->time.solve += now() - t2;
         double nv = 0, nd = 0;
         for (size_t i = 0; i < 2 * nn; i++) {
-            vk[i] -= R[i];
-            nv = fmax(nv, fabs(vk[i]));
+            gk[i] = vk[i] - R[i];
+            nv = fmax(nv, fabs(gk[i]));
             nd = fmax(nd, fabs(R[i]));
         }
         if (!isfinite(nd))
             return ff_err_set(err, FF_ENUM, "velocity not finite at iteration "
                               "%d", it);
         sim->diag.iters = it;
-        if (nd <= s->tol_step * nv + s->v_floor)
+        if (nd <= s->tol_step * nv + s->v_floor) {
+            memcpy(vk, gk, 2 * nn * sizeof *vk);
             return advance_state(sim, dt, vk, err);
+        }
+        ff_accel_update(&sim->accel, vk, gk);
     }
     return ff_err_set(err, FF_ENUM, "no convergence in %d iterations "
                       "(time.iter_max)", s->iter_max);
@@ -95,8 +215,9 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
 {
     ff_mesh *m = &sim->mesh;
     size_t nn = (size_t)m->nn;
-    double *vk = sim->work + 6 * nn;
-    int rc = iterate(sim, dt, vk, err);
+    double *vk = sim->v_step;
+    int rc = sim->scene->solver == FF_SOLVER_COUPLED ?
+             iterate_coupled(sim, dt, vk, err) : iterate(sim, dt, vk, err);
     if (rc) {
         char where[80];
         snprintf(where, sizeof where, "step %ld (t = %g, dt = %g)",

@@ -1,0 +1,79 @@
+#include "ff_steady.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Relative residuals of the state after a step: density change per unit
+ * time over mean density, normal edge speed in the cluster frame over the
+ * radius, |dV/dt| over |V| (V at least v_floor). */
+static void residuals(const ff_sim *sim, double r[3])
+{
+    const ff_diag *d = &sim->diag;
+    double Vs = fmax(fabs(d->V), sim->scene->st_V_floor);
+    r[0] = d->res_rho;
+    r[1] = d->res_shape / d->radius;
+    r[2] = d->res_V / Vs;
+}
+
+int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err)
+{
+    const ff_scene *s = sim->scene;
+    double t0 = now(), dt = s->st_dt0;
+    long f0 = sim->chol.n_factor + sim->lu_J.n_factor;
+    memset(rep, 0, sizeof *rep);
+    while (rep->steps < s->st_steps_max) {
+        ff_err e = {0, ""};
+        int rc = ff_sim_step(sim, dt, &e);
+        if (rc == FF_ENUM) {
+            if (sim->verbose)
+                fprintf(stderr, "steady: reject dt = %.3g: %s\n", dt, e.msg);
+            rep->rejected++;
+            dt *= s->st_shrink;
+            if (dt < s->st_dt_min) {
+                snprintf(rep->reason, sizeof rep->reason,
+                         "dt fell below steady.dt_min = %g after %ld "
+                         "rejections; last: %s", s->st_dt_min, rep->rejected,
+                         e.msg);
+                break;
+            }
+            continue;
+        }
+        if (rc) {
+            *err = e;
+            return rc;
+        }
+        rep->steps++;
+        rep->iters += sim->diag.iters;
+        double r[3];
+        residuals(sim, r);
+        rep->res_rho = r[0];
+        rep->res_shape = r[1];
+        rep->res_V = r[2];
+        rep->dt_last = dt;
+        if (sim->verbose)
+            fprintf(stderr, "steady: step %3ld dt %9.3g iters %3d V %.9e "
+                    "res %.2e %.2e %.2e\n", rep->steps, dt, sim->diag.iters,
+                    sim->diag.V, r[0], r[1], r[2]);
+        if (r[0] <= s->st_tol_rho && r[1] <= s->st_tol_shape && r[2] <= s->st_tol_V) {
+            rep->converged = 1;
+            break;
+        }
+        dt = fmin(dt * s->st_growth, s->st_dt_max);
+    }
+    if (!rep->converged && !rep->reason[0])
+        snprintf(rep->reason, sizeof rep->reason, "steady.steps_max = %d steps "
+                 "reached; residuals rho %.2e shape %.2e V %.2e", s->st_steps_max,
+                 rep->res_rho, rep->res_shape, rep->res_V);
+    rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
+    rep->wall = now() - t0;
+    return FF_OK;
+}

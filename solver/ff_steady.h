@@ -1,0 +1,31 @@
+/* ff_steady: steady translating states by pseudo-transient continuation.
+ *
+ * Backward-Euler steps (ff_step.c) in the frame that follows the cluster,
+ * dt growing by a factor while steps converge and shrinking on a rejected
+ * step, until the steady residuals are below tolerance.  With backward
+ * Euler the change per unit time over a step is the steady residual at the
+ * new state, whatever dt, so the stopping test measures distance from the
+ * steady equations, not the step size. */
+#ifndef FF_STEADY_H
+#define FF_STEADY_H
+
+#include "ff_sim.h"
+
+typedef struct {
+    int converged;     /* 1 when all residuals met their tolerances        */
+    char reason[256];  /* why not, for a point that did not converge       */
+    long steps;        /* accepted steps                                   */
+    long rejected;     /* rejected steps (dt reduced)                      */
+    long iters;        /* iterations summed over accepted steps            */
+    long factorizations; /* CHOLMOD numeric factorisations                 */
+    double wall;       /* seconds                                          */
+    double res_rho, res_shape, res_V; /* final residuals (relative)        */
+    double dt_last;
+} ff_steady_report;
+
+/* Continue sim to a steady state with the scene's [steady] settings.
+ * Returns FF_OK also when it does not converge (rep->converged = 0 and
+ * rep->reason say why); an error code only for failures of the machinery. */
+int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err);
+
+#endif
