@@ -76,8 +76,7 @@ static void friction_integrals(const ff_sim *sim, const double *x,
     }
 }
 
-void ff_diag_compute(ff_sim *sim, const double *x_old, const double *rho_old,
-                     double dt)
+void ff_diag_compute(ff_sim *sim, const double *rho_old, double dt)
 {
     ff_diag *d = &sim->diag;
     const ff_mesh *m = &sim->mesh;

@@ -121,7 +121,7 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     }
     FF_TRY(ff_motion_init(sim, err));
     FF_TRY(ff_accel_init(&sim->accel, 3 * sim->mesh.nn, s->anderson, err));
-    ff_diag_compute(sim, sim->mesh.x, sim->rho, 0.0);
+    ff_diag_compute(sim, sim->rho, 0.0);
     return FF_OK;
 }
 

@@ -57,7 +57,8 @@ static int write_final(ff_h5 *h, const ff_sim *sim, ff_err *err)
     FF_TRY(ff_h5_attr_real(h, "timing", "solve", tm->solve, err));
     FF_TRY(ff_h5_attr_real(h, "timing", "mesh", tm->mesh, err));
     FF_TRY(ff_h5_attr_real(h, "timing", "density", tm->density, err));
-    FF_TRY(ff_h5_attr_int(h, "timing", "factorizations", sim->chol.n_factor, err));
+    FF_TRY(ff_h5_attr_int(h, "timing", "factorizations",
+                          sim->chol.n_factor + sim->lu_J.n_factor, err));
     return FF_OK;
 }
 

@@ -86,7 +86,7 @@ static const key_def keys[] = {
     {"time", "solver", FF_KEY_CHOICE, OFF(solver), 0, FF_SOLVER_COUPLED, 0, 0, 0,
      0, solver_names, "iteration of a step: coupled (Newton in velocity and "
      "density, UMFPACK) or spd (velocity only, CHOLMOD)"},
-    {"time", "refactor", FF_KEY_INT, OFF(refactor), 0, 1, 1, 1e6, 0, 0, NULL,
+    {"time", "refactor", FF_KEY_INT, OFF(refactor), 0, 1000, 1, 1e6, 0, 0, NULL,
      "coupled solver: refactorise the Jacobian every this many iterations "
      "(1: Newton; more: chord iterations in between)"},
     {"time", "anderson", FF_KEY_INT, OFF(anderson), 0, 10, 0, 100, 0, 0, NULL,

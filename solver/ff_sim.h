@@ -101,9 +101,8 @@ void ff_sim_free(ff_sim *sim);
 int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err);
 
 /* Observables of the current state after a step of length dt from
- * positions x_old and density rho_old (fills sim->diag). */
-void ff_diag_compute(ff_sim *sim, const double *x_old, const double *rho_old,
-                     double dt);
+ * density rho_old (fills sim->diag). */
+void ff_diag_compute(ff_sim *sim, const double *rho_old, double dt);
 
 /* Velocity step on node positions x with density rho (ff_assemble.c):
  * residual R(v) (2 nn) for nodal pressure g_new and edge load load_new,

@@ -233,7 +233,7 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
     sim->dt_prev = dt;
     sim->step++;
     double t0 = now();
-    ff_diag_compute(sim, sim->x_old, sim->rho_old, dt);
+    ff_diag_compute(sim, sim->rho_old, dt);
     sim->time.diag += now() - t0;
     sim->Vf = sim->diag.V;
     return FF_OK;

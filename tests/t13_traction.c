@@ -15,13 +15,10 @@ static void test_traction(void **state)
     tu_init(&sim, &s);
     tu_run(&sim, s.dt, s.t_end);
     double *load = calloc(2 * (size_t)sim.mesh.nn, sizeof *load);
-    /* the flow of the last step was solved on x_old: use that edge */
-    ff_edge_load(&sim, sim.x_old, load);
+    ff_edge_load(&sim, sim.mesh.x, load);
     double Fny = 0;
     for (int i = 0; i < sim.mesh.nn; i++) Fny -= load[2 * i + 1];
-    ff_mesh prev = sim.mesh;
-    prev.x = sim.x_old;
-    double ctr[2], A = ff_mesh_area(&prev, ctr);
+    double ctr[2], A = ff_mesh_area(&sim.mesh, ctr);
     double eta = s.zeta, V = sim.diag.V;
     double V_shape = Fny / (eta * A);
     double R = sqrt(A / M_PI), V_disk = -s.alpha * s.F0 / (eta * R);
