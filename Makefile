@@ -19,13 +19,13 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libcairo2-dev
 
-LIB_SRC := $(filter-out solver/ff_run.c,$(wildcard solver/*.c))
+LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit clean
-all: $(BUILD)/ffsim
+all: $(BUILD)/ffsim $(BUILD)/ffsweep
 
 deps:
 	@sh tests/deps.sh $(DEB_PKGS)
@@ -39,6 +39,9 @@ $(BUILD)/libff.a: $(LIB_OBJ)
 	ar rcs $@ $^
 
 $(BUILD)/ffsim: $(BUILD)/obj/ff_run.o $(BUILD)/libff.a
+	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+
+$(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests

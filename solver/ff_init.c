@@ -125,6 +125,14 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     return FF_OK;
 }
 
+int ff_sim_update_model(ff_sim *sim, ff_err *err)
+{
+    FF_TRY(ff_friction_init(&sim->friction, sim->scene, err));
+    ff_edge_init(&sim->edge, sim->scene);
+    sim->eos.p = sim->scene->eos_exp;
+    return FF_OK;
+}
+
 void ff_sim_free(ff_sim *sim)
 {
     ff_mesh_free(&sim->mesh);

@@ -130,7 +130,16 @@ typedef struct {
     const char *file;
     const int *line; /* current line, counted by the reader */
     int failed;
+    ff_scene_foreign foreign;
+    void *foreign_ctx;
 } parse_ctx;
+
+static int is_scene_section(const char *section)
+{
+    for (int i = 0; i < (int)(sizeof keys / sizeof keys[0]); i++)
+        if (!strcmp(keys[i].section, section)) return 1;
+    return 0;
+}
 
 static double *real_at(ff_scene *s, const key_def *k)
 {
@@ -206,6 +215,14 @@ static int on_pair(void *user, const char *section, const char *name,
 {
     parse_ctx *c = user;
     if (c->failed) return 0;
+    if (c->foreign && !is_scene_section(section)) {
+        if (c->foreign(c->foreign_ctx, section, name, value, c->file, *c->line,
+                       c->err)) {
+            c->failed = 1;
+            return 0;
+        }
+        return 1;
+    }
     int k = find_key(section, name);
     if (k < 0) {
         ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: unknown key", c->file,
@@ -311,6 +328,13 @@ static int finish(ff_scene *s, ff_err *err)
 int ff_scene_load(ff_scene *s, const char *path, char **overrides,
                   int n_overrides, ff_err *err)
 {
+    return ff_scene_load_with(s, path, overrides, n_overrides, NULL, NULL, err);
+}
+
+int ff_scene_load_with(ff_scene *s, const char *path, char **overrides,
+                       int n_overrides, ff_scene_foreign foreign,
+                       void *foreign_ctx, ff_err *err)
+{
     memset(s, 0, sizeof *s);
     set_defaults(s);
     snprintf(s->path, sizeof s->path, "%s", path);
@@ -321,7 +345,7 @@ int ff_scene_load(ff_scene *s, const char *path, char **overrides,
     line_reader r = {f, &line};
     /* inih reads a line, then calls the handler for it, so `line` is the
      * line of the pair being handled. */
-    parse_ctx c = {s, err, path, &line, 0};
+    parse_ctx c = {s, err, path, &line, 0, foreign, foreign_ctx};
     int rc = ini_parse_stream(read_line, &r, on_pair, &c);
     fclose(f);
     if (c.failed) return FF_EINPUT;

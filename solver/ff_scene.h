@@ -85,6 +85,18 @@ typedef struct {
 int ff_scene_load(ff_scene *s, const char *path, char **overrides,
                   int n_overrides, ff_err *err);
 
+/* Handler for keys of sections the scene does not own (a sweep file's
+ * [sweep] and [curve ...]); returns 0 or fills err ("file:line: ...") and
+ * returns FF_EINPUT. */
+typedef int (*ff_scene_foreign)(void *ctx, const char *section,
+                                const char *name, const char *value,
+                                const char *file, int line, ff_err *err);
+
+/* ff_scene_load, handing keys of other sections to foreign. */
+int ff_scene_load_with(ff_scene *s, const char *path, char **overrides,
+                       int n_overrides, ff_scene_foreign foreign,
+                       void *foreign_ctx, ff_err *err);
+
 /* Apply one "section.key=value" override after loading. */
 int ff_scene_set(ff_scene *s, const char *assignment, ff_err *err);
 

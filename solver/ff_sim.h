@@ -89,6 +89,10 @@ typedef struct {
 /* Build the model, mesh the rest disk with gmsh, set the initial state. */
 int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err);
 
+/* Rebuild the friction law, edge activity and equation of state from the
+ * (changed) scene, keeping the state: continuation along a sweep. */
+int ff_sim_update_model(ff_sim *sim, ff_err *err);
+
 /* Advance by dt.  On failure the state is left as before the step. */
 int ff_sim_step(ff_sim *sim, double dt, ff_err *err);
 

@@ -1,0 +1,45 @@
+/* ff_sweep: a figure panel's sweep.  A panel file is a scene (the keys
+ * shared by all its points) plus
+ *   [sweep]        param = section.key swept; values = v1 v2 ... or
+ *                  logspace = log10(first) log10(last) count;
+ *                  coarsen = mesh factor of the error-estimate solve;
+ *                  order = convergence order used to extrapolate it
+ *   [curve NAME]   section.key = value overrides for one curve; label;
+ *                  snapshots = values whose fields are written
+ * Each curve is one continuation: every point starts from the previous
+ * steady state. */
+#ifndef FF_SWEEP_H
+#define FF_SWEEP_H
+
+#include "ff_scene.h"
+
+#define FF_SWEEP_MAX_VALUES 128
+#define FF_SWEEP_MAX_CURVES 32
+#define FF_SWEEP_MAX_OVER 16
+
+typedef struct {
+    char name[64];
+    char label[128];
+    char over[FF_SWEEP_MAX_OVER][128]; /* "section.key=value" */
+    int n_over;
+    double snap[8];
+    int n_snap;
+} ff_curve;
+
+typedef struct {
+    char param[64];                    /* "section.key"        */
+    double values[FF_SWEEP_MAX_VALUES];
+    int n_values;
+    double coarsen;                    /* > 1                  */
+    double order;                      /* > 0                  */
+    ff_curve curves[FF_SWEEP_MAX_CURVES];
+    int n_curves;
+} ff_sweep;
+
+/* Read the panel file: the shared scene into s, the sweep into w. */
+int ff_sweep_load(ff_sweep *w, ff_scene *s, const char *path, ff_err *err);
+
+/* Index of curve `name`, or -1. */
+int ff_sweep_curve(const ff_sweep *w, const char *name);
+
+#endif
