@@ -17,14 +17,40 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 
 # Debian packages the build and the tests need.
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
-            hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libcairo2-dev
+            hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
+            plplot-driver-cairo
 
 LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: all deps check unit clean
+.PHONY: all deps check unit clean figures
+
+# ---- figure panels -------------------------------------------------------
+# A panel file params/NAME.ini lists its curves as [curve ID] sections; each
+# curve is one continuation run (ffsweep), curves run in parallel under
+# make -j, and the panel HDF5 gathers them, one group per curve.
+curves = $(shell sed -n 's/^\[curve \(.*\)\]/\1/p' params/$(1).ini)
+
+FIG2A_CURVES := $(call curves,fig2a)
+
+$(BUILD)/fig2a/%.h5: params/fig2a.ini $(BUILD)/ffsweep
+	@mkdir -p $(@D)
+	$(BUILD)/ffsweep $< --curve $* -o $@
+
+$(BUILD)/fig2a.h5: $(foreach c,$(FIG2A_CURVES),$(BUILD)/fig2a/$(c).h5)
+	sh figures/merge.sh $@ $^
+
+$(BUILD)/figures/fig2a.pdf: $(BUILD)/fig2a.h5 $(BUILD)/ffplot
+	@mkdir -p $(@D)
+	$(BUILD)/ffplot fig2a $< $(BUILD)/figures/fig2a
+
+figures: deps $(BUILD)/figures/fig2a.pdf
+
+$(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h $(BUILD)/libff.a
+	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c \
+	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
 all: $(BUILD)/ffsim $(BUILD)/ffsweep
 
 deps:

@@ -1,0 +1,307 @@
+/* ffplot: render a figure panel from its HDF5 file (headless, PLplot with
+ * the cairo drivers: vector PDF and PNG).
+ *
+ *   ffplot fig2a PANEL.h5 OUTBASE      -> OUTBASE.pdf, OUTBASE.png
+ *
+ * fig2a: E (log) and signed V (linear) against zeta (log), one line per
+ * curve with the error estimate as bars, unconverged points as red
+ * crosses (never joined), and the two snapshot maps of the curve that has
+ * them: normalised density rho/rho* (white at rho*, blue below, red above)
+ * with cluster-frame velocity arrows. */
+#include <hdf5.h>
+#include <hdf5_hl.h>
+#include <math.h>
+#include <plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plot.h"
+
+#define MAXC 32
+#define MAXN 128
+
+typedef struct {
+    char name[64], label[128];
+    int n;
+    double x[MAXN], V[MAXN], E[MAXN], Ve[MAXN], Ee[MAXN], conv[MAXN];
+    int has_snap;
+} curve;
+
+typedef struct {
+    int nn, nt, nb;
+    double *x, *v, *rho;
+    int *tri, *bnd;
+    double value, V, rho_star;
+} snapshot;
+
+static int fail(const char *file, const char *what)
+{
+    fprintf(stderr, "ffplot: %s: cannot read %s\n", file, what);
+    exit(3);
+}
+
+static void read_vec(hid_t f, const char *file, const char *path, double *a, int *n)
+{
+    hsize_t dims[2] = {0, 0};
+    H5T_class_t cls;
+    size_t sz;
+    if (H5LTget_dataset_info(f, path, dims, &cls, &sz) < 0 || dims[0] > MAXN)
+        fail(file, path);
+    if (H5LTread_dataset_double(f, path, a) < 0) fail(file, path);
+    *n = (int)dims[0];
+}
+
+/* A variable-length string attribute of object path into buf. */
+static int read_attr_str(hid_t f, const char *path, const char *name, char *buf, size_t n)
+{
+    hid_t a = H5Aopen_by_name(f, path, name, H5P_DEFAULT, H5P_DEFAULT);
+    if (a < 0) return -1;
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, H5T_VARIABLE);
+    H5Tset_cset(t, H5T_CSET_UTF8);
+    char *s = NULL;
+    int rc = H5Aread(a, t, &s) < 0 ? -1 : 0;
+    if (!rc) snprintf(buf, n, "%s", s ? s : "");
+    if (s) H5free_memory(s);
+    H5Tclose(t);
+    H5Aclose(a);
+    return rc;
+}
+
+static herr_t collect(hid_t g, const char *name, const H5L_info_t *info, void *op)
+{
+    (void)g; (void)info;
+    char (*names)[64] = op;
+    if (strlen(name) >= 64) return 0;
+    if (!strcmp(name, "scene") || !strcmp(name, "provenance")) return 0;
+    for (int k = 0; k < MAXC; k++)
+        if (!names[k][0]) { snprintf(names[k], 64, "%s", name); return 0; }
+    return 0;
+}
+
+static void read_curve(hid_t f, const char *file, const char *name, curve *c)
+{
+    char p[200];
+    int n;
+    memset(c, 0, sizeof *c);
+    snprintf(c->name, sizeof c->name, "%.63s", name);
+    snprintf(p, sizeof p, "/%.63s", name);
+    if (read_attr_str(f, p, "label", c->label, sizeof c->label)) snprintf(c->label, 128, "%.63s", name);
+#define RD(field, ds) do { snprintf(p, sizeof p, "/%.63s/" ds, name); read_vec(f, file, p, c->field, &n); } while (0)
+    RD(x, "value"); c->n = n;
+    RD(V, "V"); RD(E, "E"); RD(Ve, "V_err"); RD(Ee, "E_err"); RD(conv, "converged");
+    snprintf(p, sizeof p, "/%.63s/snap_0", name);
+    c->has_snap = H5Lexists(f, p, H5P_DEFAULT) > 0;
+}
+
+static void *read_any(hid_t f, const char *file, const char *path, int is_int, int *rows)
+{
+    hsize_t dims[2] = {0, 1};
+    H5T_class_t cls;
+    size_t sz;
+    if (H5LTget_dataset_info(f, path, dims, &cls, &sz) < 0) fail(file, path);
+    int cols = dims[1] ? (int)dims[1] : 1;
+    void *a = malloc((size_t)dims[0] * (size_t)cols * 8);
+    if (!a) fail(file, "memory");
+    if ((is_int ? H5LTread_dataset_int(f, path, a) : H5LTread_dataset_double(f, path, a)) < 0)
+        fail(file, path);
+    *rows = (int)dims[0];
+    return a;
+}
+
+static void read_snapshot(hid_t f, const char *file, const char *curve_name, int k, snapshot *s)
+{
+    char g[160], p[200];
+    snprintf(g, sizeof g, "/%s/snap_%d", curve_name, k);
+    snprintf(p, sizeof p, "%s/x", g); s->x = read_any(f, file, p, 0, &s->nn);
+    snprintf(p, sizeof p, "%s/v", g); s->v = read_any(f, file, p, 0, &s->nn);
+    snprintf(p, sizeof p, "%s/rho", g); s->rho = read_any(f, file, p, 0, &s->nn);
+    snprintf(p, sizeof p, "%s/tri", g); s->tri = read_any(f, file, p, 1, &s->nt);
+    snprintf(p, sizeof p, "%s/bnd", g); s->bnd = read_any(f, file, p, 1, &s->nb);
+    if (H5LTget_attribute_double(f, g, "value", &s->value) < 0 ||
+        H5LTget_attribute_double(f, g, "V", &s->V) < 0 ||
+        H5LTget_attribute_double(f, g, "rho_star", &s->rho_star) < 0)
+        fail(file, g);
+}
+
+/* colours of the curves: nu from light to dark blue, alpha variants red */
+static void curve_style(const curve *c, int *col, int *style)
+{
+    double nu = 0.2, al = 0.5;
+    if (sscanf(c->label, "nu = %lf, alpha = %lf", &nu, &al) != 2) { nu = 0.2; al = 0.5; }
+    static const int rgb[][3] = {{120, 170, 230}, {30, 100, 200}, {20, 60, 140}, {0, 20, 70}};
+    int k = nu < 0.15 ? 0 : nu < 0.3 ? 1 : nu < 0.6 ? 2 : 3;
+    plscol0(2, rgb[k][0], rgb[k][1], rgb[k][2]);
+    *col = 2;
+    *style = al < 0.4 ? 2 : al < 0.75 ? 1 : 3; /* dashed, solid, dotted */
+}
+
+static void draw_curves(const curve *cs, int nc, int which, double vx0, double vx1,
+                        double vy0, double vy1)
+{
+    double ylo = HUGE_VAL, yhi = -HUGE_VAL, xlo = HUGE_VAL, xhi = -HUGE_VAL;
+    for (int k = 0; k < nc; k++)
+        for (int i = 0; i < cs[k].n; i++) {
+            double y = which ? cs[k].V[i] : cs[k].E[i], e = which ? cs[k].Ve[i] : cs[k].Ee[i];
+            xlo = fmin(xlo, cs[k].x[i]);
+            xhi = fmax(xhi, cs[k].x[i]);
+            if (which) { ylo = fmin(ylo, y - e); yhi = fmax(yhi, y + e); }
+            else if (y > 0) { ylo = fmin(ylo, y); yhi = fmax(yhi, y + e); }
+        }
+    if (which) {
+        yhi = fmax(yhi, 0);
+        double pad = 0.05 * (yhi - ylo);
+        plot_axes(vx0, vx1, vy0, vy1, log10(xlo), log10(xhi), ylo - pad, yhi + pad, 1, 0,
+                  "#gz = R#u2#d#gy/#gm", "V / (R k/#gm)", "");
+    } else {
+        plot_axes(vx0, vx1, vy0, vy1, log10(xlo), log10(xhi), floor(log10(ylo)),
+                  ceil(log10(yhi)), 1, 1, "", "Lighthill efficiency #fiE", "");
+    }
+    for (int k = 0; k < nc; k++) {
+        const curve *c = &cs[k];
+        int col, st;
+        curve_style(c, &col, &st);
+        PLFLT x[MAXN], y[MAXN], lo[MAXN], hi[MAXN];
+        int m = 0;
+        for (int i = 0; i < c->n; i++) {
+            double val = which ? c->V[i] : c->E[i], e = which ? c->Ve[i] : c->Ee[i];
+            if (!c->conv[i] || (!which && !(val > 0))) continue;
+            x[m] = log10(c->x[i]);
+            y[m] = which ? val : log10(val);
+            lo[m] = which ? val - e : log10(fmax(val - e, 1e-300 + 0.01 * val));
+            hi[m] = which ? val + e : log10(val + e);
+            m++;
+        }
+        plcol0(col);
+        pllsty(st);
+        plwidth(2.0);
+        plline(m, x, y);
+        pllsty(1);
+        plwidth(1.0);
+        plerry(m, x, lo, hi);
+        for (int i = 0; i < c->n; i++)
+            if (!c->conv[i]) { /* unconverged: red cross, not joined */
+                plcol0(3);
+                PLFLT px = log10(c->x[i]);
+                PLFLT py = which ? c->V[i] : log10(fmax(c->E[i], 1e-300));
+                plpoin(1, &px, &py, 5);
+            }
+    }
+    if (which) { /* zero line */
+        PLFLT zx[2] = {log10(xlo), log10(xhi)}, zy[2] = {0, 0};
+        plcol0(1); pllsty(2); plline(2, zx, zy); pllsty(1);
+    }
+}
+
+static void draw_legend(const curve *cs, int nc)
+{
+    PLINT opt[MAXC], lc[MAXC], ls[MAXC], tc[MAXC];
+    PLFLT lw[MAXC];
+    const char *text[MAXC];
+    for (int k = 0; k < nc; k++) {
+        int col, st;
+        curve_style(&cs[k], &col, &st);
+        PLINT r, g, b; PLFLT a;
+        plgcol0a(2, &r, &g, &b, &a);
+        plscol0(4 + k, r, g, b);
+        opt[k] = PL_LEGEND_LINE;
+        lc[k] = 4 + k;
+        ls[k] = st;
+        lw[k] = 2.0;
+        tc[k] = 1;
+        text[k] = cs[k].label;
+    }
+    PLFLT w, h;
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_BOTTOM,
+             0.02, 0.02, 0.1, 0, 1, 1, 0, 0, nc, opt, 1.0, 0.7, 2.0, 1.0, tc, text,
+             NULL, NULL, NULL, NULL, lc, ls, lw, NULL, NULL, NULL, NULL);
+}
+
+static void draw_snapshot(const snapshot *s, double vx0, double vx1, double vy0, double vy1,
+                          double rlo, double rhi)
+{
+    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL, vmax = 0;
+    double *rn = malloc((size_t)s->nn * sizeof *rn), *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
+    for (int i = 0; i < s->nn; i++) {
+        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
+        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
+        rn[i] = s->rho[i] / s->rho_star;
+        vc[2 * i] = s->v[2 * i];
+        vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
+        vmax = fmax(vmax, hypot(vc[2 * i], vc[2 * i + 1]));
+    }
+    double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax), r = 0.55 * fmax(xmax - xmin, ymax - ymin);
+    char title[128];
+    snprintf(title, sizeof title, "#gz = %g, max|v#dc#u| = %.2e", s->value, vmax);
+    plvpas(vx0, vx1, vy0, vy1, 1.0);
+    plwind(cx - r, cx + r, cy - r, cy + r);
+    plot_diverging();
+    plot_field(s->nt, s->tri, s->x, rn, rlo, rhi);
+    plcol0(1);
+    plot_loop(s->nb, s->bnd, s->x);
+    plot_arrows(s->nn, s->x, vc, vmax > 0 ? 0.12 * r / vmax : 0, 3, 0.025 * r);
+    plcol0(1);
+    pllab("", "", title);
+    plot_colorbar(rlo, rhi, "#gr/#gr#u*#d");
+    free(rn);
+    free(vc);
+}
+
+static void render_fig2a(hid_t f, const char *file, const char *dev, const char *out)
+{
+    static char names[MAXC][64];
+    static curve cs[MAXC];
+    memset(names, 0, sizeof names);
+    H5Literate(f, H5_INDEX_NAME, H5_ITER_INC, NULL, collect, names);
+    int nc = 0, snapc = -1;
+    for (int k = 0; k < MAXC && names[k][0]; k++) {
+        read_curve(f, file, names[k], &cs[nc]);
+        if (cs[nc].has_snap) snapc = nc;
+        nc++;
+    }
+    if (!nc) fail(file, "any curve");
+    plot_open(dev, out, 1400, 800, NULL);
+    plschr(0, 0.65);
+    plscol0(3, 220, 20, 20);
+    draw_curves(cs, nc, 0, 0.10, 0.52, 0.56, 0.95);
+    draw_legend(cs, nc);
+    draw_curves(cs, nc, 1, 0.10, 0.52, 0.10, 0.47);
+    if (snapc >= 0) {
+        snapshot s[2];
+        double rlo = HUGE_VAL, rhi = -HUGE_VAL;
+        for (int k = 0; k < 2; k++) {
+            read_snapshot(f, file, cs[snapc].name, k, &s[k]);
+            for (int i = 0; i < s[k].nn; i++) {
+                rlo = fmin(rlo, s[k].rho[i] / s[k].rho_star);
+                rhi = fmax(rhi, s[k].rho[i] / s[k].rho_star);
+            }
+        }
+        double d = fmax(rhi - 1, 1 - rlo); /* white-centred range around rho* */
+        for (int k = 0; k < 2; k++)
+            draw_snapshot(&s[k], 0.58, 0.90, k ? 0.08 : 0.53, k ? 0.46 : 0.91, 1 - d, 1 + d);
+    }
+    plot_close();
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 4 || strcmp(argv[1], "fig2a")) {
+        fprintf(stderr, "usage: ffplot fig2a PANEL.h5 OUTBASE\n");
+        return 2;
+    }
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t f = H5Fopen(argv[2], H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) fail(argv[2], "the file (missing or not HDF5)");
+    char pdf[512], png[512], tmp[540];
+    snprintf(pdf, sizeof pdf, "%s.pdf", argv[3]);
+    snprintf(png, sizeof png, "%s.png", argv[3]);
+    const char *devs[2] = {"pdfcairo", "pngcairo"}, *outs[2] = {pdf, png};
+    for (int k = 0; k < 2; k++) {
+        snprintf(tmp, sizeof tmp, "%s.tmp", outs[k]);
+        render_fig2a(f, argv[2], devs[k], tmp);
+        if (rename(tmp, outs[k])) { perror(outs[k]); return 6; }
+    }
+    H5Fclose(f);
+    return 0;
+}

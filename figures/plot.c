@@ -1,0 +1,122 @@
+#include "plot.h"
+
+#include <math.h>
+#include <plplot.h>
+#include <stdlib.h>
+
+void plot_open(const char *dev, const char *file, int w, int h,
+               unsigned char *mem)
+{
+    char geom[64];
+    snprintf(geom, sizeof geom, "%dx%d", w, h);
+    plsdev(dev);
+    if (file) plsfnam(file);
+    plsetopt("geometry", geom);
+    plscolbg(255, 255, 255);
+    if (mem) plsmem(w, h, mem);
+    plinit();
+    plfontld(1);
+    pladv(0);
+    plscol0(1, 0, 0, 0); /* axes black */
+}
+
+void plot_close(void) { plend(); }
+
+void plot_axes(double vx0, double vx1, double vy0, double vy1, double x0,
+               double x1, double y0, double y1, int logx, int logy,
+               const char *xlabel, const char *ylabel, const char *title)
+{
+    plvpor(vx0, vx1, vy0, vy1);
+    plwind(x0, x1, y0, y1);
+    plcol0(1);
+    plwidth(1.0);
+    plbox(logx ? "bcnstl" : "bcnst", 0, 0, logy ? "bcnstvl" : "bcnstv", 0, 0);
+    pllab(xlabel, ylabel, title);
+}
+
+void plot_viridis(void)
+{
+    /* viridis at 0, .25, .5, .75, 1 (matplotlib's table) */
+    PLFLT pos[5] = {0, 0.25, 0.5, 0.75, 1};
+    PLFLT r[5] = {0.267, 0.231, 0.128, 0.369, 0.993};
+    PLFLT g[5] = {0.005, 0.322, 0.567, 0.789, 0.906};
+    PLFLT b[5] = {0.329, 0.546, 0.551, 0.383, 0.144};
+    plscmap1n(256);
+    plscmap1l(1, 5, pos, r, g, b, NULL);
+}
+
+void plot_diverging(void)
+{
+    PLFLT pos[3] = {0, 0.5, 1}, r[3] = {0.23, 1, 0.71}, g[3] = {0.30, 1, 0.02},
+          b[3] = {0.75, 1, 0.15};
+    plscmap1n(256);
+    plscmap1l(1, 3, pos, r, g, b, NULL);
+}
+
+void plot_field(int nt, const int *tri, const double *x, const double *f,
+                double lo, double hi)
+{
+    for (int t = 0; t < nt; t++) {
+        PLFLT px[3], py[3];
+        double m = 0;
+        for (int a = 0; a < 3; a++) {
+            px[a] = x[2 * tri[3 * t + a]];
+            py[a] = x[2 * tri[3 * t + a] + 1];
+            m += f[tri[3 * t + a]] / 3;
+        }
+        double c = hi > lo ? (m - lo) / (hi - lo) : 0.5;
+        plcol1(c < 0 ? 0 : c > 1 ? 1 : c);
+        plfill(3, px, py);
+    }
+}
+
+void plot_arrows(int n, const double *xy, const double *uv, double scale,
+                 int stride, double head)
+{
+    for (int i = 0; i < n; i += stride) {
+        double x0 = xy[2 * i], y0 = xy[2 * i + 1];
+        double dx = uv[2 * i] * scale, dy = uv[2 * i + 1] * scale;
+        double L = hypot(dx, dy);
+        if (L < 1e-12) continue;
+        PLFLT lx[2] = {x0, x0 + dx}, ly[2] = {y0, y0 + dy};
+        plline(2, lx, ly);
+        double hl = fmin(head, 0.5 * L), ux = dx / L, uy = dy / L;
+        PLFLT hx[3] = {x0 + dx, x0 + dx - hl * ux + 0.5 * hl * uy,
+                       x0 + dx - hl * ux - 0.5 * hl * uy};
+        PLFLT hy[3] = {y0 + dy, y0 + dy - hl * uy - 0.5 * hl * ux,
+                       y0 + dy - hl * uy + 0.5 * hl * ux};
+        plfill(3, hx, hy);
+    }
+}
+
+void plot_loop(int n, const int *loop, const double *x)
+{
+    PLFLT *px = malloc(sizeof(PLFLT) * (size_t)(n + 1));
+    PLFLT *py = malloc(sizeof(PLFLT) * (size_t)(n + 1));
+    if (!px || !py) { free(px); free(py); return; }
+    for (int k = 0; k <= n; k++) {
+        px[k] = x[2 * loop[k % n]];
+        py[k] = x[2 * loop[k % n] + 1];
+    }
+    plline(n + 1, px, py);
+    free(px);
+    free(py);
+}
+
+void plot_colorbar(double lo, double hi, const char *label)
+{
+    PLFLT cw, ch;
+    PLINT nvals[1] = {64};
+    PLFLT vals[64];
+    PLFLT *values[1] = {vals};
+    for (int i = 0; i < 64; i++) vals[i] = lo + (hi - lo) * i / 63.0;
+    const char *labels[1] = {label};
+    PLINT lopt[1] = {PL_COLORBAR_LABEL_RIGHT};
+    const char *axis[1] = {"bcvtm"};
+    PLFLT ticks[1] = {0};
+    PLINT subt[1] = {0};
+    plcol0(1);
+    plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT, 0.03, 0.0,
+               0.03, 0.85, 0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis,
+               ticks, subt, nvals, (const PLFLT *const *)values);
+}
