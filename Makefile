@@ -1,7 +1,10 @@
 # Fountain-flow migration: the pipeline.  This file is its table of contents.
 #
-#   make            build the solver (build/ffsim) and its library
-#   make check      install missing Debian packages (as root), build, run tests
+#   make            build the solver (build/ffsim, build/ffsweep)
+#   make check      install missing Debian packages (as root), build, run the
+#                   unit and physics tests and the paper's claims
+#   make figures    every figure panel: HDF5 under build/, PDF+PNG under
+#                   build/figures/ (parallel: make -j2 figures)
 #   make deps       only the package check / install
 #
 # Everything generated goes under build/.
@@ -25,7 +28,7 @@ LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: all deps check unit clean figures
+.PHONY: all deps check unit claims clean figures convergence bench
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -33,14 +36,19 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 # make -j, and the panel HDF5 gathers them, one group per curve.
 curves = $(shell sed -n 's/^\[curve \(.*\)\]/\1/p' params/$(1).ini)
 
-FIG2A_CURVES := $(call curves,fig2a)
+# panel(NAME): params/NAME.ini -> build/NAME/CURVE.h5 (one ffsweep each) ->
+# build/NAME.h5
+define panel
+$(BUILD)/$(1)/%.h5: params/$(1).ini $(BUILD)/ffsweep
+	@mkdir -p $$(@D)
+	$(BUILD)/ffsweep $$< --curve $$* -o $$@
 
-$(BUILD)/fig2a/%.h5: params/fig2a.ini $(BUILD)/ffsweep
-	@mkdir -p $(@D)
-	$(BUILD)/ffsweep $< --curve $* -o $@
+$(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5)
+	sh figures/merge.sh $$@ $$^
+endef
 
-$(BUILD)/fig2a.h5: $(foreach c,$(FIG2A_CURVES),$(BUILD)/fig2a/$(c).h5)
-	sh figures/merge.sh $@ $^
+$(eval $(call panel,fig2a))     # Fig. 2(a): uniform friction
+$(eval $(call panel,ci_fig2a))  # the same, cheap, for make check
 
 $(BUILD)/figures/fig2a.pdf: $(BUILD)/fig2a.h5 $(BUILD)/ffplot
 	@mkdir -p $(@D)
@@ -48,9 +56,9 @@ $(BUILD)/figures/fig2a.pdf: $(BUILD)/fig2a.h5 $(BUILD)/ffplot
 
 figures: deps $(BUILD)/figures/fig2a.pdf
 
-$(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h $(BUILD)/libff.a
-	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c \
-	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
+$(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h
+	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
+	    $(LDLIBS) -lplplot -o $@
 all: $(BUILD)/ffsim $(BUILD)/ffsweep
 
 deps:
@@ -79,6 +87,31 @@ $(BUILD)/obj $(BUILD)/tests:
 # Unit and physics tests (cmocka), then the command-line checks.
 check: deps
 	@$(MAKE) --no-print-directory unit
+	@$(MAKE) --no-print-directory -j2 claims
+
+# Work-precision diagram, and the benchmark (see README).
+$(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a
+	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffconv.c figures/plot.c \
+	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
+
+convergence: deps $(BUILD)/ffconv
+	@mkdir -p $(BUILD)/figures
+	$(BUILD)/ffconv convergence params/convergence.ini $(BUILD)/figures/convergence
+
+bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep
+	$(BUILD)/ffconv bench params/convergence.ini
+	@start=$$(date +%s.%N); \
+	 $(MAKE) --no-print-directory -j2 -W params/fig2a.ini $(BUILD)/fig2a.h5 >/dev/null; \
+	 end=$$(date +%s.%N); \
+	 awk -v a=$$start -v b=$$end 'BEGIN { printf "Fig. 2(a) panel (fine + coarse), make -j2: %.1f s wall\n", b - a }'
+	@sh figures/panel_stats.sh $(BUILD)/fig2a.h5
+
+# The paper's claims about Fig. 2(a), tested on the cheap panel.
+claims: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
+	$(BUILD)/claims_fig2a paper/claims_fig2a.tsv $(BUILD)/ci_fig2a.h5
+
+$(BUILD)/claims_fig2a: tests/claims_fig2a.c figures/panel.c figures/panel.h
+	$(CC) $(CFLAGS) -Ifigures tests/claims_fig2a.c figures/panel.c $(LDLIBS) -o $@
 
 unit: $(BUILD)/ffsim $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
