@@ -98,13 +98,13 @@ convergence: deps $(BUILD)/ffconv
 	@mkdir -p $(BUILD)/figures
 	$(BUILD)/ffconv convergence params/convergence.ini $(BUILD)/figures/convergence
 
-bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep
+bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	$(BUILD)/ffconv bench params/convergence.ini
 	@start=$$(date +%s.%N); \
 	 $(MAKE) --no-print-directory -j2 -W params/fig2a.ini $(BUILD)/fig2a.h5 >/dev/null; \
 	 end=$$(date +%s.%N); \
 	 awk -v a=$$start -v b=$$end 'BEGIN { printf "Fig. 2(a) panel (fine + coarse), make -j2: %.1f s wall\n", b - a }'
-	@sh figures/panel_stats.sh $(BUILD)/fig2a.h5
+	@$(BUILD)/ffplot stats $(BUILD)/fig2a.h5
 
 # The paper's claims about Fig. 2(a), tested on the cheap panel.
 claims: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5

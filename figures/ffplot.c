@@ -173,10 +173,49 @@ static void render_fig2a(hid_t f, const char *file, const char *dev, const char 
     plot_close();
 }
 
+/* Cost and accuracy of a panel: per curve, points converged, mean steps
+ * and factorisations per steady state, solver time, largest relative
+ * error estimates of E and V. */
+static int stats(const char *file)
+{
+    static curve cs[MAXC];
+    hid_t f = panel_open(file);
+    int nc = panel_curves(f, file, cs);
+    double tf = 0, tw = 0, np = 0, worst_E = 0, worst_V = 0;
+    printf("%-8s %6s %6s %8s %8s %9s %10s %10s\n", "curve", "points", "conv", "steps",
+           "factor", "wall/s", "max dE/E", "max dV/V");
+    for (int k = 0; k < nc; k++) {
+        const curve *c = &cs[k];
+        double st = 0, fa = 0, w = 0, eE = 0, eV = 0;
+        int cv = 0;
+        for (int i = 0; i < c->n; i++) {
+            st += c->steps[i] / c->n;
+            fa += c->fact[i] / c->n;
+            w += c->wall[i] + c->wall_coarse[i];
+            cv += c->conv[i] != 0;
+            eE = fmax(eE, c->Ee[i] / fabs(c->E[i]));
+            eV = fmax(eV, c->Ve[i] / fabs(c->V[i]));
+        }
+        printf("%-8s %6d %6d %8.1f %8.1f %9.1f %10.2e %10.2e\n", c->name, c->n, cv, st, fa,
+               w, eE, eV);
+        tf += fa * c->n;
+        np += c->n;
+        tw += w;
+        worst_E = fmax(worst_E, eE);
+        worst_V = fmax(worst_V, eV);
+    }
+    printf("panel: %.0f points, %.1f factorisations per steady state (fine mesh), "
+           "%.1f s solver time, worst error estimate E %.2e, V %.2e\n", np, tf / np, tw,
+           worst_E, worst_V);
+    H5Fclose(f);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc == 3 && !strcmp(argv[1], "stats")) return stats(argv[2]);
     if (argc != 4 || strcmp(argv[1], "fig2a")) {
-        fprintf(stderr, "usage: ffplot fig2a PANEL.h5 OUTBASE\n");
+        fprintf(stderr, "usage: ffplot fig2a PANEL.h5 OUTBASE | ffplot stats PANEL.h5\n");
         return 2;
     }
     hid_t f = panel_open(argv[2]);

@@ -64,6 +64,7 @@ static void read_curve(hid_t f, const char *file, const char *name, curve *c)
 #define RD(field, ds) do { snprintf(p, sizeof p, "/%.63s/" ds, name); read_vec(f, file, p, c->field, &n); } while (0)
     RD(x, "value"); c->n = n;
     RD(V, "V"); RD(E, "E"); RD(Ve, "V_err"); RD(Ee, "E_err"); RD(conv, "converged");
+    RD(fact, "factorizations"); RD(wall, "wall"); RD(steps, "steps"); RD(wall_coarse, "wall_coarse");
     snprintf(p, sizeof p, "/%.63s/snap_0", name);
     c->has_snap = H5Lexists(f, p, H5P_DEFAULT) > 0;
 }

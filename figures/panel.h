@@ -12,6 +12,7 @@ typedef struct {
     char name[64], label[128];
     int n;
     double x[MAXN], V[MAXN], E[MAXN], Ve[MAXN], Ee[MAXN], conv[MAXN];
+    double fact[MAXN], wall[MAXN], steps[MAXN], wall_coarse[MAXN];
     int has_snap;
 } curve;
 
