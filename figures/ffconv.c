@@ -5,7 +5,8 @@
  *   ffconv bench SCENE.ini                 the three scenes at level 2
  *
  * Level l refines mesh and steady tolerance together: h = 0.16 / sqrt(2)^l,
- * h_edge = h / 3.2, tol = 1e-5 / sqrt(10)^l.  Errors are relative to the
+ * h_edge = h / 3.2, tol = 1e-5 / sqrt(10)^l, pseudo-time steps capped at
+ * 50 h_edge (alpha = 1, see README).  Errors are relative to the
  * finest level; observed orders come from successive differences,
  * p = log(|Q_l - Q_{l+1}| / |Q_{l+1} - Q_{l+2}|) / log(sqrt(2)). */
 #include <hdf5.h>
@@ -46,18 +47,23 @@ static int solve(const char *path, double zeta, int level, result *r)
     snprintf(o[1], 64, "mesh.h=%.17g", h);
     snprintf(o[2], 64, "mesh.h_edge=%.17g", h / 3.2);
     snprintf(o[3], 64, "steady.tol_rho=%.17g", tol);
-    char *over[6] = {o[0], o[1], o[2], o[3], NULL, NULL};
-    char t1[64], t2[64];
+    char *over[8] = {o[0], o[1], o[2], o[3], NULL, NULL, NULL, NULL};
+    char t1[64], t2[64], t3[64], t4[64];
     snprintf(t1, 64, "steady.tol_shape=%.17g", tol);
     snprintf(t2, 64, "steady.tol_V=%.17g", tol);
+    /* alpha = 1: pseudo-time steps above ~50 h_edge are unstable (README) */
+    snprintf(t3, 64, "steady.dt_max=%.17g", 50 * h / 3.2);
+    snprintf(t4, 64, "steady.steps_max=20000");
     over[4] = t1;
     over[5] = t2;
+    over[6] = t3;
+    over[7] = t4;
     ff_scene s;
     ff_err err = {0, ""};
     ff_sim sim;
     ff_steady_report rep;
     double t0 = now();
-    if (ff_scene_load(&s, path, over, 6, &err) || ff_sim_init(&sim, &s, &err) ||
+    if (ff_scene_load(&s, path, over, 8, &err) || ff_sim_init(&sim, &s, &err) ||
         ff_steady_solve(&sim, &rep, &err)) {
         fprintf(stderr, "ffconv: %s\n", err.msg);
         return 1;
