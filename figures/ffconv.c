@@ -77,6 +77,8 @@ static int solve(const char *path, double zeta, int level, result *r)
     r->fact = rep.factorizations;
     r->tm = sim.time;
     if (!rep.converged) fprintf(stderr, "ffconv: zeta %g level %d: %s\n", zeta, level, rep.reason);
+    fprintf(stderr, "ffconv: zeta %g level %d: %.0f nodes, V = %.9e, E = %.9e, %.1f s, "
+            "%ld steps\n", zeta, level, r->nodes, r->V, r->E, r->wall, rep.steps);
     ff_sim_free(&sim);
     ff_scene_free(&s);
     return 0;

@@ -49,7 +49,7 @@ static void draw_curves(const curve *cs, int nc, int which, double vx0, double v
         plot_axes(vx0, vx1, vy0, vy1, log10(xlo), log10(xhi), ylo - pad, yhi + pad, 1, 0,
                   "#gz = R#u2#d#gy/#gm", "V / (R k/#gm)", "");
     } else {
-        plot_axes(vx0, vx1, vy0, vy1, log10(xlo), log10(xhi), floor(log10(ylo)),
+        plot_axes(vx0, vx1, vy0, vy1, log10(xlo), log10(xhi), floor(log10(ylo)) - 1.5, /* legend room */
                   ceil(log10(yhi)), 1, 1, "", "Lighthill efficiency #fiE", "");
     }
     for (int k = 0; k < nc; k++) {
@@ -108,7 +108,7 @@ static void draw_legend(const curve *cs, int nc)
     }
     PLFLT w, h;
     pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_BOTTOM,
-             0.02, 0.02, 0.1, 0, 1, 1, 0, 0, nc, opt, 1.0, 0.7, 2.0, 1.0, tc, text,
+             0.01, 0.01, 0.06, 0, 1, 1, 0, 0, nc, opt, 0.8, 0.5, 1.5, 1.0, tc, text,
              NULL, NULL, NULL, NULL, lc, ls, lw, NULL, NULL, NULL, NULL);
 }
 
@@ -152,7 +152,7 @@ static void render_fig2a(hid_t f, const char *file, const char *dev, const char 
     plschr(0, 0.65);
     plscol0(3, 220, 20, 20);
     draw_curves(cs, nc, 0, 0.10, 0.52, 0.56, 0.95);
-    draw_legend(cs, nc);
+    draw_legend(cs, nc); /* small, in the empty low-E corner */
     draw_curves(cs, nc, 1, 0.10, 0.52, 0.10, 0.47);
     if (snapc >= 0) {
         snapshot s[2];
