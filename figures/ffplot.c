@@ -108,7 +108,7 @@ static void draw_legend(const curve *cs, int nc)
     }
     PLFLT w, h;
     pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_BOTTOM,
-             0.01, 0.01, 0.06, 0, 1, 1, 0, 0, nc, opt, 0.8, 0.5, 1.5, 1.0, tc, text,
+             0.01, 0.01, 0.03, 0, 1, 1, 2, 3, nc, opt, 0.6, 0.45, 1.5, 1.0, tc, text,
              NULL, NULL, NULL, NULL, lc, ls, lw, NULL, NULL, NULL, NULL);
 }
 
