@@ -2,13 +2,15 @@
  *
  *   ffconv convergence SCENE.ini OUTBASE   levels 0..4 at zeta = 0.01, 1,
  *                                          100: OUTBASE.h5, .pdf, .png
- *   ffconv bench SCENE.ini                 the three scenes at level 2
+ *   ffconv bench SCENE.ini                 the three scenes at level 4
  *
- * Level l refines mesh and steady tolerance together: h = 0.16 / sqrt(2)^l,
- * h_edge = h / 3.2, tol = 1e-5 / sqrt(10)^l, pseudo-time steps capped at
- * 50 h_edge (alpha = 1, see README).  Errors are relative to the
- * finest level; observed orders come from successive differences,
- * p = log(|Q_l - Q_{l+1}| / |Q_{l+1} - Q_{l+2}|) / log(sqrt(2)). */
+ * Level l refines mesh and steady tolerance together: h = 0.16 / 2^(l/4),
+ * h_edge = h / 3.2, tol = 1e-5 / 10^(l/4), pseudo-time steps capped at
+ * 50 h_edge (alpha = 1, see README); level 4 is the figures' resolution
+ * (finer levels cost tens of minutes per point at alpha = 1 with the cap).
+ * Errors are relative to the finest level; observed orders come from
+ * successive differences, p = log(|Q_l - Q_{l+1}| / |Q_{l+1} - Q_{l+2}|)
+ * / log(2^(1/4)). */
 #include <hdf5.h>
 #include <hdf5_hl.h>
 #include <math.h>
@@ -42,7 +44,7 @@ static double now(void)
 static int solve(const char *path, double zeta, int level, result *r)
 {
     char o[4][64];
-    double h = 0.16 / pow(sqrt(2.0), level), tol = 1e-5 / pow(sqrt(10.0), level);
+    double h = 0.16 / pow(2.0, level / 4.0), tol = 1e-5 / pow(10.0, level / 4.0);
     snprintf(o[0], 64, "model.zeta=%.17g", zeta);
     snprintf(o[1], 64, "mesh.h=%.17g", h);
     snprintf(o[2], 64, "mesh.h_edge=%.17g", h / 3.2);
@@ -90,7 +92,7 @@ static int bench(const char *path)
            "factor", "s/step", "split: assemble factor solve mesh density (s)");
     for (int z = 0; z < NZ; z++) {
         result r;
-        if (solve(path, zetas[z], 2, &r)) return 1;
+        if (solve(path, zetas[z], 4, &r)) return 1;
         printf("%-8g %7.0f %7.2f %6.0f %6.0f %8.4f  %.2f %.2f %.2f %.2f %.2f%s\n", zetas[z],
                r.nodes, r.wall, r.steps, r.fact, r.wall / r.steps, r.tm.assemble,
                r.tm.factor, r.tm.solve, r.tm.mesh, r.tm.density,
@@ -120,8 +122,8 @@ static int convergence(const char *path, const char *out)
         }
         printf("zeta %g observed orders (V; E):", zetas[z]);
         for (int l = 0; l + 2 < NL; l++) {
-            double pv = log(fabs(r[z][l].V - r[z][l + 1].V) / fabs(r[z][l + 1].V - r[z][l + 2].V)) / log(sqrt(2.0));
-            double pe = log(fabs(r[z][l].E - r[z][l + 1].E) / fabs(r[z][l + 1].E - r[z][l + 2].E)) / log(sqrt(2.0));
+            double pv = log(fabs(r[z][l].V - r[z][l + 1].V) / fabs(r[z][l + 1].V - r[z][l + 2].V)) / log(pow(2.0, 0.25));
+            double pe = log(fabs(r[z][l].E - r[z][l + 1].E) / fabs(r[z][l + 1].E - r[z][l + 2].E)) / log(pow(2.0, 0.25));
             printf("  %.2f; %.2f", pv, pe);
         }
         printf("\n");
