@@ -10,6 +10,7 @@
 # Everything generated goes under build/.
 
 BUILD   := build
+.DEFAULT_GOAL := all
 CC      ?= gcc
 CFLAGS  ?= -O2 -g
 CFLAGS  += -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -pedantic \

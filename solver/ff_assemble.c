@@ -59,6 +59,39 @@ void ff_p1_viscous(double area, double g[3][2], double Ke[6][6])
                 }
 }
 
+/* Friction on one triangle with the degree-4 rule: adds the tangent
+ * int K phi_a phi_b to Ke and, if re is not NULL, -int f(v) . w to re;
+ * x the node positions, ve the element velocities, rq the nodal density. */
+static void friction_element(const ff_sim *sim, const double *x, const int *tn,
+                             double area, const double ve[6], const double rq[3],
+                             double Ke[6][6], double re[6])
+{
+    const ff_quad_tri *q = ff_quad_tri_rule(4);
+    for (int k = 0; k < q->n; k++) {
+        const double *l = q->l[k];
+        double wq = q->w[k] * area, vq[2] = {0, 0}, f[2], Kq[4];
+        ff_fpoint p = {0, 0, 0};
+        for (int a = 0; a < 3; a++) {
+            vq[0] += l[a] * ve[2 * a];
+            vq[1] += l[a] * ve[2 * a + 1];
+            p.x += l[a] * x[2 * tn[a]];
+            p.y += l[a] * x[2 * tn[a] + 1];
+            p.rho += l[a] * rq[a];
+        }
+        sim->friction.eval(&sim->friction, &p, vq, f, Kq);
+        for (int a = 0; a < 3; a++) {
+            if (re) {
+                re[2 * a] -= wq * l[a] * f[0];
+                re[2 * a + 1] -= wq * l[a] * f[1];
+            }
+            for (int b = 0; b < 3; b++)
+                for (int c = 0; c < 2; c++)
+                    for (int d = 0; d < 2; d++)
+                        Ke[2 * a + c][2 * b + d] += wq * l[a] * l[b] * Kq[2 * c + d];
+        }
+    }
+}
+
 static void add_block(ff_csc *K, const int *node, int nloc, const double *Ke)
 {
     int n = 2 * nloc;
@@ -79,7 +112,6 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
     ff_mesh mx = sim->mesh;
     mx.x = (double *)x;
     const ff_mesh *m = &mx;
-    const ff_quad_tri *q = ff_quad_tri_rule(4);
     const double theta = sim->scene->implicit;
     if (with_matrix) ff_csc_zero(&sim->K);
     for (int i = 0; i < 2 * m->nn; i++) R[i] = load_new[i];
@@ -115,30 +147,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
             for (int j = 0; j < 6; j++) Ke[i][j] += kd * gi * g[j / 2][j % 2];
         }
         /* friction: -int f(v) . w and its tangent int K phi_a phi_b */
-        for (int k = 0; k < q->n; k++) {
-            const double *l = q->l[k];
-            double wq = q->w[k] * area, vq[2] = {0, 0}, f[2], Kq[4];
-            ff_fpoint p = {0, 0, 0};
-            for (int a = 0; a < 3; a++) {
-                vq[0] += l[a] * ve[2 * a];
-                vq[1] += l[a] * ve[2 * a + 1];
-                p.x += l[a] * m->x[2 * tn[a]];
-                p.y += l[a] * m->x[2 * tn[a] + 1];
-                p.rho += l[a] * rq[a];
-            }
-            sim->friction.eval(&sim->friction, &p, vq, f, Kq);
-            for (int a = 0; a < 3; a++) {
-                re[2 * a] -= wq * l[a] * f[0];
-                re[2 * a + 1] -= wq * l[a] * f[1];
-                for (int b = 0; b < 3; b++) {
-                    double s = wq * l[a] * l[b];
-                    Ke[2 * a][2 * b] += s * Kq[0];
-                    Ke[2 * a][2 * b + 1] += s * Kq[1];
-                    Ke[2 * a + 1][2 * b] += s * Kq[2];
-                    Ke[2 * a + 1][2 * b + 1] += s * Kq[3];
-                }
-            }
-        }
+        friction_element(sim, m->x, tn, area, ve, rq, Ke, re);
         for (int a = 0; a < 3; a++) {
             R[2 * tn[a]] += re[2 * a];
             R[2 * tn[a] + 1] += re[2 * a + 1];
@@ -284,7 +293,6 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     ff_mesh mx = sim->mesh;
     mx.x = (double *)x_new;
     const ff_mesh *m = &mx;
-    const ff_quad_tri *q = ff_quad_tri_rule(4);
     ff_csc *J = &sim->J;
     ff_csc_zero(J);
     ff_vertex_normals(m, sim->nrm);
@@ -302,24 +310,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
             gp[a] = ff_eos_dg(&sim->eos, r[a]);
         }
         ff_p1_viscous(area, g, Ke);
-        for (int k = 0; k < q->n; k++) {
-            const double *l = q->l[k];
-            double wq = q->w[k] * area, vq[2] = {0, 0}, f[2], Kq[4];
-            ff_fpoint p = {0, 0, 0};
-            for (int a = 0; a < 3; a++) {
-                vq[0] += l[a] * ve[2 * a];
-                vq[1] += l[a] * ve[2 * a + 1];
-                p.x += l[a] * m->x[2 * tn[a]];
-                p.y += l[a] * m->x[2 * tn[a] + 1];
-                p.rho += l[a] * r[a];
-            }
-            sim->friction.eval(&sim->friction, &p, vq, f, Kq);
-            for (int a = 0; a < 3; a++)
-                for (int b = 0; b < 3; b++)
-                    for (int c = 0; c < 2; c++)
-                        for (int d = 0; d < 2; d++)
-                            Ke[2 * a + c][2 * b + d] += wq * l[a] * l[b] * Kq[2 * c + d];
-        }
+        friction_element(sim, m->x, tn, area, ve, r, Ke, NULL);
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++) {
                 int row = 3 * tn[a] + c;
