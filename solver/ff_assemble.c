@@ -59,6 +59,14 @@ void ff_p1_viscous(double area, double g[3][2], double Ke[6][6])
                 }
 }
 
+void ff_friction_prepare(ff_sim *sim, const double *x)
+{
+    if (!sim->friction.uses_distance) return;
+    ff_mesh mx = sim->mesh;
+    mx.x = (double *)x;
+    ff_mesh_edge_distance(&mx, sim->dist);
+}
+
 /* Friction on one triangle with the degree-4 rule: adds the tangent
  * int K phi_a phi_b to Ke and, if re is not NULL, -int f(v) . w to re;
  * x the node positions, ve the element velocities, rq the nodal density. */
@@ -70,13 +78,14 @@ static void friction_element(const ff_sim *sim, const double *x, const int *tn,
     for (int k = 0; k < q->n; k++) {
         const double *l = q->l[k];
         double wq = q->w[k] * area, vq[2] = {0, 0}, f[2], Kq[4];
-        ff_fpoint p = {0, 0, 0};
+        ff_fpoint p = {0, 0, 0, 0};
         for (int a = 0; a < 3; a++) {
             vq[0] += l[a] * ve[2 * a];
             vq[1] += l[a] * ve[2 * a + 1];
             p.x += l[a] * x[2 * tn[a]];
             p.y += l[a] * x[2 * tn[a] + 1];
             p.rho += l[a] * rq[a];
+            p.d += l[a] * sim->dist[tn[a]];
         }
         sim->friction.eval(&sim->friction, &p, vq, f, Kq);
         for (int a = 0; a < 3; a++) {
@@ -115,6 +124,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
     const double theta = sim->scene->implicit;
     if (with_matrix) ff_csc_zero(&sim->K);
     for (int i = 0; i < 2 * m->nn; i++) R[i] = load_new[i];
+    ff_friction_prepare(sim, x);
 
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
@@ -296,6 +306,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     ff_csc *J = &sim->J;
     ff_csc_zero(J);
     ff_vertex_normals(m, sim->nrm);
+    ff_friction_prepare(sim, x_new);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2], Ke[6][6], ve[6], r[3], gp[3];

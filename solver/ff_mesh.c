@@ -501,6 +501,27 @@ double ff_mesh_extent_y(const ff_mesh *m, double *ymin, double *ymax)
     return hi - lo;
 }
 
+void ff_mesh_edge_distance(const ff_mesh *m, double *d)
+{
+    for (int i = 0; i < m->nn; i++) {
+        const double *p = m->x + 2 * i;
+        double best = HUGE_VAL;
+        if (m->bpos[i] >= 0) best = 0;
+        for (int k = 0; k < m->nb && best > 0; k++) {
+            const double *a = m->x + 2 * m->bnd[k];
+            const double *b = m->x + 2 * m->bnd[(k + 1) % m->nb];
+            double e[2] = {b[0] - a[0], b[1] - a[1]};
+            double w[2] = {p[0] - a[0], p[1] - a[1]};
+            double t = (w[0] * e[0] + w[1] * e[1]) / (e[0] * e[0] + e[1] * e[1]);
+            t = t < 0 ? 0 : t > 1 ? 1 : t;
+            double dx = w[0] - t * e[0], dy = w[1] - t * e[1];
+            double r2 = dx * dx + dy * dy;
+            if (r2 < best) best = r2;
+        }
+        d[i] = best > 0 ? sqrt(best) : 0.0;
+    }
+}
+
 /* hmean = sum_k |x(bnd[k+1]) - x(bnd[k])| / nb, hmax = max_k of the same. */
 void ff_mesh_edge_lengths(const ff_mesh *m, double *hmean, double *hmax)
 {

@@ -59,6 +59,10 @@ double ff_mesh_quality_min(const ff_mesh *m);
 /* Extent of the boundary along y: max y - min y over boundary nodes. */
 double ff_mesh_extent_y(const ff_mesh *m, double *ymin, double *ymax);
 
+/* Distance of every node to the boundary polygon (nn values; 0 on it):
+ * the minimum over boundary segments of the point-segment distance. */
+void ff_mesh_edge_distance(const ff_mesh *m, double *d);
+
 /* Mean and maximum boundary edge length. */
 void ff_mesh_edge_lengths(const ff_mesh *m, double *hmean, double *hmax);
 

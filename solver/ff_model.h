@@ -4,6 +4,14 @@
  *   equation of state   g(rho) = 1 - rho^p         (sigma = g I + 2 eps(v))
  *   friction law        f_fr(v; x, rho)            (force balance
  *                                                   div sigma + f_fr = 0)
+ *     uniform     -eta v
+ *     density     -eta rho v
+ *     stickslip   -f(|v|) v/|v|,  f' = eta1 below v1 = (1-c) v*, eta2
+ *                 above v*, f' = eta1 + (eta2 - eta1) S((|v|-v1)/(v*-v1))
+ *                 between, S(t) = 3t^2 - 2t^3 (f is C2, concave, f(0) = 0)
+ *     patterned   -eta(d) v, d the distance to the edge:
+ *                 eta = eta_i + (eta_p - eta_i) S((b + w/2 - d)/w),
+ *                 b the band width, w the transition width
  *   edge activity       gamma(s) = (1 - lambda) nu [1 + f(s)]
  *                       F(s)     = lambda F0 [1 - f(s)],
  *                       f(s) = 2 alpha (y(s) - Yc) / Ly. */
@@ -31,8 +39,9 @@ double ff_eos_inverse(const ff_eos *e, double s);
 
 /* What a friction law may depend on at a quadrature point. */
 typedef struct {
-    double x, y; /* position                  */
-    double rho;  /* density                   */
+    double x, y; /* position                                  */
+    double rho;  /* density                                   */
+    double d;    /* distance to the edge (laws with uses_distance) */
 } ff_fpoint;
 
 typedef struct ff_friction ff_friction;
@@ -48,11 +57,27 @@ struct ff_friction {
      * laws with an active part); NULL means eval */
     void (*passive)(const ff_friction *fr, const ff_fpoint *p,
                     const double v[2], double f[2]);
+    /* dissipation potential phi(v), f = -d phi/dv (convex) */
+    double (*potential)(const ff_friction *fr, const ff_fpoint *p,
+                        const double v[2]);
+    /* tangent coefficient d|f|/d|v| (the linear laws: their eta) */
+    double (*coef)(const ff_friction *fr, const ff_fpoint *p, const double v[2]);
+    int uses_distance; /* eval needs ff_fpoint.d                       */
     double eta;  /* friction coefficient zeta (dimensionless eta)       */
+    double eta1, eta2, vstar, v1; /* stick-slip                         */
+    double eta_p, band, width;    /* patterned (eta_i = eta)            */
 };
 
 /* Build the scene's friction law. */
 int ff_friction_init(ff_friction *fr, const ff_scene *s, ff_err *err);
+
+/* Stick-slip magnitude f(s), slope f'(s) and potential phi(s) = int_0^s f
+ * at the speed s >= 0 (phi may be NULL). */
+void ff_stickslip(const ff_friction *fr, double s, double *f, double *df,
+                  double *phi);
+
+/* Patterned coefficient eta at distance d from the edge. */
+double ff_patterned_eta(const ff_friction *fr, double d);
 
 /* Traction of the passive friction at v (eval when passive is NULL). */
 void ff_friction_passive(const ff_friction *fr, const ff_fpoint *p,

@@ -27,7 +27,8 @@ typedef struct {
 } key_def;
 
 static const char *const edge_names[] = {"tension", "traction", "mixed", NULL};
-static const char *const friction_names[] = {"uniform", "density", NULL};
+static const char *const friction_names[] = {"uniform", "density",
+                                             "stickslip", "patterned", NULL};
 static const char *const init_names[] = {"rest", "reference", NULL};
 static const char *const mode_names[] = {"transient", "steady", NULL};
 static const char *const solver_names[] = {"coupled", "spd", NULL};
@@ -51,8 +52,27 @@ static const key_def keys[] = {
     {"model", "eos_exponent", FF_KEY_REAL, OFF(eos_exp), 0, 1.5, 0, INF, 1, 0,
      NULL, "p in g(rho) = 1 - rho^p: 1.5 (g, default) or 2 (g2)"},
     {"model", "friction", FF_KEY_CHOICE, OFF(friction), 0, FF_FRICTION_UNIFORM,
-     0, 0, 0, 0, friction_names, "friction law: uniform (-eta v) or density "
-     "(-eta rho v)"},
+     0, 0, 0, 0, friction_names, "friction law: uniform (-eta v), density (-eta rho v), "
+     "stickslip (bilinear in |v|, [friction] zeta_stick, zeta_slip, vstar, "
+     "corner) or patterned (eta_p in a band along the edge, eta_i = zeta "
+     "inside, [friction] contrast, band, transition)"},
+    {"friction", "zeta_stick", FF_KEY_REAL, OFF(zeta_stick), 0, 100, 0, INF, 1,
+     0, NULL, "stick-slip: slope R0^2 eta1/mu of |f| below (1-corner) v*"},
+    {"friction", "zeta_slip", FF_KEY_REAL, OFF(zeta_slip), 0, 0.01, 0, INF, 1,
+     0, NULL, "stick-slip: slope R0^2 eta2/mu of |f| above v*"},
+    {"friction", "vstar", FF_KEY_REAL, OFF(vstar), 0, 1e-3, 0, INF, 1, 0, NULL,
+     "stick-slip: threshold speed v*/(R0 k/mu)"},
+    {"friction", "corner", FF_KEY_REAL, OFF(corner), 0, 0.1, 0, 1, 1, 0, NULL,
+     "stick-slip: the slope goes from eta1 to eta2 on [(1-corner) v*, v*] "
+     "(cubic smoothstep of the slope: |f| is C2)"},
+    {"friction", "contrast", FF_KEY_REAL, OFF(contrast), 0, 1, 0, INF, 1, 0,
+     NULL, "patterned: eta_p/eta_i, the band's friction over the interior's"},
+    {"friction", "band", FF_KEY_REAL, OFF(band), 0, 0.1, 0, 1, 1, 0, NULL,
+     "patterned: width of the peripheral band (distance to the current "
+     "edge, units of R0) where the friction is eta_p"},
+    {"friction", "transition", FF_KEY_REAL, OFF(transition), 0, 0.04, 0, 1, 1,
+     0, NULL, "patterned: width over which eta steps from eta_p to eta_i "
+     "(cubic smoothstep centred on the band's inner boundary)"},
     {"mesh", "h", FF_KEY_REAL, OFF(h), 1, 0, 0, 1, 1, 0, NULL,
      "bulk element size"},
     {"mesh", "h_edge", FF_KEY_REAL, OFF(h_edge), 0, -1, -INF, 1, 0, 0, NULL,
@@ -122,7 +142,7 @@ static const key_def keys[] = {
 };
 
 #define NKEYS ((int)(sizeof keys / sizeof keys[0]))
-_Static_assert(sizeof keys / sizeof keys[0] <= 64, "ff_scene.line[] too short");
+_Static_assert(sizeof keys / sizeof keys[0] <= 96, "ff_scene.line[] too short");
 
 typedef struct {
     ff_scene *s;

@@ -11,7 +11,12 @@
 #include "ff_err.h"
 
 typedef enum { FF_EDGE_TENSION, FF_EDGE_TRACTION, FF_EDGE_MIXED } ff_edge_kind;
-typedef enum { FF_FRICTION_UNIFORM, FF_FRICTION_DENSITY } ff_friction_kind;
+typedef enum {
+    FF_FRICTION_UNIFORM,
+    FF_FRICTION_DENSITY,
+    FF_FRICTION_STICKSLIP,
+    FF_FRICTION_PATTERNED
+} ff_friction_kind;
 typedef enum { FF_INIT_REST, FF_INIT_REFERENCE } ff_init_kind;
 typedef enum { FF_MODE_TRANSIENT, FF_MODE_STEADY } ff_mode_kind;
 typedef enum { FF_SOLVER_COUPLED, FF_SOLVER_SPD } ff_solver_kind;
@@ -26,6 +31,14 @@ typedef struct {
     double eos_exp;   /* exponent p of g(rho) = 1 - rho^p                  */
     ff_edge_kind edge;
     ff_friction_kind friction;
+    /* [friction] -- parameters of the non-uniform laws */
+    double zeta_stick; /* stick-slip: R0^2 eta1/mu below the threshold     */
+    double zeta_slip;  /* stick-slip: R0^2 eta2/mu above the threshold     */
+    double vstar;      /* stick-slip: threshold speed, units of R0 k/mu      */
+    double corner;     /* stick-slip: the slope changes on [(1-c)v*, v*]    */
+    double contrast;   /* patterned: eta_p/eta_i (eta_i = model.zeta)       */
+    double band;       /* patterned: width of the peripheral band / R0     */
+    double transition; /* patterned: width of the smooth step / R0         */
     /* [mesh] */
     double h;         /* bulk element size                                 */
     double h_edge;    /* element size at the edge                          */
@@ -57,7 +70,7 @@ typedef struct {
     /* bookkeeping */
     char path[512];   /* scene file it was read from                        */
     char *text;       /* the scene file verbatim (owned)                    */
-    int line[64];     /* line of table key k in path; -1: command line;
+    int line[96];     /* line of table key k in path; -1: command line;
                          0: not given (default used)                     */
 } ff_scene;
 

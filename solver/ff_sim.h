@@ -76,6 +76,9 @@ typedef struct {
     double *R, *load;        /* 2 nn each: residual, edge load             */
     double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
     double *u;               /* 2 nn mesh velocity                         */
+    double *dist;            /* nn distance to the edge (friction laws with
+                                uses_distance), of the positions last
+                                passed to ff_friction_prepare               */
     double *nrm;             /* 2 nb vertex normals                        */
     double *tau;             /* nb tangential redistribution speeds        */
     double *x_new, *rho_new; /* the step's iterate: positions, density     */
@@ -144,6 +147,10 @@ int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
 int ff_motion_init(ff_sim *sim, ff_err *err);
 /* Outward unit vertex normals of the edge loop (2 nb). */
 void ff_vertex_normals(const ff_mesh *m, double *nrm);
+
+/* What the friction law needs of the positions x before it is evaluated
+ * (the nodal distance to the edge for the patterned law). */
+void ff_friction_prepare(ff_sim *sim, const double *x);
 
 /* Element kernels (ff_assemble.c): gradients of the P1 basis, returns the
  * signed area; 6x6 viscous matrix int 2 eps(u):eps(w). */

@@ -132,7 +132,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         }
         memcpy(z_ok, z, 3 * nn * sizeof *z);
         double t1 = now();
-        int refresh = (it - 1) % s->refactor == 0;
+        int refresh = (it - 1) % s->refactor == 0 || !sim->friction.linear;
         if (refresh)
             FF_TRY(ff_assemble_coupled(sim, dt, sim->v_step, sim->rho_new,
                                        sim->x_new, sim->u, err));

@@ -41,29 +41,34 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/* Nodal friction traction f_fr(v_i) at the nodes (for pictures). */
-static void nodal_friction(const ff_sim *sim, double *f)
+/* Nodal friction traction f_fr(v_i) and tangent coefficient d|f|/d|v|
+ * at the nodes (for pictures). */
+static void nodal_friction(ff_sim *sim, double *f, double *eta_t)
 {
+    ff_friction_prepare(sim, sim->mesh.x);
     for (int i = 0; i < sim->mesh.nn; i++) {
-        ff_fpoint p = {sim->mesh.x[2 * i], sim->mesh.x[2 * i + 1], sim->rho[i]};
+        ff_fpoint p = {sim->mesh.x[2 * i], sim->mesh.x[2 * i + 1], sim->rho[i],
+                       sim->dist[i]};
         double K[4];
         sim->friction.eval(&sim->friction, &p, sim->v + 2 * i, f + 2 * i, K);
+        eta_t[i] = sim->friction.coef(&sim->friction, &p, sim->v + 2 * i);
     }
 }
 
 static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
-                          const ff_sim *sim, ff_err *err)
+                          ff_sim *sim, ff_err *err)
 {
     char g[160];
     snprintf(g, sizeof g, "%s/snap_%d", curve, k);
     const ff_mesh *m = &sim->mesh;
-    double *f = malloc(2 * (size_t)m->nn * sizeof *f);
+    double *f = malloc(3 * (size_t)m->nn * sizeof *f), *eta_t = f + 2 * m->nn;
     if (!f) return ff_err_set(err, FF_ENOMEM, "snapshot: out of memory");
-    nodal_friction(sim, f);
+    nodal_friction(sim, f, eta_t);
     int rc = ff_h5_write_mesh(h, g, m, err);
     if (!rc) rc = ff_h5_write_array(h, g, "v", sim->v, m->nn, 2, err);
     if (!rc) rc = ff_h5_write_array(h, g, "rho", sim->rho, m->nn, 1, err);
     if (!rc) rc = ff_h5_write_array(h, g, "f_fr", f, m->nn, 2, err);
+    if (!rc) rc = ff_h5_write_array(h, g, "eta_t", eta_t, m->nn, 1, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "value", value, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "V", sim->diag.V, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "E", sim->diag.E, err);
