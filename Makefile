@@ -48,16 +48,27 @@ $(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5)
 	sh figures/merge.sh $$@ $$^
 endef
 
-$(eval $(call panel,fig2a))     # Fig. 2(a): uniform friction
-$(eval $(call panel,ci_fig2a))  # the same, cheap, for make check
+$(eval $(call panel,fig2a))      # Fig. 2(a): uniform friction
+$(eval $(call panel,fig2b))      # Fig. 2(b): stick-slip friction
+$(eval $(call panel,fig2c))      # Fig. 2(c): patterned friction
+$(eval $(call panel,fig2c_ncc))  # Fig. 2(c) at the neural-crest estimate
+$(eval $(call panel,fig2c_band)) # Fig. 2(c): band and transition widths
+$(eval $(call panel,ci_fig2a))   # cheap versions for make check
+$(eval $(call panel,ci_fig2b))
+$(eval $(call panel,ci_fig2c))
 
-$(BUILD)/figures/fig2a.pdf: $(BUILD)/fig2a.h5 $(BUILD)/ffplot
-	@mkdir -p $(@D)
-	$(BUILD)/ffplot fig2a $< $(BUILD)/figures/fig2a
+# figure(NAME): build/NAME.h5 -> build/figures/NAME.pdf + .png
+define figure
+$(BUILD)/figures/$(1).pdf: $(BUILD)/$(1).h5 $(BUILD)/ffplot
+	@mkdir -p $$(@D)
+	$(BUILD)/ffplot $(1) $$< $(BUILD)/figures/$(1)
+endef
+FIGURES := fig2a fig2b fig2c fig2c_band
+$(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 
-figures: deps $(BUILD)/figures/fig2a.pdf
+figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
-$(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h
+$(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h | $(BUILD)/obj
 	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
 	    $(LDLIBS) -lplplot -o $@
 all: $(BUILD)/ffsim $(BUILD)/ffsweep
@@ -111,8 +122,8 @@ bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 claims: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
 	$(BUILD)/claims_fig2a paper/claims_fig2a.tsv $(BUILD)/ci_fig2a.h5
 
-$(BUILD)/claims_fig2a: tests/claims_fig2a.c figures/panel.c figures/panel.h
-	$(CC) $(CFLAGS) -Ifigures tests/claims_fig2a.c figures/panel.c $(LDLIBS) -o $@
+$(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
+	$(CC) $(CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
 unit: $(BUILD)/ffsim $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done

@@ -1,13 +1,16 @@
 /* ffplot: render a figure panel from its HDF5 file (headless, PLplot with
  * the cairo drivers: vector PDF and PNG).
  *
- *   ffplot fig2a PANEL.h5 OUTBASE      -> OUTBASE.pdf, OUTBASE.png
+ *   ffplot KIND PANEL.h5 OUTBASE      -> OUTBASE.pdf, OUTBASE.png
+ *   ffplot stats PANEL.h5             cost and error estimates per curve
  *
- * fig2a: E (log) and signed V (linear) against zeta (log), one line per
- * curve with the error estimate as bars, unconverged points as red
- * crosses (never joined), and the two snapshot maps of the curve that has
- * them: normalised density rho/rho* (white at rho*, blue below, red above)
- * with cluster-frame velocity arrows. */
+ * Every kind: E (log) and signed V (linear) against the swept parameter,
+ * one line per curve with the error estimate as bars, unconverged points
+ * as red crosses (never joined), and up to two snapshots: normalised
+ * density rho/rho* (white at rho*, blue below, red above) with cluster-
+ * frame velocity arrows and, for the friction panels, the tangent friction
+ * coefficient (log10, viridis) with the friction traction as blue arrows.
+ * The kinds (table kinds[]) differ in the parameter and the maps. */
 #include <hdf5.h>
 #include <hdf5_hl.h>
 #include <math.h>
@@ -18,6 +21,39 @@
 
 #include "panel.h"
 #include "plot.h"
+
+/* What distinguishes the panels: the swept parameter and the maps. */
+typedef struct {
+    const char *name;
+    const char *xlabel;  /* PLplot escapes */
+    const char *sym;     /* the parameter in snapshot titles */
+    int xlog;
+    int coef_map;        /* 1: friction coefficient map with friction arrows */
+    int best_only;       /* snapshots: only those at each curve's best E */
+} panel_kind;
+
+static const panel_kind kinds[] = {
+    {"fig2a", "#gz = R#u2#d#gy/#gm", "#gz", 1, 0, 0},
+    {"fig2b", "v#u*#d / (R k/#gm)", "v#u*#d", 1, 1, 1},
+    {"fig2c", "#gy#dp#u/#gy#di#u", "#gy#dp#u/#gy#di#u", 1, 1, 0},
+    {"fig2c_band", "band width / R#d0#u", "band", 0, 0, 0},
+};
+
+/* Viewport and square world window around the snapshot's cluster; r the
+ * half width of the window. */
+static void frame_window(const snapshot *s, double vx0, double vx1, double vy0,
+                         double vy1, double *r)
+{
+    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+    for (int i = 0; i < s->nn; i++) {
+        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
+        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
+    }
+    double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
+    *r = 0.55 * fmax(xmax - xmin, ymax - ymin);
+    plvpas(vx0, vx1, vy0, vy1, 1.0);
+    plwind(cx - *r, cx + *r, cy - *r, cy + *r);
+}
 
 /* colours of the curves: nu from light to dark blue, alpha variants red */
 static void curve_style(const curve *c, int *col, int *style)
@@ -31,8 +67,10 @@ static void curve_style(const curve *c, int *col, int *style)
     *style = al < 0.4 ? 2 : al < 0.75 ? 1 : 3; /* dashed, solid, dotted */
 }
 
-static void draw_curves(const curve *cs, int nc, int which, double vx0, double vx1,
-                        double vy0, double vy1)
+#define X(v) (pk->xlog ? log10(v) : (v))
+
+static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which,
+                        double vx0, double vx1, double vy0, double vy1)
 {
     double ylo = HUGE_VAL, yhi = -HUGE_VAL, xlo = HUGE_VAL, xhi = -HUGE_VAL;
     for (int k = 0; k < nc; k++)
@@ -46,11 +84,11 @@ static void draw_curves(const curve *cs, int nc, int which, double vx0, double v
     if (which) {
         yhi = fmax(yhi, 0);
         double pad = 0.05 * (yhi - ylo);
-        plot_axes(vx0, vx1, vy0, vy1, log10(xlo), log10(xhi), ylo - pad, yhi + pad, 1, 0,
-                  "#gz = R#u2#d#gy/#gm", "V / (R k/#gm)", "");
+        plot_axes(vx0, vx1, vy0, vy1, X(xlo), X(xhi), ylo - pad, yhi + pad, pk->xlog, 0,
+                  pk->xlabel, "V / (R k/#gm)", "");
     } else {
-        plot_axes(vx0, vx1, vy0, vy1, log10(xlo), log10(xhi), floor(log10(ylo)) - 1.5, /* legend room */
-                  ceil(log10(yhi)), 1, 1, "", "Lighthill efficiency #fiE", "");
+        plot_axes(vx0, vx1, vy0, vy1, X(xlo), X(xhi), floor(log10(ylo)) - 1.5, /* legend room */
+                  ceil(log10(yhi)), pk->xlog, 1, "", "Lighthill efficiency #fiE", "");
     }
     for (int k = 0; k < nc; k++) {
         const curve *c = &cs[k];
@@ -61,7 +99,7 @@ static void draw_curves(const curve *cs, int nc, int which, double vx0, double v
         for (int i = 0; i < c->n; i++) {
             double val = which ? c->V[i] : c->E[i], e = which ? c->Ve[i] : c->Ee[i];
             if (!c->conv[i] || (!which && !(val > 0))) continue;
-            x[m] = log10(c->x[i]);
+            x[m] = X(c->x[i]);
             y[m] = which ? val : log10(val);
             lo[m] = which ? val - e : log10(fmax(val - e, 1e-300 + 0.01 * val));
             hi[m] = which ? val + e : log10(val + e);
@@ -77,13 +115,13 @@ static void draw_curves(const curve *cs, int nc, int which, double vx0, double v
         for (int i = 0; i < c->n; i++)
             if (!c->conv[i]) { /* unconverged: red cross, not joined */
                 plcol0(3);
-                PLFLT px = log10(c->x[i]);
+                PLFLT px = X(c->x[i]);
                 PLFLT py = which ? c->V[i] : log10(fmax(c->E[i], 1e-300));
                 plpoin(1, &px, &py, 5);
             }
     }
     if (which) { /* zero line */
-        PLFLT zx[2] = {log10(xlo), log10(xhi)}, zy[2] = {0, 0};
+        PLFLT zx[2] = {X(xlo), X(xhi)}, zy[2] = {0, 0};
         plcol0(1); pllsty(2); plline(2, zx, zy); pllsty(1);
     }
 }
@@ -112,24 +150,23 @@ static void draw_legend(const curve *cs, int nc)
              NULL, NULL, NULL, NULL, lc, ls, lw, NULL, NULL, NULL, NULL);
 }
 
-static void draw_snapshot(const snapshot *s, double vx0, double vx1, double vy0, double vy1,
-                          double rlo, double rhi)
+/* Density rho/rho* (diverging, white at rho*) with cluster-frame velocity
+ * arrows. */
+static void draw_density(const panel_kind *pk, const snapshot *s, double vx0,
+                         double vx1, double vy0, double vy1, double rlo, double rhi)
 {
-    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL, vmax = 0;
+    double vmax = 0, r;
     double *rn = malloc((size_t)s->nn * sizeof *rn), *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
     for (int i = 0; i < s->nn; i++) {
-        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
-        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
         rn[i] = s->rho[i] / s->rho_star;
         vc[2 * i] = s->v[2 * i];
         vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
         vmax = fmax(vmax, hypot(vc[2 * i], vc[2 * i + 1]));
     }
-    double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax), r = 0.55 * fmax(xmax - xmin, ymax - ymin);
-    char title[128];
-    snprintf(title, sizeof title, "#gz = %g, max|v#dc#u| = %.2e", s->value, vmax);
-    plvpas(vx0, vx1, vy0, vy1, 1.0);
-    plwind(cx - r, cx + r, cy - r, cy + r);
+    char title[160];
+    snprintf(title, sizeof title, "%s = %.3g, #fiE#fn = %.2g, max|v#dc#u| = %.2e", pk->sym,
+             s->value, s->E, vmax);
+    frame_window(s, vx0, vx1, vy0, vy1, &r);
     plot_diverging();
     plot_field(s->nt, s->tri, s->x, rn, rlo, rhi);
     plcol0(1);
@@ -142,33 +179,74 @@ static void draw_snapshot(const snapshot *s, double vx0, double vx1, double vy0,
     free(vc);
 }
 
-static void render_fig2a(hid_t f, const char *file, const char *dev, const char *out)
+/* log10 of the tangent friction coefficient (viridis) with the friction
+ * traction f_fr as blue arrows. */
+static void draw_coef(const snapshot *s, double vx0, double vx1, double vy0,
+                      double vy1, double clo, double chi)
+{
+    double fm = 0, r;
+    double *lc = malloc((size_t)s->nn * sizeof *lc);
+    for (int i = 0; i < s->nn; i++) {
+        lc[i] = log10(s->eta_t[i]);
+        fm = fmax(fm, hypot(s->f_fr[2 * i], s->f_fr[2 * i + 1]));
+    }
+    frame_window(s, vx0, vx1, vy0, vy1, &r);
+    plot_viridis();
+    plot_field(s->nt, s->tri, s->x, lc, clo, chi);
+    plcol0(1);
+    plot_loop(s->nb, s->bnd, s->x);
+    plscol0(5, 40, 90, 255);
+    plcol0(5);
+    plot_arrows(s->nn, s->x, s->f_fr, fm > 0 ? 0.12 * r / fm : 0, 3, 0.025 * r);
+    plcol0(1);
+    char title[96];
+    snprintf(title, sizeof title, "friction: max|f#dfr#u| = %.2e", fm);
+    pllab("", "", title);
+    plot_colorbar(clo, chi, "log#d10#u #gy#dt#u R#u2#d/#gm");
+    free(lc);
+}
+
+static void render(const panel_kind *pk, hid_t f, const char *file, const char *dev,
+                   const char *out)
 {
     static curve cs[MAXC];
-    int nc = panel_curves(f, file, cs), snapc = -1;
-    for (int k = 0; k < nc; k++)
-        if (cs[k].has_snap) snapc = k;
+    int nc = panel_curves(f, file, cs);
     plot_open(dev, out, 1400, 800, NULL);
     plschr(0, 0.65);
     plscol0(3, 220, 20, 20);
-    draw_curves(cs, nc, 0, 0.10, 0.52, 0.56, 0.95);
+    draw_curves(pk, cs, nc, 0, 0.10, 0.50, 0.56, 0.95);
     draw_legend(cs, nc); /* small, in the empty low-E corner */
-    draw_curves(cs, nc, 1, 0.10, 0.52, 0.10, 0.47);
-    if (snapc >= 0) {
-        snapshot s[2];
-        double rlo = HUGE_VAL, rhi = -HUGE_VAL;
-        for (int k = 0; k < 2; k++) {
-            panel_snapshot(f, file, cs[snapc].name, k, &s[k]);
-            for (int i = 0; i < s[k].nn; i++) {
-                rlo = fmin(rlo, s[k].rho[i] / s[k].rho_star);
-                rhi = fmax(rhi, s[k].rho[i] / s[k].rho_star);
+    draw_curves(pk, cs, nc, 1, 0.10, 0.50, 0.10, 0.47);
+    /* at most two snapshots, one per row */
+    snapshot s[2];
+    int ns = 0;
+    for (int k = 0; k < nc && ns < 2; k++)
+        for (int j = 0; j < cs[k].n_snap && ns < 2; j++) {
+            panel_snapshot(f, file, cs[k].name, j, &s[ns]);
+            if (pk->best_only && !s[ns].best) panel_snapshot_free(&s[ns]);
+            else ns++;
+        }
+    double rlo = HUGE_VAL, rhi = -HUGE_VAL, clo = HUGE_VAL, chi = -HUGE_VAL;
+    for (int k = 0; k < ns; k++)
+        for (int i = 0; i < s[k].nn; i++) {
+            rlo = fmin(rlo, s[k].rho[i] / s[k].rho_star);
+            rhi = fmax(rhi, s[k].rho[i] / s[k].rho_star);
+            if (s[k].eta_t) {
+                clo = fmin(clo, log10(s[k].eta_t[i]));
+                chi = fmax(chi, log10(s[k].eta_t[i]));
             }
         }
-        double d = fmax(rhi - 1, 1 - rlo); /* white-centred range around rho* */
-        for (int k = 0; k < 2; k++) {
-            draw_snapshot(&s[k], 0.58, 0.90, k ? 0.08 : 0.53, k ? 0.46 : 0.91, 1 - d, 1 + d);
-            panel_snapshot_free(&s[k]);
+    if (chi - clo < 1e-3) { clo -= 0.5; chi += 0.5; } /* uniform coefficient */
+    double d = fmax(rhi - 1, 1 - rlo); /* white-centred range around rho* */
+    for (int k = 0; k < ns; k++) {
+        double y0 = k ? 0.08 : 0.53, y1 = k ? 0.46 : 0.91;
+        if (pk->coef_map && s[k].eta_t && s[k].f_fr) {
+            draw_density(pk, &s[k], 0.55, 0.74, y0, y1, 1 - d, 1 + d);
+            draw_coef(&s[k], 0.79, 0.95, y0, y1, clo, chi);
+        } else {
+            draw_density(pk, &s[k], 0.58, 0.90, y0, y1, 1 - d, 1 + d);
         }
+        panel_snapshot_free(&s[k]);
     }
     plot_close();
 }
@@ -214,8 +292,12 @@ static int stats(const char *file)
 int main(int argc, char **argv)
 {
     if (argc == 3 && !strcmp(argv[1], "stats")) return stats(argv[2]);
-    if (argc != 4 || strcmp(argv[1], "fig2a")) {
-        fprintf(stderr, "usage: ffplot fig2a PANEL.h5 OUTBASE | ffplot stats PANEL.h5\n");
+    const panel_kind *pk = NULL;
+    for (size_t k = 0; argc == 4 && k < sizeof kinds / sizeof kinds[0]; k++)
+        if (!strcmp(argv[1], kinds[k].name)) pk = &kinds[k];
+    if (!pk) {
+        fprintf(stderr, "usage: ffplot KIND PANEL.h5 OUTBASE | ffplot stats PANEL.h5\n"
+                        "  KIND: fig2a fig2b fig2c fig2c_band\n");
         return 2;
     }
     hid_t f = panel_open(argv[2]);
@@ -225,7 +307,7 @@ int main(int argc, char **argv)
     const char *devs[2] = {"pdfcairo", "pngcairo"}, *outs[2] = {pdf, png};
     for (int k = 0; k < 2; k++) {
         snprintf(tmp, sizeof tmp, "%s.tmp", outs[k]);
-        render_fig2a(f, argv[2], devs[k], tmp);
+        render(pk, f, argv[2], devs[k], tmp);
         if (rename(tmp, outs[k])) { perror(outs[k]); return 6; }
     }
     H5Fclose(f);

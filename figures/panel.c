@@ -65,8 +65,11 @@ static void read_curve(hid_t f, const char *file, const char *name, curve *c)
     RD(x, "value"); c->n = n;
     RD(V, "V"); RD(E, "E"); RD(Ve, "V_err"); RD(Ee, "E_err"); RD(conv, "converged");
     RD(fact, "factorizations"); RD(wall, "wall"); RD(steps, "steps"); RD(wall_coarse, "wall_coarse");
-    snprintf(p, sizeof p, "/%.63s/snap_0", name);
-    c->has_snap = H5Lexists(f, p, H5P_DEFAULT) > 0;
+    for (c->n_snap = 0;; c->n_snap++) {
+        snprintf(p, sizeof p, "/%.63s/snap_%d", name, c->n_snap);
+        if (H5Lexists(f, p, H5P_DEFAULT) <= 0) break;
+    }
+    c->has_snap = c->n_snap > 0;
 }
 
 static void *read_any(hid_t f, const char *file, const char *path, int is_int, int *rows)
@@ -93,10 +96,21 @@ void panel_snapshot(hid_t f, const char *file, const char *curve_name, int k, sn
     snprintf(p, sizeof p, "%s/rho", g); s->rho = read_any(f, file, p, 0, &s->nn);
     snprintf(p, sizeof p, "%s/tri", g); s->tri = read_any(f, file, p, 1, &s->nt);
     snprintf(p, sizeof p, "%s/bnd", g); s->bnd = read_any(f, file, p, 1, &s->nb);
+    int rows;
+    s->f_fr = s->eta_t = NULL;
+    snprintf(p, sizeof p, "%s/f_fr", g);
+    if (H5Lexists(f, p, H5P_DEFAULT) > 0) s->f_fr = read_any(f, file, p, 0, &rows);
+    snprintf(p, sizeof p, "%s/eta_t", g);
+    if (H5Lexists(f, p, H5P_DEFAULT) > 0) s->eta_t = read_any(f, file, p, 0, &rows);
+    double best = 0;
     if (H5LTget_attribute_double(f, g, "value", &s->value) < 0 ||
         H5LTget_attribute_double(f, g, "V", &s->V) < 0 ||
+        H5LTget_attribute_double(f, g, "E", &s->E) < 0 ||
         H5LTget_attribute_double(f, g, "rho_star", &s->rho_star) < 0)
         fail(file, g);
+    if (H5Aexists_by_name(f, g, "best", H5P_DEFAULT) > 0)
+        H5LTget_attribute_double(f, g, "best", &best);
+    s->best = best != 0;
 }
 
 
@@ -122,6 +136,7 @@ int panel_curves(hid_t f, const char *file, curve *cs)
 void panel_snapshot_free(snapshot *s)
 {
     free(s->x); free(s->v); free(s->rho); free(s->tri); free(s->bnd);
+    free(s->f_fr); free(s->eta_t);
 }
 
 int panel_find(const curve *cs, int nc, double nu, double alpha)

@@ -14,13 +14,16 @@ typedef struct {
     double x[MAXN], V[MAXN], E[MAXN], Ve[MAXN], Ee[MAXN], conv[MAXN];
     double fact[MAXN], wall[MAXN], steps[MAXN], wall_coarse[MAXN];
     int has_snap;
+    int n_snap;  /* snapshots snap_0 .. snap_{n_snap-1} */
 } curve;
 
 typedef struct {
     int nn, nt, nb;
     double *x, *v, *rho;
+    double *f_fr, *eta_t; /* NULL when the file has none */
     int *tri, *bnd;
-    double value, V, rho_star;
+    double value, V, E, rho_star;
+    int best;             /* the curve's point of largest E */
 } snapshot;
 
 /* Open a panel file read-only; exits with a message naming the file. */

@@ -92,7 +92,14 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             return FF_OK;
         }
         if (!strcmp(name, "snapshots")) {
-            if (number_list(value, cv->snap, 8, &cv->n_snap))
+            char buf[2048], *best;
+            snprintf(buf, sizeof buf, "%s", value);
+            if ((best = strstr(buf, "best"))) {
+                cv->snap_best = 1;
+                memset(best, ' ', 4);
+                if (strspn(buf, " \t,") == strlen(buf)) return FF_OK;
+            }
+            if (number_list(buf, cv->snap, 8, &cv->n_snap))
                 return ff_err_set(err, FF_EINPUT, "%s:%d: %s.snapshots: '%s' is "
                                   "not a list of numbers", file, line, section, value);
             return FF_OK;

@@ -5,7 +5,8 @@
  *                  coarsen = mesh factor of the error-estimate solve;
  *                  order = convergence order used to extrapolate it
  *   [curve NAME]   section.key = value overrides for one curve; label;
- *                  snapshots = values whose fields are written
+ *                  snapshots = values whose fields are written, and/or
+ *                  the word best: the converged point of largest E
  * Each curve is one continuation: every point starts from the previous
  * steady state. */
 #ifndef FF_SWEEP_H
@@ -24,6 +25,7 @@ typedef struct {
     int n_over;
     double snap[8];
     int n_snap;
+    int snap_best; /* also write the converged point of largest E */
 } ff_curve;
 
 typedef struct {

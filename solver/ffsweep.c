@@ -14,7 +14,8 @@
  *           rejected, iterations, factorizations, wall, res_rho, res_shape,
  *           res_V (1-D, one entry per value)
  *   /NAME/snap_K  fields of the fine solve at snapshot K: x, tri, bnd, v,
- *           rho, f_fr; attrs value, V, E, rho_star
+ *           rho, f_fr, eta_t (tangent friction coefficient); attrs value, V,
+ *           E, rho_star, best (1 for the snapshot of largest E)
  *   /scene, /provenance as for ffsim. */
 #include <math.h>
 #include <stdio.h>
@@ -56,7 +57,7 @@ static void nodal_friction(ff_sim *sim, double *f, double *eta_t)
 }
 
 static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
-                          ff_sim *sim, ff_err *err)
+                          int best, ff_sim *sim, ff_err *err)
 {
     char g[160];
     snprintf(g, sizeof g, "%s/snap_%d", curve, k);
@@ -70,11 +71,36 @@ static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
     if (!rc) rc = ff_h5_write_array(h, g, "f_fr", f, m->nn, 2, err);
     if (!rc) rc = ff_h5_write_array(h, g, "eta_t", eta_t, m->nn, 1, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "value", value, err);
+    if (!rc) rc = ff_h5_attr_real(h, g, "best", best, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "V", sim->diag.V, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "E", sim->diag.E, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "rho_star", sim->rho_star, err);
     free(f);
     return rc;
+}
+
+/* The converged state of largest E met so far along a curve. */
+typedef struct {
+    int i;          /* its index in the sweep, -1: none yet */
+    double E;
+    double *x, *v, *rho;
+} best_state;
+
+static int best_keep(best_state *b, const ff_sim *sim, int i, ff_err *err)
+{
+    size_t nn = (size_t)sim->mesh.nn;
+    if (!b->x) {
+        b->x = malloc(5 * nn * sizeof(double));
+        if (!b->x) return ff_err_set(err, FF_ENOMEM, "best snapshot: out of memory");
+        b->v = b->x + 2 * nn;
+        b->rho = b->v + 2 * nn;
+    }
+    memcpy(b->x, sim->mesh.x, 2 * nn * sizeof(double));
+    memcpy(b->v, sim->v, 2 * nn * sizeof(double));
+    memcpy(b->rho, sim->rho, nn * sizeof(double));
+    b->i = i;
+    b->E = sim->diag.E;
+    return FF_OK;
 }
 
 /* Steady states along the curve; res[NCOL][n] filled; snapshots written
@@ -85,6 +111,7 @@ static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
 {
     ff_sim sim;
     int live = 0, snap = 0;
+    best_state best = {-1, -HUGE_VAL, NULL, NULL, NULL};
     double t0 = now();
     int tty = isatty(2);
     for (int i = 0; i < w->n_values; i++) {
@@ -114,7 +141,9 @@ static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
         }
         for (int k = 0; h && k < cv->n_snap; k++)
             if (fabs(cv->snap[k] - w->values[i]) <= 1e-9 * fabs(cv->snap[k]))
-                FF_TRY(write_snapshot(h, cv->name, snap++, w->values[i], &sim, err));
+                FF_TRY(write_snapshot(h, cv->name, snap++, w->values[i], 0, &sim, err));
+        if (h && cv->snap_best && rep.converged && sim.diag.E > best.E)
+            FF_TRY(best_keep(&best, &sim, i, err));
         if (tty) {
             double el = now() - t0;
             fprintf(stderr, "\rffsweep %s %s: %d/%d points, %.0f s elapsed, "
@@ -127,8 +156,25 @@ static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
         }
     }
     if (tty) fprintf(stderr, "\n");
+    int rc = FF_OK;
+    if (best.i >= 0) { /* the state of largest E back into a live sim */
+        char set[128];
+        snprintf(set, sizeof set, "%s=%.17g", w->param, w->values[best.i]);
+        rc = ff_scene_set(s, set, err);
+        if (!rc) rc = live ? ff_sim_update_model(&sim, err) : ff_sim_init(&sim, s, err);
+        live = live || !rc;
+        if (!rc) {
+            size_t nn = (size_t)sim.mesh.nn;
+            memcpy(sim.mesh.x, best.x, 2 * nn * sizeof(double));
+            memcpy(sim.v, best.v, 2 * nn * sizeof(double));
+            memcpy(sim.rho, best.rho, nn * sizeof(double));
+            ff_diag_compute(&sim, sim.rho, 0.0);
+            rc = write_snapshot(h, cv->name, snap++, w->values[best.i], 1, &sim, err);
+        }
+    }
+    free(best.x);
     if (live) ff_sim_free(&sim);
-    return FF_OK;
+    return rc;
 }
 
 static int usage(void)

@@ -12,24 +12,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "panel.h"
+#include "claims.h"
 
 static curve cs[MAXC];
 static int nc;
 
-/* log-log interpolation of E (which = 0) or V (1) of curve k at zeta z */
-static double at(int k, double z, int which)
-{
-    const curve *c = &cs[k];
-    for (int i = 0; i + 1 < c->n; i++)
-        if (z >= c->x[i] * (1 - 1e-12) && z <= c->x[i + 1] * (1 + 1e-12)) {
-            double t = log(z / c->x[i]) / log(c->x[i + 1] / c->x[i]);
-            double a = which ? c->V[i] : c->E[i], b = which ? c->V[i + 1] : c->E[i + 1];
-            if (which) return a + t * (b - a);
-            return exp(log(a) + t * (log(b) - log(a)));
-        }
-    return NAN;
-}
+static double at(int k, double z, int which) { return claims_at(&cs[k], z, which, 1); }
 
 static double slope(int k, double z0, double z1)
 {
@@ -111,106 +99,89 @@ static double rear(const snapshot *s)
     return (s->x[2 * best + 1] - 0.5 * (ymin + ymax)) / (0.5 * (ymax - ymin));
 }
 
+static snapshot lo, hi;
+static int n01, n04, a025, a1;
+
+static int eval(const char *id, double tol, double *m, int *pass)
+{
+    if (!strcmp(id, "V_negative")) {
+        *m = -1e300;
+        for (int k = 0; k < nc; k++)
+            for (int i = 0; i < cs[k].n; i++)
+                if (cs[k].conv[i]) *m = fmax(*m, cs[k].V[i] + cs[k].Ve[i]);
+        *pass = *m < tol;
+    } else if (!strcmp(id, "E_flat_low")) {
+        *m = 0;
+        for (int k = 0; k < nc; k++) *m = fmax(*m, fabs(slope(k, 0.01, 0.1)));
+        *pass = *m < tol;
+    } else if (!strcmp(id, "E_powerlaw_high")) {
+        double s = 0;
+        for (int k = 0; k < nc; k++) s += slope(k, 10, 100) / nc;
+        *m = s;
+        *pass = fabs(s + 0.8) <= tol;
+    } else if (!strcmp(id, "E_nu_fourfold") || !strcmp(id, "E_alpha_fourfold")) {
+        int a = id[2] == 'n' ? n01 : a025, b = id[2] == 'n' ? n04 : a1;
+        *m = 1e300;
+        for (int i = 0; i < cs[a].n; i++) *m = fmin(*m, cs[b].E[i] / cs[a].E[i]);
+        *pass = *m > tol;
+    } else if (!strcmp(id, "E_range_ncc") || !strcmp(id, "V_range_ncc")) {
+        int isV = id[0] == 'V';
+        double lo_b = isV ? 1e-6 : 1e-7, hi_b = isV ? 1e-3 : 1e-4;
+        *m = 0;
+        double nus[4] = {0.1, 0.2, 0.4, 0.8};
+        for (int j = 0; j < 4; j++) {
+            int k = need(panel_find(cs, nc, nus[j], 0.5), "nu series alpha 0.5");
+            double q = fabs(at(k, 0.025, isV));
+            double out = q < lo_b ? log10(lo_b / q) : q > hi_b ? log10(q / hi_b) : 0;
+            *m = fmax(*m, out);
+        }
+        *pass = *m <= tol;
+    } else if (!strcmp(id, "two_vortices_low")) {
+        double frac;
+        int three;
+        midline(&lo, &frac, &three);
+        *m = three ? frac : -frac;
+        *pass = three && frac >= tol;
+    } else if (!strcmp(id, "edge_layer_high")) {
+        double f0, f1;
+        int t0, t1;
+        midline(&lo, &f0, &t0);
+        midline(&hi, &f1, &t1);
+        *m = f1 / f0;
+        *pass = *m < tol;
+    } else if (!strcmp(id, "speeds_fall")) {
+        *m = vcmax(&hi) / vcmax(&lo);
+        *pass = *m < tol;
+    } else if (!strcmp(id, "density_gradient_low")) {
+        *m = spread(&hi) / spread(&lo);
+        *pass = *m < tol;
+    } else if (!strcmp(id, "density_rear")) {
+        *m = fmin(rear(&lo), rear(&hi));
+        *pass = *m > tol;
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) {
         fprintf(stderr, "usage: claims_fig2a CLAIMS.tsv PANEL.h5\n");
         return 2;
     }
-    FILE *cf = fopen(argv[1], "r");
-    if (!cf) { perror(argv[1]); return 2; }
     hid_t f = panel_open(argv[2]);
     nc = panel_curves(f, argv[2], cs);
-    int n01 = need(panel_find(cs, nc, 0.1, 0.5), "nu 0.1 alpha 0.5");
-    int n04 = need(panel_find(cs, nc, 0.4, 0.5), "nu 0.4 alpha 0.5");
-    int a025 = need(panel_find(cs, nc, 0.2, 0.25), "nu 0.2 alpha 0.25");
-    int a1 = need(panel_find(cs, nc, 0.2, 1.0), "nu 0.2 alpha 1");
-    snapshot lo, hi;
+    n01 = need(panel_find(cs, nc, 0.1, 0.5), "nu 0.1 alpha 0.5");
+    n04 = need(panel_find(cs, nc, 0.4, 0.5), "nu 0.4 alpha 0.5");
+    a025 = need(panel_find(cs, nc, 0.2, 0.25), "nu 0.2 alpha 0.25");
+    a1 = need(panel_find(cs, nc, 0.2, 1.0), "nu 0.2 alpha 1");
     panel_snapshot(f, argv[2], cs[a1].name, 0, &lo);
     panel_snapshot(f, argv[2], cs[a1].name, 1, &hi);
-
-    char line[2048];
-    int fails = 0, lineno = 0, unconverged = 0;
-    for (int k = 0; k < nc; k++)
-        for (int i = 0; i < cs[k].n; i++) unconverged += !cs[k].conv[i];
-    printf("%-22s %14s %12s  %s\n", "claim", "measured", "tolerance", "verdict");
-    while (fgets(line, sizeof line, cf)) {
-        lineno++;
-        if (line[0] == '#' || line[0] == '\n') continue;
-        char *field[8] = {0};
-        int nf = 0;
-        for (char *p = strtok(line, "\t\n"); p && nf < 8; p = strtok(NULL, "\t\n")) field[nf++] = p;
-        if (nf < 7) {
-            fprintf(stderr, "%s:%d: expected 7 tab-separated fields\n", argv[1], lineno);
-            return 1;
-        }
-        const char *id = field[0], *status = field[6];
-        double tol = atof(field[4]), m = NAN;
-        int pass = 0;
-        if (!strcmp(id, "V_negative")) {
-            m = -1e300;
-            for (int k = 0; k < nc; k++)
-                for (int i = 0; i < cs[k].n; i++)
-                    if (cs[k].conv[i]) m = fmax(m, cs[k].V[i] + cs[k].Ve[i]);
-            pass = m < tol;
-        } else if (!strcmp(id, "E_flat_low")) {
-            m = 0;
-            for (int k = 0; k < nc; k++) m = fmax(m, fabs(slope(k, 0.01, 0.1)));
-            pass = m < tol;
-        } else if (!strcmp(id, "E_powerlaw_high")) {
-            double s = 0;
-            for (int k = 0; k < nc; k++) s += slope(k, 10, 100) / nc;
-            m = s;
-            pass = fabs(s + 0.8) <= tol;
-        } else if (!strcmp(id, "E_nu_fourfold") || !strcmp(id, "E_alpha_fourfold")) {
-            int a = id[2] == 'n' ? n01 : a025, b = id[2] == 'n' ? n04 : a1;
-            m = 1e300;
-            for (int i = 0; i < cs[a].n; i++) m = fmin(m, cs[b].E[i] / cs[a].E[i]);
-            pass = m > tol;
-        } else if (!strcmp(id, "E_range_ncc") || !strcmp(id, "V_range_ncc")) {
-            int isV = id[0] == 'V';
-            double lo_b = isV ? 1e-6 : 1e-7, hi_b = isV ? 1e-3 : 1e-4;
-            m = 0;
-            double nus[4] = {0.1, 0.2, 0.4, 0.8};
-            for (int j = 0; j < 4; j++) {
-                int k = need(panel_find(cs, nc, nus[j], 0.5), "nu series alpha 0.5");
-                double q = fabs(at(k, 0.025, isV));
-                double out = q < lo_b ? log10(lo_b / q) : q > hi_b ? log10(q / hi_b) : 0;
-                m = fmax(m, out);
-            }
-            pass = m <= tol;
-        } else if (!strcmp(id, "two_vortices_low")) {
-            double frac;
-            int three;
-            midline(&lo, &frac, &three);
-            m = three ? frac : -frac;
-            pass = three && frac >= tol;
-        } else if (!strcmp(id, "edge_layer_high")) {
-            double f0, f1;
-            int t0, t1;
-            midline(&lo, &f0, &t0);
-            midline(&hi, &f1, &t1);
-            m = f1 / f0;
-            pass = m < tol;
-        } else if (!strcmp(id, "speeds_fall")) {
-            m = vcmax(&hi) / vcmax(&lo);
-            pass = m < tol;
-        } else if (!strcmp(id, "density_gradient_low")) {
-            m = spread(&hi) / spread(&lo);
-            pass = m < tol;
-        } else if (!strcmp(id, "density_rear")) {
-            m = fmin(rear(&lo), rear(&hi));
-            pass = m > tol;
-        } else {
-            fprintf(stderr, "%s:%d: claim '%s' has no test\n", argv[1], lineno, id);
-            return 1;
-        }
-        const char *verdict = !strncmp(status, "DISAGREES", 9) ? "DISAGREES" : pass ? "PASS" : "FAIL";
-        if (!strcmp(verdict, "FAIL")) fails++;
-        printf("%-22s %14.4g %12.4g  %s\n", id, m, tol, verdict);
-    }
+    int unconverged = 0;
+    for (int k = 0; k < nc; k++) unconverged += claims_unconverged(&cs[k]);
+    int fails = claims_run(argv[1], eval);
     printf("%d unconverged points in the panel; %d claim(s) failed\n", unconverged, fails);
-    fclose(cf);
     panel_snapshot_free(&lo);
     panel_snapshot_free(&hi);
     return fails || unconverged ? 1 : 0;

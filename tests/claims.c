@@ -1,0 +1,74 @@
+#include "claims.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+double claims_at(const curve *c, double z, int which, int logx)
+{
+    for (int i = 0; i + 1 < c->n; i++) {
+        double a0 = c->x[i], a1 = c->x[i + 1];
+        if (z < fmin(a0, a1) - 1e-12 * fabs(z) || z > fmax(a0, a1) + 1e-12 * fabs(z))
+            continue;
+        double t = logx ? log(z / a0) / log(a1 / a0) : (z - a0) / (a1 - a0);
+        double a = which ? c->V[i] : c->E[i], b = which ? c->V[i + 1] : c->E[i + 1];
+        if (which) return a + t * (b - a);
+        return exp(log(a) + t * (log(b) - log(a)));
+    }
+    return NAN;
+}
+
+int claims_need(const curve *cs, int nc, const char *name, const char *file)
+{
+    for (int k = 0; k < nc; k++)
+        if (!strcmp(cs[k].name, name)) return k;
+    fprintf(stderr, "claims: %s has no curve %s\n", file, name);
+    exit(1);
+}
+
+int claims_unconverged(const curve *c)
+{
+    int n = 0;
+    for (int i = 0; i < c->n; i++) n += !c->conv[i];
+    return n;
+}
+
+int claims_run(const char *tsv, claims_eval eval)
+{
+    FILE *cf = fopen(tsv, "r");
+    if (!cf) {
+        perror(tsv);
+        return -1;
+    }
+    char line[2048];
+    int fails = 0, lineno = 0;
+    printf("%-22s %14s %12s  %s\n", "claim", "measured", "tolerance", "verdict");
+    while (fgets(line, sizeof line, cf)) {
+        lineno++;
+        if (line[0] == '#' || line[0] == '\n') continue;
+        char *field[8] = {0};
+        int nf = 0;
+        for (char *p = strtok(line, "\t\n"); p && nf < 8; p = strtok(NULL, "\t\n"))
+            field[nf++] = p;
+        if (nf < 7) {
+            fprintf(stderr, "%s:%d: expected 7 tab-separated fields\n", tsv, lineno);
+            fclose(cf);
+            return -1;
+        }
+        double m = NAN;
+        int pass = 0;
+        if (eval(field[0], atof(field[4]), &m, &pass)) {
+            fprintf(stderr, "%s:%d: claim '%s' has no test\n", tsv, lineno, field[0]);
+            fclose(cf);
+            return -1;
+        }
+        const char *verdict = !strncmp(field[6], "DISAGREES", 9) ? "DISAGREES"
+                              : pass && isfinite(m)            ? "PASS"
+                                                               : "FAIL";
+        if (!strcmp(verdict, "FAIL")) fails++;
+        printf("%-22s %14.4g %12.4g  %s\n", field[0], m, atof(field[4]), verdict);
+    }
+    fclose(cf);
+    return fails;
+}
