@@ -56,6 +56,7 @@ $(eval $(call panel,fig2c_band)) # Fig. 2(c): band and transition widths
 $(eval $(call panel,ci_fig2a))   # cheap versions for make check
 $(eval $(call panel,ci_fig2b))
 $(eval $(call panel,ci_fig2c))
+$(eval $(call panel,ci_fig2c_ncc))
 
 # figure(NAME): build/NAME.h5 -> build/figures/NAME.pdf + .png
 define figure

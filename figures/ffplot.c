@@ -59,6 +59,12 @@ static void frame_window(const snapshot *s, double vx0, double vx1, double vy0,
 static void curve_style(const curve *c, int *col, int *style)
 {
     double nu = 0.2, al = 0.5;
+    if (!strncmp(c->label, "reference", 9)) { /* grey, dash-dotted */
+        plscol0(2, 130, 130, 130);
+        *col = 2;
+        *style = 4;
+        return;
+    }
     if (sscanf(c->label, "nu = %lf, alpha = %lf", &nu, &al) != 2) { nu = 0.2; al = 0.5; }
     static const int rgb[][3] = {{120, 170, 230}, {30, 100, 200}, {20, 60, 140}, {0, 20, 70}};
     int k = nu < 0.15 ? 0 : nu < 0.3 ? 1 : nu < 0.6 ? 2 : 3;
