@@ -29,7 +29,8 @@ LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: all deps check unit claims clean figures convergence bench
+.PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c clean figures \
+        convergence bench
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -119,9 +120,14 @@ bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	 awk -v a=$$start -v b=$$end 'BEGIN { printf "Fig. 2(a) panel (fine + coarse), make -j2: %.1f s wall\n", b - a }'
 	@$(BUILD)/ffplot stats $(BUILD)/fig2a.h5
 
-# The paper's claims about Fig. 2(a), tested on the cheap panel.
-claims: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
+# The paper's claims, tested on the cheap panels.
+claims: claims-fig2a claims-fig2b claims-fig2c
+claims-fig2a: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
 	$(BUILD)/claims_fig2a paper/claims_fig2a.tsv $(BUILD)/ci_fig2a.h5
+claims-fig2b: $(BUILD)/claims_fig2b $(BUILD)/ci_fig2b.h5
+	$(BUILD)/claims_fig2b paper/claims_fig2b.tsv $(BUILD)/ci_fig2b.h5
+claims-fig2c: $(BUILD)/claims_fig2c $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
+	$(BUILD)/claims_fig2c paper/claims_fig2c.tsv $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
 
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@

@@ -132,8 +132,30 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
     }
 }
 
+/* "nu = 0.2, alpha = 1" -> "#gn=0.2, #ga=1" (PLplot Greek), so the legend
+ * fits beside the curves */
+static void short_label(const char *in, char *out, size_t n)
+{
+    static const char *from[] = {"reference: ", "nu = ", "alpha = ", "zeta = ", "zeta_i = "};
+    static const char *to[] = {"", "#gn=", "#ga=", "#gz=", "#gz#di#u="};
+    size_t k = 0;
+    while (*in && k + 12 < n) {
+        size_t j, m = sizeof from / sizeof from[0];
+        for (j = 0; j < m; j++)
+            if (!strncmp(in, from[j], strlen(from[j]))) break;
+        if (j < m) {
+            k += (size_t)snprintf(out + k, n - k, "%s", to[j]);
+            in += strlen(from[j]);
+        } else {
+            out[k++] = *in++;
+        }
+    }
+    out[k] = 0;
+}
+
 static void draw_legend(const curve *cs, int nc)
 {
+    static char shorts[MAXC][160];
     PLINT opt[MAXC], lc[MAXC], ls[MAXC], tc[MAXC];
     PLFLT lw[MAXC];
     const char *text[MAXC];
@@ -148,18 +170,20 @@ static void draw_legend(const curve *cs, int nc)
         ls[k] = st;
         lw[k] = 2.0;
         tc[k] = 1;
-        text[k] = cs[k].label;
+        short_label(cs[k].label, shorts[k], sizeof shorts[k]);
+        text[k] = shorts[k];
     }
     PLFLT w, h;
     pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_BOTTOM,
-             0.01, 0.01, 0.03, 0, 1, 1, 2, 3, nc, opt, 0.6, 0.45, 1.5, 1.0, tc, text,
+             0.01, 0.01, 0.04, 0, 1, 1, (nc + 2) / 3, 3, nc, opt, 0.8, 0.55, 1.6, 0.0, tc, text,
              NULL, NULL, NULL, NULL, lc, ls, lw, NULL, NULL, NULL, NULL);
 }
 
 /* Density rho/rho* (diverging, white at rho*) with cluster-frame velocity
  * arrows. */
-static void draw_density(const panel_kind *pk, const snapshot *s, double vx0,
-                         double vx1, double vy0, double vy1, double rlo, double rhi)
+static void draw_density(const panel_kind *pk, const char *label, const snapshot *s,
+                         double vx0, double vx1, double vy0, double vy1, double rlo,
+                         double rhi)
 {
     double vmax = 0, r;
     double *rn = malloc((size_t)s->nn * sizeof *rn), *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
@@ -169,9 +193,10 @@ static void draw_density(const panel_kind *pk, const snapshot *s, double vx0,
         vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
         vmax = fmax(vmax, hypot(vc[2 * i], vc[2 * i + 1]));
     }
-    char title[160];
-    snprintf(title, sizeof title, "%s = %.3g, #fiE#fn = %.2g, max|v#dc#u| = %.2e", pk->sym,
-             s->value, s->E, vmax);
+    char title[320], head[160];
+    short_label(label, head, sizeof head);
+    snprintf(title, sizeof title, "%s = %.3g, #fiE#fn = %.2g, max|v#dc#u| = %.2e",
+             pk->sym, s->value, s->E, vmax);
     frame_window(s, vx0, vx1, vy0, vy1, &r);
     plot_diverging();
     plot_field(s->nt, s->tri, s->x, rn, rlo, rhi);
@@ -179,7 +204,8 @@ static void draw_density(const panel_kind *pk, const snapshot *s, double vx0,
     plot_loop(s->nb, s->bnd, s->x);
     plot_arrows(s->nn, s->x, vc, vmax > 0 ? 0.12 * r / vmax : 0, 3, 0.025 * r);
     plcol0(1);
-    pllab("", "", title);
+    plmtex("t", 2.4, 0.5, 0.5, head);
+    plmtex("t", 1.0, 0.5, 0.5, title);
     plot_colorbar(rlo, rhi, "#gr/#gr#u*#d");
     free(rn);
     free(vc);
@@ -207,7 +233,7 @@ static void draw_coef(const snapshot *s, double vx0, double vx1, double vy0,
     plcol0(1);
     char title[96];
     snprintf(title, sizeof title, "friction: max|f#dfr#u| = %.2e", fm);
-    pllab("", "", title);
+    plmtex("t", 1.0, 0.5, 0.5, title);
     plot_colorbar(clo, chi, "log#d10#u #gy#dt#u R#u2#d/#gm");
     free(lc);
 }
@@ -225,10 +251,12 @@ static void render(const panel_kind *pk, hid_t f, const char *file, const char *
     draw_curves(pk, cs, nc, 1, 0.10, 0.50, 0.10, 0.47);
     /* at most two snapshots, one per row */
     snapshot s[2];
+    const char *lab[2];
     int ns = 0;
     for (int k = 0; k < nc && ns < 2; k++)
         for (int j = 0; j < cs[k].n_snap && ns < 2; j++) {
             panel_snapshot(f, file, cs[k].name, j, &s[ns]);
+            lab[ns] = cs[k].label;
             if (pk->best_only && !s[ns].best) panel_snapshot_free(&s[ns]);
             else ns++;
         }
@@ -247,10 +275,10 @@ static void render(const panel_kind *pk, hid_t f, const char *file, const char *
     for (int k = 0; k < ns; k++) {
         double y0 = k ? 0.08 : 0.53, y1 = k ? 0.46 : 0.91;
         if (pk->coef_map && s[k].eta_t && s[k].f_fr) {
-            draw_density(pk, &s[k], 0.55, 0.74, y0, y1, 1 - d, 1 + d);
-            draw_coef(&s[k], 0.79, 0.95, y0, y1, clo, chi);
+            draw_density(pk, lab[k], &s[k], 0.55, 0.72, y0, y1, 1 - d, 1 + d);
+            draw_coef(&s[k], 0.80, 0.95, y0, y1, clo, chi);
         } else {
-            draw_density(pk, &s[k], 0.58, 0.90, y0, y1, 1 - d, 1 + d);
+            draw_density(pk, lab[k], &s[k], 0.58, 0.90, y0, y1, 1 - d, 1 + d);
         }
         panel_snapshot_free(&s[k]);
     }

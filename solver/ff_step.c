@@ -7,10 +7,12 @@
  *   v^{k+1} = v^k - K^{-1} R(v^k; g(rho^k), L(x^k))  (ff_assemble.c)
  * until max|v^{k+1} - v^k| <= tol max|v| + v_floor, the iterates
  * accelerated by Anderson mixing (ff_accel.c).  K is factorised once per step
- * (and per iteration for a nonlinear friction law, making the iteration a
- * Newton iteration in the friction).  The converged step is implicit in the
- * pressure, the edge load and the density, so it is stable for large dt
- * and its steady states do not depend on dt.  A step that does not
+ * (time.refactor), also for the stick-slip law: the chord iteration with
+ * Anderson mixing took 12 factorisations and 2.8 s where Newton took 238
+ * and 11.9 s for the same steady state (measured, v* = 1e-3, CI mesh).
+ * The converged step is implicit in the pressure, the edge load and the
+ * density, so it is stable for large dt and its steady states do not
+ * depend on dt.  A step that does not
  * converge, inverts a triangle or makes the density non-positive is
  * rejected and the state left as before. */
 #include <math.h>
@@ -132,7 +134,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         }
         memcpy(z_ok, z, 3 * nn * sizeof *z);
         double t1 = now();
-        int refresh = (it - 1) % s->refactor == 0 || !sim->friction.linear;
+        int refresh = (it - 1) % s->refactor == 0;
         if (refresh)
             FF_TRY(ff_assemble_coupled(sim, dt, sim->v_step, sim->rho_new,
                                        sim->x_new, sim->u, err));

@@ -1,0 +1,150 @@
+/* claims_fig2b: the published trends of Fig. 2(b) (stick-slip friction),
+ * listed in paper/claims_fig2b.tsv.
+ *
+ *   claims_fig2b CLAIMS.tsv PANEL.h5
+ *
+ * PANEL: stick-slip curves (any names not starting with "ref"), among them
+ * nu0.2 (nu 0.2, alpha 0.5) with its best-E snapshot, and the uniform-law
+ * references ref_low (zeta = zeta_slip) and ref_high (zeta = zeta_stick) at
+ * the same nu and alpha.  A stick-slip curve with unconverged points (the
+ * alpha = 1 trailing-tip failure, see README) is left out of the claims and
+ * reported; the claims need at least two complete curves.  Exit status 1 if
+ * a CHECK claim fails. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "claims.h"
+
+static curve cs[MAXC];
+static int nc, use[MAXC], nuse, k02, klo, khi;
+static snapshot best;
+
+static int argmax(const curve *c, int absV)
+{
+    int b = 0;
+    for (int i = 1; i < c->n; i++)
+        if ((absV ? fabs(c->V[i]) : c->E[i]) > (absV ? fabs(c->V[b]) : c->E[b])) b = i;
+    return b;
+}
+
+/* Mean tangent coefficient over edge nodes and over nodes farther than
+ * 0.3 R from the edge (distance to the nearest edge node). */
+static void coef_edge_centre(const snapshot *s, double *edge, double *centre)
+{
+    double se = 0, sc = 0;
+    int ne = 0, ncn = 0;
+    for (int k = 0; k < s->nb; k++, ne++) se += s->eta_t[s->bnd[k]];
+    for (int i = 0; i < s->nn; i++) {
+        double d = HUGE_VAL;
+        for (int k = 0; k < s->nb; k++)
+            d = fmin(d, hypot(s->x[2 * i] - s->x[2 * s->bnd[k]],
+                              s->x[2 * i + 1] - s->x[2 * s->bnd[k] + 1]));
+        if (d > 0.3) { sc += s->eta_t[i]; ncn++; }
+    }
+    *edge = se / ne;
+    *centre = ncn ? sc / ncn : NAN;
+}
+
+static double rel(double a, double b) { return fabs(a / b - 1); }
+
+static int eval(const char *id, double tol, double *m, int *pass)
+{
+    const curve *c2 = &cs[k02], *lo = &cs[klo], *hi = &cs[khi];
+    if (!strcmp(id, "limit_low") || !strcmp(id, "limit_high")) {
+        int i = id[6] == 'l' ? 0 : c2->n - 1;
+        const curve *r = id[6] == 'l' ? lo : hi;
+        *m = fmax(rel(c2->E[i], r->E[i]), rel(c2->V[i], r->V[i]));
+        *pass = *m < tol;
+    } else if (!strcmp(id, "E_optimum")) {
+        *m = HUGE_VAL;
+        for (int j = 0; j < nuse; j++) *m = fmin(*m, cs[use[j]].E[argmax(&cs[use[j]], 0)]);
+        *pass = *m > tol;
+    } else if (!strcmp(id, "E_optimum_gain")) {
+        *m = HUGE_VAL;
+        for (int j = 0; j < nuse; j++) {
+            const curve *c = &cs[use[j]];
+            *m = fmin(*m, c->E[argmax(c, 0)] / fmax(c->E[0], c->E[c->n - 1]));
+        }
+        *pass = *m > tol;
+    } else if (!strcmp(id, "V_max_intermediate")) {
+        /* smallest ratio of max |V| to the larger |V| of the two limits */
+        *m = HUGE_VAL;
+        for (int j = 0; j < nuse; j++) {
+            const curve *c = &cs[use[j]];
+            int b = argmax(c, 1);
+            double ends = fmax(fabs(c->V[0]), fabs(c->V[c->n - 1]));
+            *m = fmin(*m, b > 0 && b < c->n - 1 ? fabs(c->V[b]) / ends : 0);
+        }
+        *pass = *m > tol;
+    } else if (!strcmp(id, "reversal")) {
+        /* smallest V - err(V) at the optimum (max E) and at max |V| */
+        *m = HUGE_VAL;
+        for (int j = 0; j < nuse; j++) {
+            const curve *c = &cs[use[j]];
+            int a = argmax(c, 0), b = argmax(c, 1);
+            *m = fmin(*m, fmin(c->V[a] - c->Ve[a], c->V[b] - c->Ve[b]));
+        }
+        *pass = *m > tol;
+    } else if (!strcmp(id, "eta_t_edge_low")) {
+        double e, ce;
+        coef_edge_centre(&best, &e, &ce);
+        *m = e / ce;
+        *pass = *m < tol;
+    } else if (!strcmp(id, "optimum_insensitive")) {
+        /* spread of log10 E at the optimum across curves over the spread
+         * at the low-v* limit */
+        double a0 = HUGE_VAL, a1 = -HUGE_VAL, b0 = HUGE_VAL, b1 = -HUGE_VAL;
+        for (int j = 0; j < nuse; j++) {
+            const curve *c = &cs[use[j]];
+            double eo = log10(c->E[argmax(c, 0)]), el = log10(c->E[0]);
+            a0 = fmin(a0, eo); a1 = fmax(a1, eo);
+            b0 = fmin(b0, el); b1 = fmax(b1, el);
+        }
+        *m = (a1 - a0) / (b1 - b0);
+        *pass = *m < tol;
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) {
+        fprintf(stderr, "usage: claims_fig2b CLAIMS.tsv PANEL.h5\n");
+        return 2;
+    }
+    hid_t f = panel_open(argv[2]);
+    nc = panel_curves(f, argv[2], cs);
+    k02 = claims_need(cs, nc, "nu0.2", argv[2]);
+    klo = claims_need(cs, nc, "ref_low", argv[2]);
+    khi = claims_need(cs, nc, "ref_high", argv[2]);
+    int unconverged = 0;
+    for (int k = 0; k < nc; k++) {
+        int u = claims_unconverged(&cs[k]);
+        if (strncmp(cs[k].name, "ref", 3) && !u) use[nuse++] = k;
+        if (u) printf("curve %s: %d unconverged point(s), left out of the claims\n",
+                      cs[k].name, u);
+        if (u && (k == k02 || k == klo || k == khi)) unconverged += u;
+    }
+    int kb = -1;
+    for (int j = 0; j < cs[k02].n_snap && kb < 0; j++) {
+        panel_snapshot(f, argv[2], cs[k02].name, j, &best);
+        if (best.best && best.eta_t) kb = j;
+        else panel_snapshot_free(&best);
+    }
+    if (kb < 0 || nuse < 2) {
+        fprintf(stderr, "claims_fig2b: %s: needs the best-E snapshot of nu0.2 and two "
+                "complete stick-slip curves (has %d)\n", argv[2], nuse);
+        return 1;
+    }
+    printf("optimum snapshot of nu0.2 at v* = %g (E = %.3g)\n", best.value, best.E);
+    int fails = claims_run(argv[1], eval);
+    printf("%d unconverged points in the curves the claims need; %d claim(s) failed\n",
+           unconverged, fails);
+    panel_snapshot_free(&best);
+    H5Fclose(f);
+    return fails || unconverged ? 1 : 0;
+}
