@@ -59,33 +59,82 @@ void ff_p1_viscous(double area, double g[3][2], double Ke[6][6])
                 }
 }
 
-void ff_friction_prepare(ff_sim *sim, const double *x)
+void ff_recover_gradient(const ff_mesh *m, const double *x, const double *rho,
+                         double *G, double *wsum)
 {
-    if (!sim->friction.uses_distance) return;
+    memset(G, 0, 2 * (size_t)m->nn * sizeof *G);
+    memset(wsum, 0, (size_t)m->nn * sizeof *wsum);
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double g[3][2];
+        double A = ff_p1_gradients(x + 2 * tn[0], x + 2 * tn[1], x + 2 * tn[2], g);
+        double gr[2] = {0, 0};
+        for (int a = 0; a < 3; a++) {
+            gr[0] += rho[tn[a]] * g[a][0];
+            gr[1] += rho[tn[a]] * g[a][1];
+        }
+        for (int a = 0; a < 3; a++) {
+            G[2 * tn[a]] += A * gr[0];
+            G[2 * tn[a] + 1] += A * gr[1];
+            wsum[tn[a]] += A;
+        }
+    }
+    for (int i = 0; i < m->nn; i++) {
+        G[2 * i] /= wsum[i];
+        G[2 * i + 1] /= wsum[i];
+    }
+}
+
+void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,
+                  const int *tn, const double l[3], ff_fpoint *p)
+{
+    const ff_friction *fr = &sim->friction;
+    memset(p, 0, sizeof *p);
+    for (int a = 0; a < 3; a++) {
+        p->x += l[a] * x[2 * tn[a]];
+        p->y += l[a] * x[2 * tn[a] + 1];
+        if (rho) p->rho += l[a] * rho[tn[a]];
+        if (fr->uses_distance) p->d += l[a] * sim->dist[tn[a]];
+        if (fr->uses_gradient && fr->recover) {
+            p->grho[0] += l[a] * sim->grho[2 * tn[a]];
+            p->grho[1] += l[a] * sim->grho[2 * tn[a] + 1];
+        }
+    }
+    if (fr->uses_gradient && !fr->recover && rho) {
+        double g[3][2];
+        ff_p1_gradients(x + 2 * tn[0], x + 2 * tn[1], x + 2 * tn[2], g);
+        for (int a = 0; a < 3; a++) {
+            p->grho[0] += rho[tn[a]] * g[a][0];
+            p->grho[1] += rho[tn[a]] * g[a][1];
+        }
+    }
+}
+
+void ff_friction_prepare(ff_sim *sim, const double *x, const double *rho)
+{
     ff_mesh mx = sim->mesh;
     mx.x = (double *)x;
-    ff_mesh_edge_distance(&mx, sim->dist);
+    if (sim->friction.uses_distance) ff_mesh_edge_distance(&mx, sim->dist);
+    if (sim->friction.uses_gradient && sim->friction.recover)
+        ff_recover_gradient(&mx, x, rho, sim->grho, sim->grho + 2 * mx.nn);
 }
 
 /* Friction on one triangle with the degree-4 rule: adds the tangent
  * int K phi_a phi_b to Ke and, if re is not NULL, -int f(v) . w to re;
- * x the node positions, ve the element velocities, rq the nodal density. */
+ * x the node positions, rho the nodal density, ve the element velocities. */
 static void friction_element(const ff_sim *sim, const double *x, const int *tn,
-                             double area, const double ve[6], const double rq[3],
+                             double area, const double ve[6], const double *rho,
                              double Ke[6][6], double re[6])
 {
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     for (int k = 0; k < q->n; k++) {
         const double *l = q->l[k];
         double wq = q->w[k] * area, vq[2] = {0, 0}, f[2], Kq[4];
-        ff_fpoint p = {0, 0, 0, 0};
+        ff_fpoint p;
+        ff_fpoint_at(sim, x, rho, tn, l, &p);
         for (int a = 0; a < 3; a++) {
             vq[0] += l[a] * ve[2 * a];
             vq[1] += l[a] * ve[2 * a + 1];
-            p.x += l[a] * x[2 * tn[a]];
-            p.y += l[a] * x[2 * tn[a] + 1];
-            p.rho += l[a] * rq[a];
-            p.d += l[a] * sim->dist[tn[a]];
         }
         sim->friction.eval(&sim->friction, &p, vq, f, Kq);
         for (int a = 0; a < 3; a++) {
@@ -124,7 +173,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
     const double theta = sim->scene->implicit;
     if (with_matrix) ff_csc_zero(&sim->K);
     for (int i = 0; i < 2 * m->nn; i++) R[i] = load_new[i];
-    ff_friction_prepare(sim, x);
+    ff_friction_prepare(sim, x, rho);
 
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
@@ -144,10 +193,9 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
         }
         /* pressure: g P1, div w constant on T */
         double gbar = (g_new[tn[0]] + g_new[tn[1]] + g_new[tn[2]]) / 3.0;
-        double cbar = 0, rq[3];
+        double cbar = 0;
         for (int a = 0; a < 3; a++) {
             double r = rho[tn[a]];
-            rq[a] = r;
             cbar += -ff_eos_dg(&sim->eos, r) * r / 3.0;
         }
         double kd = theta * dt * cbar * area;
@@ -157,7 +205,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
             for (int j = 0; j < 6; j++) Ke[i][j] += kd * gi * g[j / 2][j % 2];
         }
         /* friction: -int f(v) . w and its tangent int K phi_a phi_b */
-        friction_element(sim, m->x, tn, area, ve, rq, Ke, re);
+        friction_element(sim, m->x, tn, area, ve, rho, Ke, re);
         for (int a = 0; a < 3; a++) {
             R[2 * tn[a]] += re[2 * a];
             R[2 * tn[a] + 1] += re[2 * a + 1];
@@ -306,7 +354,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     ff_csc *J = &sim->J;
     ff_csc_zero(J);
     ff_vertex_normals(m, sim->nrm);
-    ff_friction_prepare(sim, x_new);
+    ff_friction_prepare(sim, x_new, rho);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2], Ke[6][6], ve[6], r[3], gp[3];
@@ -321,7 +369,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
             gp[a] = ff_eos_dg(&sim->eos, r[a]);
         }
         ff_p1_viscous(area, g, Ke);
-        friction_element(sim, m->x, tn, area, ve, r, Ke, NULL);
+        friction_element(sim, m->x, tn, area, ve, rho, Ke, NULL);
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++) {
                 int row = 3 * tn[a] + c;

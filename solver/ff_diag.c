@@ -48,20 +48,17 @@ static void friction_integrals(const ff_sim *sim, const double *x,
     const ff_mesh *m = &sim->mesh;
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     *num = *den = *Fabs = F[0] = F[1] = 0;
-    ff_friction_prepare((ff_sim *)sim, x);
+    ff_friction_prepare((ff_sim *)sim, x, rho);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2];
         double A = ff_p1_gradients(x + 2 * tn[0], x + 2 * tn[1], x + 2 * tn[2], g);
         for (int k = 0; k < q->n; k++) {
             const double *l = q->l[k];
-            ff_fpoint p = {0, 0, 0, 0};
+            ff_fpoint p;
             double vq[2] = {0, 0}, VV[2] = {0, V}, f[2], fV[2], Kq[4];
+            ff_fpoint_at(sim, x, rho, tn, l, &p);
             for (int a = 0; a < 3; a++) {
-                p.d += l[a] * sim->dist[tn[a]];
-                p.x += l[a] * x[2 * tn[a]];
-                p.y += l[a] * x[2 * tn[a] + 1];
-                p.rho += l[a] * rho[tn[a]];
                 vq[0] += l[a] * sim->v[2 * tn[a]];
                 vq[1] += l[a] * sim->v[2 * tn[a] + 1];
             }

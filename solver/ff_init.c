@@ -102,11 +102,12 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     sim->x_new = calloc(2 * nn, sizeof(double));
     sim->rho_new = calloc(nn, sizeof(double));
     sim->dist = calloc(nn, sizeof(double));
+    sim->grho = calloc(3 * nn, sizeof(double));
     if (!sim->v || !sim->rho || !sim->work ||
         !sim->load || !sim->u || !sim->nrm || !sim->tau || !sim->x_old ||
         !sim->rho_old || !sim->x_new || !sim->rho_new || !sim->v_it ||
         !sim->g_it || !sim->R || !sim->g_node || !sim->b_rho || !sim->dz ||
-        !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok || !sim->dist)
+        !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok || !sim->dist || !sim->grho)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
     for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
@@ -140,7 +141,7 @@ void ff_sim_free(ff_sim *sim)
     ff_mesh_free(&sim->ref);
     free(sim->v); free(sim->rho);     free(sim->work); free(sim->load); free(sim->u); free(sim->nrm);
     free(sim->tau); free(sim->x_old); free(sim->rho_old);
-    free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->v_it); free(sim->g_it);
+    free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->grho); free(sim->v_it); free(sim->g_it);
     free(sim->R); free(sim->g_node); free(sim->b_rho); free(sim->dz);
     free(sim->v_step); free(sim->R_rho); free(sim->Fz); free(sim->z_ok);
     ff_csc_free(&sim->K);

@@ -143,6 +143,44 @@ static double linear_potential(const ff_friction *fr, const ff_fpoint *p,
     return 0.5 * fr->coef(fr, p, v) * (v[0] * v[0] + v[1] * v[1]);
 }
 
+/* v0 = -beta chi(d) grad rho, chi = 1 - S((b + w/2 - d)/w) */
+static void propelled_v0(const ff_friction *fr, const ff_fpoint *p, double v0[2])
+{
+    double chi = 1.0 - smoothstep((fr->band + 0.5 * fr->width - p->d) / fr->width);
+    v0[0] = -fr->beta * chi * p->grho[0];
+    v0[1] = -fr->beta * chi * p->grho[1];
+}
+
+/* f = -eta (v - v0(x, rho)); tangent eta I (v0 does not depend on v) */
+static void propelled_eval(const ff_friction *fr, const ff_fpoint *p,
+                           const double v[2], double f[2], double K[4])
+{
+    double v0[2];
+    propelled_v0(fr, p, v0);
+    f[0] = -fr->eta * (v[0] - v0[0]);
+    f[1] = -fr->eta * (v[1] - v0[1]);
+    K[0] = K[3] = fr->eta;
+    K[1] = K[2] = 0.0;
+}
+
+static void propelled_passive(const ff_friction *fr, const ff_fpoint *p,
+                              const double v[2], double f[2])
+{
+    (void)p;
+    f[0] = -fr->eta * v[0];
+    f[1] = -fr->eta * v[1];
+}
+
+/* phi = eta |v - v0|^2 / 2 */
+static double propelled_potential(const ff_friction *fr, const ff_fpoint *p,
+                                  const double v[2])
+{
+    double v0[2];
+    propelled_v0(fr, p, v0);
+    double a = v[0] - v0[0], b = v[1] - v0[1];
+    return 0.5 * fr->eta * (a * a + b * b);
+}
+
 static double uniform_coef(const ff_friction *fr, const ff_fpoint *p,
                            const double v[2])
 {
@@ -196,6 +234,20 @@ int ff_friction_init(ff_friction *fr, const ff_scene *s, ff_err *err)
         fr->coef = patterned_coef;
         fr->uses_distance = 1;
         fr->eta_p = s->contrast * s->zeta;
+        fr->band = s->band;
+        fr->width = s->transition;
+        return FF_OK;
+    case FF_FRICTION_PROPELLED:
+        fr->name = "propelled";
+        fr->eval = propelled_eval;
+        fr->passive = propelled_passive;
+        fr->potential = propelled_potential;
+        fr->coef = uniform_coef;
+        fr->v0 = propelled_v0;
+        fr->uses_distance = 1;
+        fr->uses_gradient = s->beta > 0;
+        fr->recover = s->recover;
+        fr->beta = s->beta;
         fr->band = s->band;
         fr->width = s->transition;
         return FF_OK;

@@ -12,6 +12,10 @@
  *     patterned   -eta(d) v, d the distance to the edge:
  *                 eta = eta_i + (eta_p - eta_i) S((b + w/2 - d)/w),
  *                 b the band width, w the transition width
+ *     propelled   -eta (v - v0), v0 = -beta [1 - S((b + w/2 - d)/w)] grad rho:
+ *                 self-propulsion of the interior cells down the density
+ *                 gradient, switched off in the peripheral band; its
+ *                 passive part is -eta v
  *   edge activity       gamma(s) = (1 - lambda) nu [1 + f(s)]
  *                       F(s)     = lambda F0 [1 - f(s)],
  *                       f(s) = 2 alpha (y(s) - Yc) / Ly. */
@@ -42,6 +46,7 @@ typedef struct {
     double x, y; /* position                                  */
     double rho;  /* density                                   */
     double d;    /* distance to the edge (laws with uses_distance) */
+    double grho[2]; /* density gradient (laws with uses_gradient)  */
 } ff_fpoint;
 
 typedef struct ff_friction ff_friction;
@@ -63,9 +68,16 @@ struct ff_friction {
     /* tangent coefficient d|f|/d|v| (the linear laws: their eta) */
     double (*coef)(const ff_friction *fr, const ff_fpoint *p, const double v[2]);
     int uses_distance; /* eval needs ff_fpoint.d                       */
+    int uses_gradient; /* eval needs ff_fpoint.grho                    */
+    int recover;       /* grho from the recovered nodal field (else the
+                          element gradient)                            */
+    /* self-propulsion velocity v0 at p (NULL: none) */
+    void (*v0)(const ff_friction *fr, const ff_fpoint *p, double v0[2]);
     double eta;  /* friction coefficient zeta (dimensionless eta)       */
     double eta1, eta2, vstar, v1; /* stick-slip                         */
-    double eta_p, band, width;    /* patterned (eta_i = eta)            */
+    double eta_p, band, width;    /* patterned (eta_i = eta); band and
+                                     width also of propelled           */
+    double beta;                  /* propelled                          */
 };
 
 /* Build the scene's friction law. */

@@ -20,7 +20,7 @@ double ff_newton_energy(ff_sim *sim, const double *x, const double *g,
     const ff_mesh *m = &sim->mesh;
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     double E = 0;
-    ff_friction_prepare(sim, x);
+    ff_friction_prepare(sim, x, sim->rho_new);
     for (int i = 0; i < 2 * m->nn; i++) E += load[i] * v[i];
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
@@ -42,15 +42,12 @@ double ff_newton_energy(ff_sim *sim, const double *x, const double *g,
         E += area * (g[tn[0]] + g[tn[1]] + g[tn[2]]) / 3.0 * div;
         for (int k = 0; k < q->n; k++) {
             const double *l = q->l[k];
-            ff_fpoint p = {0, 0, 0, 0};
+            ff_fpoint p;
             double vq[2] = {0, 0};
+            ff_fpoint_at(sim, x, sim->rho_new, tn, l, &p);
             for (int a = 0; a < 3; a++) {
                 vq[0] += l[a] * ve[2 * a];
                 vq[1] += l[a] * ve[2 * a + 1];
-                p.x += l[a] * x[2 * tn[a]];
-                p.y += l[a] * x[2 * tn[a] + 1];
-                p.rho += l[a] * sim->rho_new[tn[a]];
-                p.d += l[a] * sim->dist[tn[a]];
             }
             E += q->w[k] * area * sim->friction.potential(&sim->friction, &p, vq);
         }

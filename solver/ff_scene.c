@@ -28,7 +28,8 @@ typedef struct {
 
 static const char *const edge_names[] = {"tension", "traction", "mixed", NULL};
 static const char *const friction_names[] = {"uniform", "density",
-                                             "stickslip", "patterned", NULL};
+                                             "stickslip", "patterned",
+                                             "propelled", NULL};
 static const char *const init_names[] = {"rest", "reference", NULL};
 static const char *const mode_names[] = {"transient", "steady", NULL};
 static const char *const solver_names[] = {"coupled", "spd", NULL};
@@ -55,7 +56,9 @@ static const key_def keys[] = {
      0, 0, 0, 0, friction_names, "friction law: uniform (-eta v), density (-eta rho v), "
      "stickslip (bilinear in |v|, [friction] zeta_stick, zeta_slip, vstar, "
      "corner) or patterned (eta_p in a band along the edge, eta_i = zeta "
-     "inside, [friction] contrast, band, transition)"},
+     "inside, [friction] contrast, band, transition) or propelled "
+     "(-eta (v - v0), v0 = -beta grad rho outside the band, [friction] beta, "
+     "band, transition, recover)"},
     {"friction", "zeta_stick", FF_KEY_REAL, OFF(zeta_stick), 0, 100, 0, INF, 1,
      0, NULL, "stick-slip: slope R0^2 eta1/mu of |f| below (1-corner) v*"},
     {"friction", "zeta_slip", FF_KEY_REAL, OFF(zeta_slip), 0, 0.01, 0, INF, 1,
@@ -72,7 +75,14 @@ static const key_def keys[] = {
      "edge, units of R0) where the friction is eta_p"},
     {"friction", "transition", FF_KEY_REAL, OFF(transition), 0, 0.04, 0, 1, 1,
      0, NULL, "patterned: width over which eta steps from eta_p to eta_i "
-     "(cubic smoothstep centred on the band's inner boundary)"},
+     "(cubic smoothstep centred on the band's inner boundary); propelled: "
+     "the same step switches v0 off in the band"},
+    {"friction", "beta", FF_KEY_REAL, OFF(beta), 0, 0, 0, INF, 0, 0, NULL,
+     "propelled: self-propulsion v0 = -beta grad rho of interior cells "
+     "(units R0^2 k/(mu rho0))"},
+    {"friction", "recover", FF_KEY_INT, OFF(recover), 0, 1, 0, 1, 0, 0, NULL,
+     "propelled: 1 uses the recovered continuous grad rho (area-weighted "
+     "nodal average of the element gradients), 0 the element gradient"},
     {"mesh", "h", FF_KEY_REAL, OFF(h), 1, 0, 0, 1, 1, 0, NULL,
      "bulk element size"},
     {"mesh", "h_edge", FF_KEY_REAL, OFF(h_edge), 0, -1, -INF, 1, 0, 0, NULL,

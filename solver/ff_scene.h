@@ -15,7 +15,8 @@ typedef enum {
     FF_FRICTION_UNIFORM,
     FF_FRICTION_DENSITY,
     FF_FRICTION_STICKSLIP,
-    FF_FRICTION_PATTERNED
+    FF_FRICTION_PATTERNED,
+    FF_FRICTION_PROPELLED
 } ff_friction_kind;
 typedef enum { FF_INIT_REST, FF_INIT_REFERENCE } ff_init_kind;
 typedef enum { FF_MODE_TRANSIENT, FF_MODE_STEADY } ff_mode_kind;
@@ -39,6 +40,8 @@ typedef struct {
     double contrast;   /* patterned: eta_p/eta_i (eta_i = model.zeta)       */
     double band;       /* patterned: width of the peripheral band / R0     */
     double transition; /* patterned: width of the smooth step / R0         */
+    double beta;       /* propelled: v0 = -beta grad rho in the interior   */
+    int recover;       /* propelled: 1 recovered nodal grad rho, 0 element */
     /* [mesh] */
     double h;         /* bulk element size                                 */
     double h_edge;    /* element size at the edge                          */

@@ -79,6 +79,8 @@ typedef struct {
     double *dist;            /* nn distance to the edge (friction laws with
                                 uses_distance), of the positions last
                                 passed to ff_friction_prepare               */
+    double *grho;            /* 2 nn recovered density gradient (propelled)
+                                and nn of scratch, likewise                 */
     double *nrm;             /* 2 nb vertex normals                        */
     double *tau;             /* nb tangential redistribution speeds        */
     double *x_new, *rho_new; /* the step's iterate: positions, density     */
@@ -148,9 +150,22 @@ int ff_motion_init(ff_sim *sim, ff_err *err);
 /* Outward unit vertex normals of the edge loop (2 nb). */
 void ff_vertex_normals(const ff_mesh *m, double *nrm);
 
-/* What the friction law needs of the positions x before it is evaluated
- * (the nodal distance to the edge for the patterned law). */
-void ff_friction_prepare(ff_sim *sim, const double *x);
+/* What the friction law needs of the positions x and nodal density rho
+ * before it is evaluated: the nodal distance to the edge (patterned,
+ * propelled) and the recovered nodal density gradient (propelled). */
+void ff_friction_prepare(ff_sim *sim, const double *x, const double *rho);
+
+/* The friction law's data at barycentric coordinates l of triangle tn
+ * (node positions x, nodal density rho), after ff_friction_prepare: the
+ * density gradient is the recovered field's or, for recover = 0, the
+ * element's. */
+void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,
+                  const int *tn, const double l[3], ff_fpoint *p);
+
+/* Recovered nodal gradient of the P1 field rho on positions x:
+ * G_i = sum_{T ni i} |T| grad rho|_T / sum_{T ni i} |T| (2 nn). */
+void ff_recover_gradient(const ff_mesh *m, const double *x, const double *rho,
+                         double *G, double *wsum);
 
 /* Element kernels (ff_assemble.c): gradients of the P1 basis, returns the
  * signed area; 6x6 viscous matrix int 2 eps(u):eps(w). */

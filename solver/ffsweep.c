@@ -14,7 +14,8 @@
  *           rejected, iterations, factorizations, wall, res_rho, res_shape,
  *           res_V (1-D, one entry per value)
  *   /NAME/snap_K  fields of the fine solve at snapshot K: x, tri, bnd, v,
- *           rho, f_fr, eta_t (tangent friction coefficient); attrs value, V,
+ *           rho, f_fr, eta_t (tangent friction coefficient), v0 (self-
+ *           propulsion velocity, propelled law only); attrs value, V,
  *           E, rho_star, best (1 for the snapshot of largest E)
  *   /scene, /provenance as for ffsim. */
 #include <math.h>
@@ -44,15 +45,19 @@ static double now(void)
 
 /* Nodal friction traction f_fr(v_i) and tangent coefficient d|f|/d|v|
  * at the nodes (for pictures). */
-static void nodal_friction(ff_sim *sim, double *f, double *eta_t)
+static void nodal_friction(ff_sim *sim, double *f, double *eta_t, double *v0)
 {
-    ff_friction_prepare(sim, sim->mesh.x);
+    ff_friction_prepare(sim, sim->mesh.x, sim->rho);
+    if (sim->friction.uses_gradient && !sim->friction.recover) /* for pictures */
+        ff_recover_gradient(&sim->mesh, sim->mesh.x, sim->rho, sim->grho,
+                            sim->grho + 2 * sim->mesh.nn);
     for (int i = 0; i < sim->mesh.nn; i++) {
         ff_fpoint p = {sim->mesh.x[2 * i], sim->mesh.x[2 * i + 1], sim->rho[i],
-                       sim->dist[i]};
+                       sim->dist[i], {sim->grho[2 * i], sim->grho[2 * i + 1]}};
         double K[4];
         sim->friction.eval(&sim->friction, &p, sim->v + 2 * i, f + 2 * i, K);
         eta_t[i] = sim->friction.coef(&sim->friction, &p, sim->v + 2 * i);
+        if (sim->friction.v0) sim->friction.v0(&sim->friction, &p, v0 + 2 * i);
     }
 }
 
@@ -62,14 +67,16 @@ static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
     char g[160];
     snprintf(g, sizeof g, "%s/snap_%d", curve, k);
     const ff_mesh *m = &sim->mesh;
-    double *f = malloc(3 * (size_t)m->nn * sizeof *f), *eta_t = f + 2 * m->nn;
+    double *f = malloc(5 * (size_t)m->nn * sizeof *f);
     if (!f) return ff_err_set(err, FF_ENOMEM, "snapshot: out of memory");
-    nodal_friction(sim, f, eta_t);
+    double *eta_t = f + 2 * m->nn, *v0 = f + 3 * m->nn;
+    nodal_friction(sim, f, eta_t, v0);
     int rc = ff_h5_write_mesh(h, g, m, err);
     if (!rc) rc = ff_h5_write_array(h, g, "v", sim->v, m->nn, 2, err);
     if (!rc) rc = ff_h5_write_array(h, g, "rho", sim->rho, m->nn, 1, err);
     if (!rc) rc = ff_h5_write_array(h, g, "f_fr", f, m->nn, 2, err);
     if (!rc) rc = ff_h5_write_array(h, g, "eta_t", eta_t, m->nn, 1, err);
+    if (!rc && sim->friction.v0) rc = ff_h5_write_array(h, g, "v0", v0, m->nn, 2, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "value", value, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "best", best, err);
     if (!rc) rc = ff_h5_attr_real(h, g, "V", sim->diag.V, err);

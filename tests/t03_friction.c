@@ -10,7 +10,7 @@ static void check_law(const char *name)
     char ini[512];
     snprintf(ini, sizeof ini, "[model]\nnu = 0.2\nalpha = 0.5\nzeta = 3.7\n"
              "friction = %s\n[friction]\nzeta_stick = 50\nzeta_slip = 0.5\n"
-             "vstar = 0.35\ncontrast = 30\nband = 0.1\ntransition = 0.1\n"
+             "vstar = 0.35\ncontrast = 30\nband = 0.1\ntransition = 0.1\nbeta = 0.8\n"
              "[mesh]\nh = 0.2\n[time]\ndt = 0.1\nt_end = 1\n", name);
     ff_scene s;
     tu_scene(&s, ini, NULL);
@@ -20,14 +20,14 @@ static void check_law(const char *name)
     /* speeds 0.36 (stick-slip: slip), 2e-6, 4.1, 0.2 (stick), 0.33 (corner) */
     const double vs[][2] = {{0.3, -0.2}, {1e-6, 2e-6}, {-4, 1}, {0.12, 0.16},
                             {-0.198, 0.264}};
-    ff_fpoint p = {0.2, -0.3, 1.17, 0.05};
+    ff_fpoint p = {0.2, -0.3, 1.17, 0.3, {0.4, -0.7}};
     double worst = 0, worst_phi = 0;
     for (size_t k = 0; k < sizeof vs / sizeof vs[0]; k++) {
         double f[2], K[4];
         fr.eval(&fr, &p, vs[k], f, K);
         assert_true(fabs(K[1] - K[2]) <= 1e-14 * (fabs(K[0]) + fabs(K[3])));
         for (int j = 0; j < 2; j++) {
-            double h = 1e-6 * fmax(1e-6, hypot(vs[k][0], vs[k][1]));
+            double h = 1e-6 * fmax(1e-2, hypot(vs[k][0], vs[k][1]));
             double vp[2] = {vs[k][0], vs[k][1]}, vm[2] = {vs[k][0], vs[k][1]};
             double fp[2], fm[2], Kd[4];
             vp[j] += h;
@@ -105,6 +105,7 @@ static void test_patterned_profile(void **state)
 
 static void test_stickslip(void **state) { (void)state; check_law("stickslip"); }
 static void test_patterned(void **state) { (void)state; check_law("patterned"); }
+static void test_propelled(void **state) { (void)state; check_law("propelled"); }
 static void test_uniform(void **state) { (void)state; check_law("uniform"); }
 static void test_density(void **state) { (void)state; check_law("density"); }
 
@@ -114,6 +115,7 @@ int main(void)
                                        cmocka_unit_test(test_density),
                                        cmocka_unit_test(test_stickslip),
                                        cmocka_unit_test(test_patterned),
+                                       cmocka_unit_test(test_propelled),
                                        cmocka_unit_test(test_stickslip_shape),
                                        cmocka_unit_test(test_patterned_profile)};
     return cmocka_run_group_tests(tests, NULL, NULL);
