@@ -54,10 +54,16 @@ $(eval $(call panel,fig2b))      # Fig. 2(b): stick-slip friction
 $(eval $(call panel,fig2c))      # Fig. 2(c): patterned friction
 $(eval $(call panel,fig2c_ncc))  # Fig. 2(c) at the neural-crest estimate
 $(eval $(call panel,fig2c_band)) # Fig. 2(c): band and transition widths
+$(eval $(call panel,fig3a))      # Fig. 3(a): traction blend
+$(eval $(call panel,fig3b))      # Fig. 3(b): self-propulsion
+$(eval $(call panel,eos))        # appendix: equation of state
 $(eval $(call panel,ci_fig2a))   # cheap versions for make check
 $(eval $(call panel,ci_fig2b))
 $(eval $(call panel,ci_fig2c))
 $(eval $(call panel,ci_fig2c_ncc))
+$(eval $(call panel,ci_fig3a))
+$(eval $(call panel,ci_fig3b))
+$(eval $(call panel,ci_eos))
 
 # figure(NAME): build/NAME.h5 -> build/figures/NAME.pdf + .png
 define figure
@@ -65,7 +71,7 @@ $(BUILD)/figures/$(1).pdf: $(BUILD)/$(1).h5 $(BUILD)/ffplot
 	@mkdir -p $$(@D)
 	$(BUILD)/ffplot $(1) $$< $(BUILD)/figures/$(1)
 endef
-FIGURES := fig2a fig2b fig2c fig2c_band
+FIGURES := fig2a fig2b fig2c fig2c_band fig3a fig3b eos
 $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5

@@ -28,15 +28,20 @@ typedef struct {
     const char *xlabel;  /* PLplot escapes */
     const char *sym;     /* the parameter in snapshot titles */
     int xlog;
-    int coef_map;        /* 1: friction coefficient map with friction arrows */
+    int second_map;      /* 1: friction coefficient with friction arrows;
+                            2: v0 and friction arrows; 0: none */
     int best_only;       /* snapshots: only those at each curve's best E */
+    int zeta_V;          /* plot zeta V (and the line -lambda alpha F0) */
 } panel_kind;
 
 static const panel_kind kinds[] = {
-    {"fig2a", "#gz = R#u2#d#gy/#gm", "#gz", 1, 0, 0},
-    {"fig2b", "v#u*#d / (R k/#gm)", "v#u*#d", 1, 1, 1},
-    {"fig2c", "#gy#dp#u/#gy#di#u", "#gy#dp#u/#gy#di#u", 1, 1, 0},
-    {"fig2c_band", "band width / R#d0#u", "band", 0, 0, 0},
+    {"fig2a", "#gz = R#u2#d#gy/#gm", "#gz", 1, 0, 0, 0},
+    {"fig2b", "v#u*#d / (R k/#gm)", "v#u*#d", 1, 1, 1, 0},
+    {"fig2c", "#gy#dp#u/#gy#di#u", "#gy#dp#u/#gy#di#u", 1, 1, 0, 0},
+    {"fig2c_band", "band width / R#d0#u", "band", 0, 0, 0, 0},
+    {"fig3a", "#gl (weight of the edge traction)", "#gl", 0, 1, 0, 1},
+    {"fig3b", "#gb #gr#d0#u#gm/(R#u2#d k)", "#gb", 0, 2, 0, 0},
+    {"eos", "#gz = R#u2#d#gy/#gm", "#gz", 1, 0, 0, 0},
 };
 
 /* Viewport and square world window around the snapshot's cluster; r the
@@ -75,13 +80,20 @@ static void curve_style(const curve *c, int *col, int *style)
 
 #define X(v) (pk->xlog ? log10(v) : (v))
 
+/* factor of V on the velocity plot: zeta for the traction-blend panel */
+static double vscale(const panel_kind *pk, const curve *c)
+{
+    return pk->zeta_V && isfinite(c->zeta) ? c->zeta : 1.0;
+}
+
 static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which,
                         double vx0, double vx1, double vy0, double vy1)
 {
     double ylo = HUGE_VAL, yhi = -HUGE_VAL, xlo = HUGE_VAL, xhi = -HUGE_VAL;
     for (int k = 0; k < nc; k++)
         for (int i = 0; i < cs[k].n; i++) {
-            double y = which ? cs[k].V[i] : cs[k].E[i], e = which ? cs[k].Ve[i] : cs[k].Ee[i];
+            double sc = which ? vscale(pk, &cs[k]) : 1;
+            double y = sc * (which ? cs[k].V[i] : cs[k].E[i]), e = sc * (which ? cs[k].Ve[i] : cs[k].Ee[i]);
             xlo = fmin(xlo, cs[k].x[i]);
             xhi = fmax(xhi, cs[k].x[i]);
             if (which) { ylo = fmin(ylo, y - e); yhi = fmax(yhi, y + e); }
@@ -91,7 +103,7 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
         yhi = fmax(yhi, 0);
         double pad = 0.05 * (yhi - ylo);
         plot_axes(vx0, vx1, vy0, vy1, X(xlo), X(xhi), ylo - pad, yhi + pad, pk->xlog, 0,
-                  pk->xlabel, "V / (R k/#gm)", "");
+                  pk->xlabel, pk->zeta_V ? "#gz V / (R k/#gm)" : "V / (R k/#gm)", "");
     } else {
         plot_axes(vx0, vx1, vy0, vy1, X(xlo), X(xhi), floor(log10(ylo)) - 1.5, /* legend room */
                   ceil(log10(yhi)), pk->xlog, 1, "", "Lighthill efficiency #fiE", "");
@@ -102,8 +114,9 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
         curve_style(c, &col, &st);
         PLFLT x[MAXN], y[MAXN], lo[MAXN], hi[MAXN];
         int m = 0;
+        double sc = which ? vscale(pk, c) : 1;
         for (int i = 0; i < c->n; i++) {
-            double val = which ? c->V[i] : c->E[i], e = which ? c->Ve[i] : c->Ee[i];
+            double val = sc * (which ? c->V[i] : c->E[i]), e = sc * (which ? c->Ve[i] : c->Ee[i]);
             if (!c->conv[i] || (!which && !(val > 0))) continue;
             x[m] = X(c->x[i]);
             y[m] = which ? val : log10(val);
@@ -122,13 +135,20 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
             if (!c->conv[i]) { /* unconverged: red cross, not joined */
                 plcol0(3);
                 PLFLT px = X(c->x[i]);
-                PLFLT py = which ? c->V[i] : log10(fmax(c->E[i], 1e-300));
+                PLFLT py = which ? sc * c->V[i] : log10(fmax(c->E[i], 1e-300));
                 plpoin(1, &px, &py, 5);
             }
     }
     if (which) { /* zero line */
         PLFLT zx[2] = {X(xlo), X(xhi)}, zy[2] = {0, 0};
         plcol0(1); pllsty(2); plline(2, zx, zy); pllsty(1);
+    }
+    if (which && pk->zeta_V && nc > 0 && isfinite(cs[0].alpha) && isfinite(cs[0].F0)) {
+        /* small-deformation estimate zeta V = -lambda alpha F0/k (black,
+         * dashed), lambda the swept parameter */
+        PLFLT lx[2] = {xlo, xhi};
+        PLFLT ly[2] = {-xlo * cs[0].alpha * cs[0].F0, -xhi * cs[0].alpha * cs[0].F0};
+        plcol0(1); pllsty(2); plwidth(2.0); plline(2, lx, ly); plwidth(1.0); pllsty(1);
     }
 }
 
@@ -238,6 +258,28 @@ static void draw_coef(const snapshot *s, double vx0, double vx1, double vy0,
     free(lc);
 }
 
+/* Self-propulsion v0 (black) and friction traction (blue) arrows on the
+ * white cluster. */
+static void draw_v0(const snapshot *s, double vx0, double vx1, double vy0, double vy1)
+{
+    double fm = 0, vm = 0, r;
+    for (int i = 0; i < s->nn; i++) {
+        fm = fmax(fm, hypot(s->f_fr[2 * i], s->f_fr[2 * i + 1]));
+        vm = fmax(vm, hypot(s->v0[2 * i], s->v0[2 * i + 1]));
+    }
+    frame_window(s, vx0, vx1, vy0, vy1, &r);
+    plcol0(1);
+    plot_loop(s->nb, s->bnd, s->x);
+    plot_arrows(s->nn, s->x, s->v0, vm > 0 ? 0.12 * r / vm : 0, 3, 0.025 * r);
+    plscol0(5, 40, 90, 255);
+    plcol0(5);
+    plot_arrows(s->nn, s->x, s->f_fr, fm > 0 ? 0.12 * r / fm : 0, 3, 0.025 * r);
+    plcol0(1);
+    char title[128];
+    snprintf(title, sizeof title, "v#d0#u (black) max %.2e, f#dfr#u (blue) max %.2e", vm, fm);
+    plmtex("t", 1.0, 0.5, 0.5, title);
+}
+
 static void render(const panel_kind *pk, hid_t f, const char *file, const char *dev,
                    const char *out)
 {
@@ -274,9 +316,12 @@ static void render(const panel_kind *pk, hid_t f, const char *file, const char *
     double d = fmax(rhi - 1, 1 - rlo); /* white-centred range around rho* */
     for (int k = 0; k < ns; k++) {
         double y0 = k ? 0.08 : 0.53, y1 = k ? 0.46 : 0.91;
-        if (pk->coef_map && s[k].eta_t && s[k].f_fr) {
+        if (pk->second_map == 1 && s[k].eta_t && s[k].f_fr) {
             draw_density(pk, lab[k], &s[k], 0.55, 0.72, y0, y1, 1 - d, 1 + d);
             draw_coef(&s[k], 0.80, 0.95, y0, y1, clo, chi);
+        } else if (pk->second_map == 2 && s[k].v0 && s[k].f_fr) {
+            draw_density(pk, lab[k], &s[k], 0.55, 0.72, y0, y1, 1 - d, 1 + d);
+            draw_v0(&s[k], 0.79, 0.96, y0, y1);
         } else {
             draw_density(pk, lab[k], &s[k], 0.58, 0.90, y0, y1, 1 - d, 1 + d);
         }
@@ -331,7 +376,7 @@ int main(int argc, char **argv)
         if (!strcmp(argv[1], kinds[k].name)) pk = &kinds[k];
     if (!pk) {
         fprintf(stderr, "usage: ffplot KIND PANEL.h5 OUTBASE | ffplot stats PANEL.h5\n"
-                        "  KIND: fig2a fig2b fig2c fig2c_band\n");
+                        "  KIND: fig2a fig2b fig2c fig2c_band fig3a fig3b eos\n");
         return 2;
     }
     hid_t f = panel_open(argv[2]);

@@ -70,6 +70,13 @@ static void read_curve(hid_t f, const char *file, const char *name, curve *c)
         if (H5Lexists(f, p, H5P_DEFAULT) <= 0) break;
     }
     c->has_snap = c->n_snap > 0;
+    double *num[4] = {&c->nu, &c->alpha, &c->zeta, &c->F0};
+    const char *an[4] = {"nu", "alpha", "zeta", "F0"};
+    snprintf(p, sizeof p, "/%.63s", name);
+    for (int k = 0; k < 4; k++)
+        if (H5Aexists_by_name(f, p, an[k], H5P_DEFAULT) <= 0 ||
+            H5LTget_attribute_double(f, p, an[k], num[k]) < 0)
+            *num[k] = NAN;
 }
 
 static void *read_any(hid_t f, const char *file, const char *path, int is_int, int *rows)
@@ -97,7 +104,9 @@ void panel_snapshot(hid_t f, const char *file, const char *curve_name, int k, sn
     snprintf(p, sizeof p, "%s/tri", g); s->tri = read_any(f, file, p, 1, &s->nt);
     snprintf(p, sizeof p, "%s/bnd", g); s->bnd = read_any(f, file, p, 1, &s->nb);
     int rows;
-    s->f_fr = s->eta_t = NULL;
+    s->f_fr = s->eta_t = s->v0 = NULL;
+    snprintf(p, sizeof p, "%s/v0", g);
+    if (H5Lexists(f, p, H5P_DEFAULT) > 0) s->v0 = read_any(f, file, p, 0, &rows);
     snprintf(p, sizeof p, "%s/f_fr", g);
     if (H5Lexists(f, p, H5P_DEFAULT) > 0) s->f_fr = read_any(f, file, p, 0, &rows);
     snprintf(p, sizeof p, "%s/eta_t", g);
@@ -136,7 +145,7 @@ int panel_curves(hid_t f, const char *file, curve *cs)
 void panel_snapshot_free(snapshot *s)
 {
     free(s->x); free(s->v); free(s->rho); free(s->tri); free(s->bnd);
-    free(s->f_fr); free(s->eta_t);
+    free(s->f_fr); free(s->eta_t); free(s->v0);
 }
 
 int panel_find(const curve *cs, int nc, double nu, double alpha)

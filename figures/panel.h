@@ -15,12 +15,13 @@ typedef struct {
     double fact[MAXN], wall[MAXN], steps[MAXN], wall_coarse[MAXN];
     int has_snap;
     int n_snap;  /* snapshots snap_0 .. snap_{n_snap-1} */
+    double nu, alpha, zeta, F0; /* the curve's model numbers (NAN: absent) */
 } curve;
 
 typedef struct {
     int nn, nt, nb;
     double *x, *v, *rho;
-    double *f_fr, *eta_t; /* NULL when the file has none */
+    double *f_fr, *eta_t, *v0; /* NULL when the file has none */
     int *tri, *bnd;
     double value, V, E, rho_star;
     int best;             /* the curve's point of largest E */

@@ -27,11 +27,11 @@ static double rest_q(double R, void *par)
 
 int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err)
 {
-    rest_eq e = {s->eos_exp, 1.0 - s->lambda * s->F0, (1.0 - s->lambda) * s->nu};
+    rest_eq e = {s->eos_exp, 1.0 - s->lambda * ff_scene_F0(s), (1.0 - s->lambda) * s->nu};
     if (!(e.a > 0))
         return ff_err_set(err, FF_EINPUT, "%s: lambda F0 = %g >= 1: the edge "
                           "traction exceeds the bulk modulus, no rest state",
-                          s->path, s->lambda * s->F0);
+                          s->path, s->lambda * ff_scene_F0(s));
     if (s->edge == FF_EDGE_TENSION && s->eos_exp == 1.5) {
         double r[3];
         int n = gsl_poly_solve_cubic(s->nu, 0.0, -1.0, &r[0], &r[1], &r[2]);

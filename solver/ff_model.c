@@ -269,6 +269,6 @@ void ff_friction_passive(const ff_friction *fr, const ff_fpoint *p,
 void ff_edge_init(ff_edge *ed, const ff_scene *s)
 {
     ed->tension = (1.0 - s->lambda) * s->nu;
-    ed->traction = s->lambda * s->F0;
+    ed->traction = s->lambda * ff_scene_F0(s);
     ed->alpha = s->alpha;
 }

@@ -181,6 +181,13 @@ static int *int_at(ff_scene *s, const key_def *k)
     return (int *)((char *)s + k->offset);
 }
 
+static int find_key(const char *section, const char *name);
+
+double ff_scene_F0(const ff_scene *s)
+{
+    return s->line[find_key("model", "F0")] ? s->F0 : s->nu;
+}
+
 static int find_key(const char *section, const char *name)
 {
     for (int i = 0; i < NKEYS; i++)
@@ -345,7 +352,6 @@ static int finish(ff_scene *s, ff_err *err)
     if (s->edge == FF_EDGE_TENSION && s->line[find_key("model", "F0")])
         return ff_err_set(err, FF_EINPUT, "%s: a tension edge has no "
                           "traction", where(s, "model", "F0", w, sizeof w));
-    if (s->F0 == -1 && !s->line[find_key("model", "F0")]) s->F0 = s->nu;
     if (s->h_edge == -1 && !s->line[find_key("mesh", "h_edge")])
         s->h_edge = s->h;
     if (!(s->h_edge > 0) || s->h_edge > s->h)

@@ -122,4 +122,8 @@ int ff_scene_foreach(const ff_scene *s,
 
 void ff_scene_free(ff_scene *s);
 
+/* The mean edge traction F0/k in use: model.F0 if given, else nu
+ * (F0 = gamma0/R0), so a curve that overrides nu moves F0 with it. */
+double ff_scene_F0(const ff_scene *s);
+
 #endif

@@ -9,7 +9,9 @@
  * A point that does not converge is kept, flagged (converged = 0) and its
  * reason written; the next point then starts cold from the rest state.
  * Output (one HDF5 file, group named after the curve):
- *   /NAME   attrs label, param, coarsen, order, reasons; datasets value,
+ *   /NAME   attrs label, param, coarsen, order, reasons, nu, alpha, zeta,
+ *           F0 (the curve's values; the swept one as at its last point);
+ *           datasets value,
  *           V, E, V_coarse, E_coarse, V_err, E_err, converged, steps,
  *           rejected, iterations, factorizations, wall, res_rho, res_shape,
  *           res_V (1-D, one entry per value)
@@ -254,6 +256,11 @@ int main(int argc, char **argv)
         if (!rc) rc = ff_h5_write_array(h, g, "factorizations_coarse",
                                         coarse[C_FACT], n, 1, &err);
         if (!rc) rc = ff_h5_attr_str(h, g, "label", cv->label, &err);
+        /* the curve's model numbers (before the sweep set its parameter) */
+        if (!rc) rc = ff_h5_attr_real(h, g, "nu", s.nu, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "alpha", s.alpha, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "zeta", s.zeta, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "F0", ff_scene_F0(&s), &err);
         if (!rc) rc = ff_h5_attr_str(h, g, "param", w.param, &err);
         if (!rc) rc = ff_h5_attr_real(h, g, "coarsen", w.coarsen, &err);
         if (!rc) rc = ff_h5_attr_real(h, g, "order", w.order, &err);

@@ -21,7 +21,7 @@ static void test_traction(void **state)
     double ctr[2], A = ff_mesh_area(&sim.mesh, ctr);
     double eta = s.zeta, V = sim.diag.V;
     double V_shape = Fny / (eta * A);
-    double R = sqrt(A / M_PI), V_disk = -s.alpha * s.F0 / (eta * R);
+    double R = sqrt(A / M_PI), V_disk = -s.alpha * ff_scene_F0(&s) / (eta * R);
     printf("  V = %.8e, net force / (eta A) = %.8e (rel %.2e), disk formula "
            "%.8e (rel %.2e), max|v_c|/|V| = %.2e\n", V, V_shape,
            fabs(V - V_shape) / fabs(V_shape), V_disk,
