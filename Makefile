@@ -29,7 +29,8 @@ LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c clean figures \
+.PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
+        claims-fig3a claims-fig3b claims-eos clean figures \
         convergence bench
 
 # ---- figure panels -------------------------------------------------------
@@ -127,13 +128,15 @@ bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	@$(BUILD)/ffplot stats $(BUILD)/fig2a.h5
 
 # The paper's claims, tested on the cheap panels.
-claims: claims-fig2a claims-fig2b claims-fig2c
+claims: claims-fig2a claims-fig2b claims-fig2c claims-fig3a claims-fig3b claims-eos
 claims-fig2a: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
 	$(BUILD)/claims_fig2a paper/claims_fig2a.tsv $(BUILD)/ci_fig2a.h5
 claims-fig2b: $(BUILD)/claims_fig2b $(BUILD)/ci_fig2b.h5
 	$(BUILD)/claims_fig2b paper/claims_fig2b.tsv $(BUILD)/ci_fig2b.h5
 claims-fig2c: $(BUILD)/claims_fig2c $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
 	$(BUILD)/claims_fig2c paper/claims_fig2c.tsv $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
+claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.h5
+	$(BUILD)/claims_$* paper/claims_$*.tsv $(BUILD)/ci_$*.h5
 
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@

@@ -1,0 +1,135 @@
+/* claims_fig3a: the published trends of Fig. 3(a) (traction blend),
+ * listed in paper/claims_fig3a.tsv.
+ *
+ *   claims_fig3a CLAIMS.tsv PANEL.h5
+ *
+ * PANEL: curves z0.1, z1, z10 (zeta), lambda from 0 to 1, curve z1 with
+ * snapshots at lambda = 0 and 1.  Exit status 1 if a CHECK claim fails
+ * or a point did not converge. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "claims.h"
+
+static curve cs[MAXC];
+static int nc, kz[3];
+static snapshot s0, s1;
+
+static double vcmax(const snapshot *s)
+{
+    double m = 0;
+    for (int i = 0; i < s->nn; i++) m = fmax(m, hypot(s->v[2 * i], s->v[2 * i + 1] - s->V));
+    return m;
+}
+
+/* V of a rigid translation under the traction edge alone:
+ * (1/(eta A)) sum_e n_y,e int_e F ds, F = lambda F0 [1 - 2 alpha (y - Yc)/Ly]
+ * linear along each edge (trapezoid exact), Yc the area centroid. */
+static double V_rigid(const snapshot *s, double lambda, double F0, double alpha, double eta)
+{
+    double A = 0, Ay = 0, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+    for (int t = 0; t < s->nt; t++) {
+        const double *a = s->x + 2 * s->tri[3 * t], *b = s->x + 2 * s->tri[3 * t + 1],
+                     *c = s->x + 2 * s->tri[3 * t + 2];
+        double At = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+        A += At;
+        Ay += At * (a[1] + b[1] + c[1]) / 3;
+    }
+    for (int k = 0; k < s->nb; k++) {
+        double y = s->x[2 * s->bnd[k] + 1];
+        ymin = fmin(ymin, y);
+        ymax = fmax(ymax, y);
+    }
+    double Yc = Ay / A, Ly = ymax - ymin, Fy = 0;
+    for (int k = 0; k < s->nb; k++) {
+        const double *a = s->x + 2 * s->bnd[k], *b = s->x + 2 * s->bnd[(k + 1) % s->nb];
+        double Fa = lambda * F0 * (1 - 2 * alpha * (a[1] - Yc) / Ly);
+        double Fb = lambda * F0 * (1 - 2 * alpha * (b[1] - Yc) / Ly);
+        double ny_L = -(b[0] - a[0]); /* n_y |e| for the counter-clockwise loop */
+        Fy += ny_L * 0.5 * (Fa + Fb);
+    }
+    return Fy / (eta * A);
+}
+
+static int eval(const char *id, double tol, double *m, int *pass)
+{
+    if (!strcmp(id, "rigid_lambda1")) {
+        *m = vcmax(&s1) / fabs(s1.V);
+        *pass = *m < tol;
+    } else if (!strcmp(id, "V_net_force_lambda1")) {
+        const curve *c = &cs[kz[1]];
+        double Vr = V_rigid(&s1, s1.value, c->F0, c->alpha, c->zeta);
+        *m = fabs(s1.V / Vr - 1);
+        *pass = s1.value == 1.0 && *m < tol;
+    } else if (!strcmp(id, "zetaV_line")) {
+        /* largest |zeta V + lambda alpha F0| / (alpha F0) */
+        *m = 0;
+        for (int j = 0; j < 3; j++) {
+            const curve *c = &cs[kz[j]];
+            for (int i = 0; i < c->n; i++)
+                *m = fmax(*m, fabs(c->zeta * c->V[i] + c->x[i] * c->alpha * c->F0) /
+                                  (c->alpha * c->F0));
+        }
+        *pass = *m < tol;
+    } else if (!strcmp(id, "zetaV_overlap")) {
+        /* largest spread of zeta V across the three zeta, over alpha F0 */
+        *m = 0;
+        for (int i = 0; i < cs[kz[0]].n; i++) {
+            double lo = HUGE_VAL, hi = -HUGE_VAL;
+            for (int j = 0; j < 3; j++) {
+                double q = cs[kz[j]].zeta * cs[kz[j]].V[i];
+                lo = fmin(lo, q);
+                hi = fmax(hi, q);
+            }
+            *m = fmax(*m, (hi - lo) / (cs[kz[0]].alpha * cs[kz[0]].F0));
+        }
+        *pass = *m < tol;
+    } else if (!strcmp(id, "E_rises_to_1")) {
+        /* smallest E at lambda = 1; E must not fall along lambda */
+        int mono = 1;
+        *m = HUGE_VAL;
+        for (int j = 0; j < 3; j++) {
+            const curve *c = &cs[kz[j]];
+            for (int i = 1; i < c->n; i++) mono &= c->E[i] >= c->E[i - 1] * (1 - 1e-6);
+            *m = fmin(*m, c->E[c->n - 1]);
+        }
+        *pass = mono && *m > tol;
+    } else if (!strcmp(id, "zeta_delays_plateau")) {
+        /* smallest ratio E(zeta_j) / E(zeta_j+1) at the second lambda */
+        *m = fmin(cs[kz[0]].E[1] / cs[kz[1]].E[1], cs[kz[1]].E[1] / cs[kz[2]].E[1]);
+        *pass = *m > tol;
+    } else if (!strcmp(id, "fountain_fades")) {
+        *m = vcmax(&s1) / vcmax(&s0);
+        *pass = *m < tol;
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) {
+        fprintf(stderr, "usage: claims_fig3a CLAIMS.tsv PANEL.h5\n");
+        return 2;
+    }
+    hid_t f = panel_open(argv[2]);
+    nc = panel_curves(f, argv[2], cs);
+    const char *names[3] = {"z0.1", "z1", "z10"};
+    for (int j = 0; j < 3; j++) kz[j] = claims_need(cs, nc, names[j], argv[2]);
+    if (cs[kz[1]].n_snap < 2) {
+        fprintf(stderr, "claims_fig3a: %s: curve z1 needs snapshots at lambda 0 and 1\n", argv[2]);
+        return 1;
+    }
+    panel_snapshot(f, argv[2], cs[kz[1]].name, 0, &s0);
+    panel_snapshot(f, argv[2], cs[kz[1]].name, 1, &s1);
+    int unconverged = 0;
+    for (int k = 0; k < nc; k++) unconverged += claims_unconverged(&cs[k]);
+    int fails = claims_run(argv[1], eval);
+    printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
+    panel_snapshot_free(&s0);
+    panel_snapshot_free(&s1);
+    H5Fclose(f);
+    return fails || unconverged ? 1 : 0;
+}
