@@ -5,6 +5,7 @@
 #                   unit and physics tests and the paper's claims
 #   make figures    every figure panel: HDF5 under build/, PDF+PNG under
 #                   build/figures/ (parallel: make -j2 figures)
+#   make stability  the stiff and extreme cases: build/stability.md
 #   make deps       only the package check / install
 #
 # Everything generated goes under build/.
@@ -30,7 +31,7 @@ TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
-        claims-fig3a claims-fig3b claims-eos clean figures \
+        claims-fig3a claims-fig3b claims-eos clean stability figures \
         convergence bench
 
 # ---- figure panels -------------------------------------------------------
@@ -109,6 +110,18 @@ $(BUILD)/obj $(BUILD)/tests:
 check: deps
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory -j2 claims
+
+# Stability on stiff and extreme cases: one rule per row of
+# params/stability.tsv (each an ffsim run), gathered into build/stability.md.
+STAB_ROWS := $(shell sed -n '/^[^\#]/s/\t.*//p' params/stability.tsv)
+$(BUILD)/stability/%.row: params/stability.tsv params/stability.ini $(BUILD)/ffsim
+	@mkdir -p $(@D)
+	@sh figures/stability_row.sh $(BUILD)/ffsim params/stability.tsv $* $(@D) > $@.tmp && mv $@.tmp $@
+	@echo "stability: $* done"
+$(BUILD)/stability.md: $(foreach r,$(STAB_ROWS),$(BUILD)/stability/$(r).row)
+	sh figures/stability_table.sh $^ > $@.tmp && mv $@.tmp $@
+stability: deps $(BUILD)/stability.md
+	@cat $(BUILD)/stability.md
 
 # Work-precision diagram, and the benchmark (see README).
 $(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a

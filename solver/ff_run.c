@@ -1,11 +1,15 @@
 /* ffsim: simulate one scene in time and write its HDF5 result.
  *
- *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q] [-v]
+ *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q] [-v] [-S]
  *
- * -q: no summary line; -v: trace the steady-state driver.
+ * -q: no summary line on stderr; -v: trace the steady-state driver;
+ * -S: one key=value line on stdout saying how the run ended (make
+ * stability collects them).
  *
  * Exit status: 0 success, 2 bad input (nothing written), 3 library
- * failure, 4 numerical failure (no output file is left behind). */
+ * failure, 4 numerical failure: no output file for a failed step or set-up;
+ * a steady run that does not converge writes its last accepted (finite)
+ * state with /steady converged = 0 and its reason, and exits 4. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,7 +39,8 @@ static void series_row(const ff_diag *d, double *row)
 static int usage(void)
 {
     fprintf(stderr, "usage: ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... "
-                    "[-q] [-v]\n");
+                    "[-q] [-v] [-S]\n"
+                    "  -S  print one key=value summary line of the run on stdout\n");
     return FF_EINPUT;
 }
 
@@ -77,12 +82,43 @@ static int write_steady(ff_h5 *h, const ff_steady_report *r, ff_err *err)
     return ff_h5_attr_real(h, "steady", "dt_last", r->dt_last, err);
 }
 
+/* One line of key=value pairs describing how the run ended (-S). */
+typedef struct {
+    int on, converged, have_rep;
+    double N0;
+    ff_steady_report rep;
+} summary;
+
+static void print_summary(const summary *sm, const ff_sim *sim, int rc,
+                          const ff_err *err)
+{
+    const ff_diag *d = &sim->diag;
+    const ff_steady_report *r = &sm->rep;
+    printf("converged=%d steps=%ld iterations=%ld rejected=%ld res_rho=%.2e "
+           "res_shape=%.2e res_V=%.2e N_drift=%.1e rho_min=%.4f rho_max=%.4f "
+           "quality=%.3f wall=%.1f V=%.4e E=%.4e",
+           !rc && sm->converged, sm->have_rep ? r->steps : sim->step,
+           sm->have_rep ? r->iters : 0L, sm->have_rep ? r->rejected : 0L,
+           sm->have_rep ? r->res_rho : d->res_rho, sm->have_rep ? r->res_shape : d->res_shape,
+           sm->have_rep ? r->res_V : d->res_V, fabs(d->N - sm->N0) / sm->N0, d->rho_min,
+           d->rho_max, d->quality, sm->have_rep ? r->wall : 0.0, d->V, d->E);
+    if (rc) printf(" reason=%s\n", err->msg);
+    else if (sm->have_rep && !sm->converged) printf(" reason=%s\n", r->reason);
+    else printf("\n");
+}
+
 static int run(const ff_scene *s, const char *out, int argc, char **argv,
-               int quiet, int verbose, ff_err *err)
+               int quiet, int verbose, int want_summary, ff_err *err)
 {
     ff_sim sim;
     ff_h5 *h = NULL;
+    summary sm = {want_summary, 0, 0, 0, {0}};
     int rc = ff_sim_init(&sim, s, err);
+    if (rc) {
+        if (want_summary) printf("converged=0 reason=%s\n", err->msg);
+        return rc;
+    }
+    sm.N0 = sim.diag.N;
     sim.verbose = verbose;
     if (!rc) rc = ff_h5_open(&h, out, err);
     if (!rc) rc = ff_h5_write_scene(h, s, err);
@@ -97,6 +133,11 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     int unconverged = 0;
     if (!rc && s->mode == FF_MODE_STEADY) {
         rc = ff_steady_solve(&sim, &rep, err);
+        if (!rc) {
+            sm.have_rep = 1;
+            sm.rep = rep;
+            sm.converged = rep.converged;
+        }
         if (!rc) rc = write_steady(h, &rep, err);
         if (!rc) {
             series_row(&sim.diag, row);
@@ -122,6 +163,7 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
         fprintf(stderr, "ffsim: %s: %ld steps to t = %g, V = %.6e, E = %.6e, "
                 "%d nodes\n", out, sim.step, sim.t, sim.diag.V, sim.diag.E,
                 sim.mesh.nn);
+    if (sm.on) print_summary(&sm, &sim, rc, err);
     if (!rc && unconverged) {
         rc = ff_err_set(err, FF_ENUM, "%s: steady state not reached (marked "
                         "in /steady): %s", out, rep.reason);
@@ -135,13 +177,14 @@ int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL;
     char *over[64];
-    int n_over = 0, quiet = 0, verbose = 0;
+    int n_over = 0, quiet = 0, verbose = 0, want_summary = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(argv[i], "-s") && i + 1 < argc && n_over < 64)
             over[n_over++] = argv[++i];
         else if (!strcmp(argv[i], "-q")) quiet = 1;
         else if (!strcmp(argv[i], "-v")) verbose++;
+        else if (!strcmp(argv[i], "-S")) want_summary = 1;
         else if (argv[i][0] != '-' && !scene_path) scene_path = argv[i];
         else return usage();
     }
@@ -149,7 +192,7 @@ int main(int argc, char **argv)
     ff_scene s;
     ff_err err = {0, ""};
     int rc = ff_scene_load(&s, scene_path, over, n_over, &err);
-    if (!rc) rc = run(&s, out, argc, argv, quiet, verbose, &err);
+    if (!rc) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
     return rc;
