@@ -4,8 +4,11 @@
  *   stick-slip, contrast 1e4 (zeta 100 / 0.01), v* = 1e-7 (all slip but
  *     the stagnation points) and v* = 10 (all stick);
  *   patterned, contrast 1e4 (zeta_i 0.01, zeta_p 100), transition width
- *     one edge element (0.04).
- * Prints steps, Newton iterations and factorisations per case. */
+ *     one edge element (0.04);
+ * and the fast rows of make stability (uniform friction): zeta = 1e-3 and
+ * 1e3, nu = 0.01 and 2 (R* = 0.45, rho up to 3.9), traction edge alone
+ * (mixed, lambda = 1).
+ * Prints steps, iterations and factorisations per case. */
 #include "tutil.h"
 #include "ff_steady.h"
 
@@ -31,9 +34,10 @@ static void run(const char *const *over)
         finite &= isfinite(sim.v[2 * i]) && isfinite(sim.v[2 * i + 1]) &&
                   isfinite(sim.rho[i]) && sim.rho[i] > 0;
     double drift = fabs(sim.diag.N - N0) / N0;
-    printf("  %s %s %s: %s, V = %.4e, E = %.4e, %ld steps, %ld iterations, "
+    printf("  %s %s %s %s: %s, V = %.4e, E = %.4e, %ld steps, %ld iterations, "
            "%ld factorisations, N drift %.1e, residuals %.1e %.1e %.1e\n",
-           over[0], over[1], over[2] ? over[2] : "",
+           over[0], over[1] ? over[1] : "", over[1] && over[2] ? over[2] : "",
+           over[1] && over[2] && over[3] ? over[3] : "",
            rep.converged ? "converged" : rep.reason, sim.diag.V, sim.diag.E,
            rep.steps, rep.iters, rep.factorizations, drift, rep.res_rho,
            rep.res_shape, rep.res_V);
@@ -66,10 +70,50 @@ static void test_patterned_sharp(void **st)
     run(o);
 }
 
+static void test_zeta_small(void **st)
+{
+    (void)st;
+    const char *o[] = {"model.zeta=1e-3", NULL};
+    run(o);
+}
+
+static void test_zeta_large(void **st)
+{
+    (void)st;
+    const char *o[] = {"model.zeta=1e3", NULL};
+    run(o);
+}
+
+static void test_nu_small(void **st)
+{
+    (void)st;
+    const char *o[] = {"model.nu=0.01", "model.zeta=1", NULL};
+    run(o);
+}
+
+static void test_nu_large(void **st)
+{
+    (void)st;
+    const char *o[] = {"model.nu=2", "model.zeta=1", NULL};
+    run(o);
+}
+
+static void test_traction_only(void **st)
+{
+    (void)st;
+    const char *o[] = {"model.edge=mixed", "model.lambda=1", "model.zeta=1", NULL};
+    run(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_stickslip_tiny),
                                        cmocka_unit_test(test_stickslip_large),
-                                       cmocka_unit_test(test_patterned_sharp)};
+                                       cmocka_unit_test(test_patterned_sharp),
+                                       cmocka_unit_test(test_zeta_small),
+                                       cmocka_unit_test(test_zeta_large),
+                                       cmocka_unit_test(test_nu_small),
+                                       cmocka_unit_test(test_nu_large),
+                                       cmocka_unit_test(test_traction_only)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
