@@ -61,7 +61,10 @@ static void frame_window(const snapshot *s, double vx0, double vx1, double vy0,
 }
 
 /* colours of the curves: nu from light to dark blue, alpha variants red */
-static void curve_style(const curve *c, int *col, int *style)
+/* Curves labelled "nu = A, alpha = B": blue shade by nu, line style by
+ * alpha; others (zeta, exponent, transition curves) a distinct colour by
+ * their index k. */
+static void curve_style(const curve *c, int k, int *col, int *style)
 {
     double nu = 0.2, al = 0.5;
     if (!strncmp(c->label, "reference", 9)) { /* grey, dash-dotted */
@@ -70,10 +73,18 @@ static void curve_style(const curve *c, int *col, int *style)
         *style = 4;
         return;
     }
-    if (sscanf(c->label, "nu = %lf, alpha = %lf", &nu, &al) != 2) { nu = 0.2; al = 0.5; }
+    if (sscanf(c->label, "nu = %lf, alpha = %lf", &nu, &al) != 2) {
+        static const int pal[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115},
+                                     {204, 121, 167}, {86, 180, 233}, {230, 159, 0}};
+        const int *q = pal[k % 6];
+        plscol0(2, q[0], q[1], q[2]);
+        *col = 2;
+        *style = 1;
+        return;
+    }
     static const int rgb[][3] = {{120, 170, 230}, {30, 100, 200}, {20, 60, 140}, {0, 20, 70}};
-    int k = nu < 0.15 ? 0 : nu < 0.3 ? 1 : nu < 0.6 ? 2 : 3;
-    plscol0(2, rgb[k][0], rgb[k][1], rgb[k][2]);
+    int j = nu < 0.15 ? 0 : nu < 0.3 ? 1 : nu < 0.6 ? 2 : 3;
+    plscol0(2, rgb[j][0], rgb[j][1], rgb[j][2]);
     *col = 2;
     *style = al < 0.4 ? 2 : al < 0.75 ? 1 : 3; /* dashed, solid, dotted */
 }
@@ -111,7 +122,7 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
     for (int k = 0; k < nc; k++) {
         const curve *c = &cs[k];
         int col, st;
-        curve_style(c, &col, &st);
+        curve_style(c, k, &col, &st);
         PLFLT x[MAXN], y[MAXN], lo[MAXN], hi[MAXN];
         int m = 0;
         double sc = which ? vscale(pk, c) : 1;
@@ -181,7 +192,7 @@ static void draw_legend(const curve *cs, int nc)
     const char *text[MAXC];
     for (int k = 0; k < nc; k++) {
         int col, st;
-        curve_style(&cs[k], &col, &st);
+        curve_style(&cs[k], k, &col, &st);
         PLINT r, g, b; PLFLT a;
         plgcol0a(2, &r, &g, &b, &a);
         plscol0(4 + k, r, g, b);
