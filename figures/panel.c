@@ -1,16 +1,18 @@
 #include "panel.h"
 
+#include <errno.h>
 #include <hdf5_hl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 
 
 static int fail(const char *file, const char *what)
 {
-    fprintf(stderr, "ffplot: %s: cannot read %s\n", file, what);
+    fprintf(stderr, "%s: cannot read %s\n", file, what);
     exit(3);
 }
 
@@ -72,14 +74,21 @@ static void read_curve(hid_t f, const char *file, const char *name, curve *c)
     c->has_snap = c->n_snap > 0;
 }
 
-static void *read_any(hid_t f, const char *file, const char *path, int is_int, int *rows)
+/* A dataset of rank 1 or 2 (rows x cols, cols = 1 for rank 1) read as
+ * double or int (malloc'd). */
+static void *read_any(hid_t f, const char *file, const char *path, int is_int, int *rows,
+                      int *cols)
 {
     hsize_t dims[2] = {0, 1};
     H5T_class_t cls;
     size_t sz;
-    if (H5LTget_dataset_info(f, path, dims, &cls, &sz) < 0) fail(file, path);
-    int cols = dims[1] ? (int)dims[1] : 1;
-    void *a = malloc((size_t)dims[0] * (size_t)cols * 8);
+    int rank;
+    if (H5LTget_dataset_ndims(f, path, &rank) < 0 || rank < 1 || rank > 2 ||
+        H5LTget_dataset_info(f, path, dims, &cls, &sz) < 0 || dims[0] > 100000000 ||
+        dims[1] > 16)
+        fail(file, path);
+    *cols = rank == 2 ? (int)dims[1] : 1;
+    void *a = malloc(((size_t)dims[0] * (size_t)*cols + 1) * 8);
     if (!a) fail(file, "memory");
     if ((is_int ? H5LTread_dataset_int(f, path, a) : H5LTread_dataset_double(f, path, a)) < 0)
         fail(file, path);
@@ -87,38 +96,133 @@ static void *read_any(hid_t f, const char *file, const char *path, int is_int, i
     return a;
 }
 
-void panel_snapshot(hid_t f, const char *file, const char *curve_name, int k, snapshot *s)
+/* Check that the 2-D dataset read as rows x cols has the expected shape. */
+static void need_shape(const char *file, const char *path, int rows, int cols,
+                       int want_rows, int want_cols)
 {
-    char g[160], p[200];
-    snprintf(g, sizeof g, "/%s/snap_%d", curve_name, k);
-    snprintf(p, sizeof p, "%s/x", g); s->x = read_any(f, file, p, 0, &s->nn);
-    snprintf(p, sizeof p, "%s/v", g); s->v = read_any(f, file, p, 0, &s->nn);
-    snprintf(p, sizeof p, "%s/rho", g); s->rho = read_any(f, file, p, 0, &s->nn);
-    snprintf(p, sizeof p, "%s/tri", g); s->tri = read_any(f, file, p, 1, &s->nt);
-    snprintf(p, sizeof p, "%s/bnd", g); s->bnd = read_any(f, file, p, 1, &s->nb);
-    int rows;
-    s->f_fr = s->eta_t = NULL;
-    snprintf(p, sizeof p, "%s/f_fr", g);
-    if (H5Lexists(f, p, H5P_DEFAULT) > 0) s->f_fr = read_any(f, file, p, 0, &rows);
-    snprintf(p, sizeof p, "%s/eta_t", g);
-    if (H5Lexists(f, p, H5P_DEFAULT) > 0) s->eta_t = read_any(f, file, p, 0, &rows);
-    double best = 0;
-    if (H5LTget_attribute_double(f, g, "value", &s->value) < 0 ||
-        H5LTget_attribute_double(f, g, "V", &s->V) < 0 ||
-        H5LTget_attribute_double(f, g, "E", &s->E) < 0 ||
-        H5LTget_attribute_double(f, g, "rho_star", &s->rho_star) < 0)
-        fail(file, g);
-    if (H5Aexists_by_name(f, g, "best", H5P_DEFAULT) > 0)
-        H5LTget_attribute_double(f, g, "best", &best);
-    s->best = best != 0;
+    if (rows != want_rows || cols != want_cols) {
+        char what[400];
+        snprintf(what, sizeof what, "%s (shape %d x %d, expected %d x %d)",
+                 path, rows, cols, want_rows, want_cols);
+        fail(file, what);
+    }
 }
 
+/* A float64 node field group/name of ncomp components, or NULL when absent
+ * and optional. */
+static double *node_field(hid_t f, const char *file, const char *g, const char *name,
+                          int nn, int ncomp, int optional)
+{
+    char p[240];
+    int rows, cols;
+    snprintf(p, sizeof p, "%s/%s", g, name);
+    if (optional && H5Lexists(f, p, H5P_DEFAULT) <= 0) return NULL;
+    double *a = read_any(f, file, p, 0, &rows, &cols);
+    need_shape(file, p, rows, cols, nn, ncomp);
+    return a;
+}
+
+/* A float64 attribute of g, or def when absent and optional. */
+static double attr_real(hid_t f, const char *file, const char *g, const char *name,
+                        int optional, double def)
+{
+    double x = def;
+    htri_t ex = H5Aexists_by_name(f, g, name, H5P_DEFAULT);
+    if (ex <= 0 && optional) return def;
+    if (ex <= 0 || H5LTget_attribute_double(f, g, name, &x) < 0) {
+        char what[300];
+        snprintf(what, sizeof what, "attribute %s of %s", name, g);
+        fail(file, what);
+    }
+    return x;
+}
+
+void panel_fields(hid_t f, const char *file, const char *g, snapshot *s)
+{
+    char p[240];
+    int cols;
+    memset(s, 0, sizeof *s);
+    snprintf(p, sizeof p, "%s/x", g);
+    s->x = read_any(f, file, p, 0, &s->nn, &cols);
+    need_shape(file, p, s->nn, cols, s->nn, 2);
+    snprintf(p, sizeof p, "%s/tri", g);
+    s->tri = read_any(f, file, p, 1, &s->nt, &cols);
+    need_shape(file, p, s->nt, cols, s->nt, 3);
+    snprintf(p, sizeof p, "%s/bnd", g);
+    s->bnd = read_any(f, file, p, 1, &s->nb, &cols);
+    need_shape(file, p, s->nb, cols, s->nb, 1);
+    for (int k = 0; k < 3 * s->nt; k++)
+        if (s->tri[k] < 0 || s->tri[k] >= s->nn) fail(file, "a triangle (node index out of range)");
+    for (int k = 0; k < s->nb; k++)
+        if (s->bnd[k] < 0 || s->bnd[k] >= s->nn) fail(file, "the edge loop (node index out of range)");
+    s->v = node_field(f, file, g, "v", s->nn, 2, 0);
+    s->rho = node_field(f, file, g, "rho", s->nn, 1, 0);
+    s->f_fr = node_field(f, file, g, "f_fr", s->nn, 2, 1);
+    s->eta_t = node_field(f, file, g, "eta_t", s->nn, 1, 1);
+    s->v0 = node_field(f, file, g, "v0", s->nn, 2, 1);
+    s->V = attr_real(f, file, g, "V", 0, 0);
+    s->E = attr_real(f, file, g, "E", 0, 0);
+    s->rho_star = attr_real(f, file, g, "rho_star", 0, 0);
+    s->value = attr_real(f, file, g, "value", 1, NAN);
+    s->t = attr_real(f, file, g, "t", 1, NAN);
+    s->Yc = attr_real(f, file, g, "Yc", 1, NAN);
+    s->best = attr_real(f, file, g, "best", 1, 0) != 0;
+    /* converged is an int64 attribute; H5LT converts it */
+    s->converged = attr_real(f, file, g, "converged", 1, 1) != 0;
+}
+
+void panel_snapshot(hid_t f, const char *file, const char *curve_name, int k, snapshot *s)
+{
+    char g[160];
+    snprintf(g, sizeof g, "/%s/snap_%d", curve_name, k);
+    panel_fields(f, file, g, s);
+}
+
+int panel_frame_count(hid_t f, const char *file)
+{
+    char p[64];
+    int n = 0;
+    (void)file;
+    if (H5Lexists(f, "/frames", H5P_DEFAULT) <= 0) return 0;
+    for (;; n++) {
+        snprintf(p, sizeof p, "/frames/frame_%d", n);
+        if (H5Lexists(f, p, H5P_DEFAULT) <= 0) break;
+    }
+    return n;
+}
+
+void panel_frame(hid_t f, const char *file, int k, snapshot *s)
+{
+    char g[64];
+    snprintf(g, sizeof g, "/frames/frame_%d", k);
+    panel_fields(f, file, g, s);
+}
+
+double *panel_series(hid_t f, const char *file, const char *name, int *n)
+{
+    char p[160];
+    int cols;
+    snprintf(p, sizeof p, "/series/%s", name);
+    double *a = read_any(f, file, p, 0, n, &cols);
+    need_shape(file, p, *n, cols, *n, 1);
+    return a;
+}
+
+double panel_scene_real(hid_t f, const char *file, const char *key)
+{
+    return attr_real(f, file, "/scene", key, 0, 0);
+}
 
 hid_t panel_open(const char *file)
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    if (access(file, R_OK) != 0) {
+        char what[160];
+        snprintf(what, sizeof what, "the file (%s)", strerror(errno));
+        fail(file, what);
+    }
     hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0) fail(file, "the file (missing or not HDF5)");
+    if (f < 0) fail(file, "the file (not HDF5, or truncated or corrupt)");
     return f;
 }
 
@@ -136,7 +240,7 @@ int panel_curves(hid_t f, const char *file, curve *cs)
 void panel_snapshot_free(snapshot *s)
 {
     free(s->x); free(s->v); free(s->rho); free(s->tri); free(s->bnd);
-    free(s->f_fr); free(s->eta_t);
+    free(s->f_fr); free(s->eta_t); free(s->v0);
 }
 
 int panel_find(const curve *cs, int nc, double nu, double alpha)

@@ -1,5 +1,13 @@
-/* panel: reading a figure panel's HDF5 file (written by ffsweep and
- * gathered by merge.sh): its curves and their snapshots. */
+/* panel: reading the solver's HDF5 results for pictures: a figure panel
+ * (written by ffsweep and gathered by merge.sh) with its curves and their
+ * snapshots /CURVE/snap_K, and a transient run (ffsim) with its time
+ * series /series and its frames /frames/frame_K.  Snapshots and frames
+ * share one layout (solver/ff_snap.h).
+ *
+ * Every reader exits with status 3 and the message "FILE: cannot read
+ * WHAT" on stderr when the file is missing, is not HDF5 or lacks or has a
+ * malformed object it needs: programs read all they need before writing
+ * anything, so a bad input leaves no output. */
 #ifndef PANEL_H
 #define PANEL_H
 
@@ -21,9 +29,12 @@ typedef struct {
     int nn, nt, nb;
     double *x, *v, *rho;
     double *f_fr, *eta_t; /* NULL when the file has none */
+    double *v0;           /* self-propulsion velocity (nn x 2), NULL: none */
     int *tri, *bnd;
     double value, V, E, rho_star;
+    double t, Yc;         /* NAN when the file has none */
     int best;             /* the curve's point of largest E */
+    int converged;        /* 0 for an unconverged sweep point (else 1) */
 } snapshot;
 
 /* Open a panel file read-only; exits with a message naming the file. */
@@ -33,6 +44,16 @@ int panel_curves(hid_t f, const char *file, curve *cs);
 /* Snapshot k of curve name. */
 void panel_snapshot(hid_t f, const char *file, const char *name, int k, snapshot *s);
 void panel_snapshot_free(snapshot *s);
+/* The fields of any snapshot-layout group (e.g. "/frames/frame_3"). */
+void panel_fields(hid_t f, const char *file, const char *group, snapshot *s);
+/* Number of frames /frames/frame_0 ... of a transient run (0: none). */
+int panel_frame_count(hid_t f, const char *file);
+/* Frame k of a transient run. */
+void panel_frame(hid_t f, const char *file, int k, snapshot *s);
+/* The time-series column /series/NAME (malloc'd, *n entries). */
+double *panel_series(hid_t f, const char *file, const char *name, int *n);
+/* A numeric attribute of /scene (the scene key "section.key"). */
+double panel_scene_real(hid_t f, const char *file, const char *key);
 /* Index of the curve whose label is "nu = NU, alpha = ALPHA", or -1. */
 int panel_find(const curve *cs, int nc, double nu, double alpha);
 

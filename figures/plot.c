@@ -3,6 +3,7 @@
 #include <math.h>
 #include <plplot.h>
 #include <stdlib.h>
+#include <string.h>
 
 void plot_open(const char *dev, const char *file, int w, int h,
                unsigned char *mem)
@@ -13,7 +14,10 @@ void plot_open(const char *dev, const char *file, int w, int h,
     if (file) plsfnam(file);
     plsetopt("geometry", geom);
     plscolbg(255, 255, 255);
-    if (mem) plsmem(w, h, mem);
+    if (mem) { /* memcairo starts from the buffer's content: a white page */
+        memset(mem, 255, (size_t)w * (size_t)h * 3);
+        plsmem(w, h, mem);
+    }
     plinit();
     plfontld(1);
     pladv(0);
@@ -119,4 +123,43 @@ void plot_colorbar(double lo, double hi, const char *label)
     plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT, 0.03, 0.0,
                0.03, 0.85, 0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis,
                ticks, subt, nvals, (const PLFLT *const *)values);
+}
+
+void plot_quiver(int n, const double *xy, const double *uv, double scale,
+                 double head)
+{
+    for (int i = 0; i < n; i++) {
+        double dx = uv[2 * i] * scale, dy = uv[2 * i + 1] * scale;
+        double L = hypot(dx, dy);
+        if (!(L > 1e-12)) continue;
+        double x0 = xy[2 * i] - 0.5 * dx, y0 = xy[2 * i + 1] - 0.5 * dy;
+        double hl = fmin(head, 0.6 * L), ux = dx / L, uy = dy / L;
+        /* shaft to the base of the head, then a filled head */
+        PLFLT lx[2] = {x0, x0 + dx - 0.8 * hl * ux}, ly[2] = {y0, y0 + dy - 0.8 * hl * uy};
+        plline(2, lx, ly);
+        PLFLT hx[3] = {x0 + dx, x0 + dx - hl * ux + 0.4 * hl * uy,
+                       x0 + dx - hl * ux - 0.4 * hl * uy};
+        PLFLT hy[3] = {y0 + dy, y0 + dy - hl * uy - 0.4 * hl * ux,
+                       y0 + dy - hl * uy + 0.4 * hl * ux};
+        plfill(3, hx, hy);
+    }
+}
+
+void plot_colorbar_below(double lo, double hi, const char *label)
+{
+    PLFLT cw, ch;
+    PLINT nvals[1] = {64};
+    PLFLT vals[64];
+    PLFLT *values[1] = {vals};
+    for (int i = 0; i < 64; i++) vals[i] = lo + (hi - lo) * i / 63.0;
+    const char *labels[1] = {label};
+    PLINT lopt[1] = {PL_COLORBAR_LABEL_BOTTOM};
+    const char *axis[1] = {"bcnt"};
+    PLFLT ticks[1] = {0};
+    PLINT subt[1] = {0};
+    plcol0(1);
+    plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_BOTTOM,
+               PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, 0.0, 0.04, 0.8, 0.035,
+               0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis, ticks,
+               subt, nvals, (const PLFLT *const *)values);
 }

@@ -5,7 +5,9 @@
 #define PLOT_H
 
 /* Open a page of w x h pixels (PNG) or points (PDF) on device dev
- * ("pdfcairo", "pngcairo", "memcairo") writing to file (NULL for mem). */
+ * ("pdfcairo", "pngcairo", "memcairo") writing to file (NULL for mem).
+ * memcairo draws into mem, w x h RGB pixels (3 bytes each, rows from the
+ * top), which plot_open clears to white. */
 void plot_open(const char *dev, const char *file, int w, int h,
                unsigned char *mem);
 void plot_close(void);
@@ -31,6 +33,14 @@ void plot_field(int nt, const int *tri, const double *x, const double *f,
  * length head (world units). */
 void plot_arrows(int n, const double *xy, const double *uv, double scale,
                  int stride, double head);
+
+/* Arrows centred on the points xy along uv * scale (world units), filled
+ * heads of length head; zero vectors skipped. */
+void plot_quiver(int n, const double *xy, const double *uv, double scale,
+                 double head);
+
+/* Horizontal colour bar below the current viewport for [lo, hi]. */
+void plot_colorbar_below(double lo, double hi, const char *label);
 
 /* Closed polyline through the nodes listed in loop. */
 void plot_loop(int n, const int *loop, const double *x);

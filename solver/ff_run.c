@@ -2,7 +2,8 @@
  *
  *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q] [-v]
  *
- * -q: no summary line; -v: trace the steady-state driver.
+ * -q: no summary line; -v: trace the steady-state driver (and each frame
+ * written by a transient run with output.snapshot_every > 0).
  *
  * Exit status: 0 success, 2 bad input (nothing written), 3 library
  * failure, 4 numerical failure (no output file is left behind). */
@@ -15,6 +16,7 @@
 #include "ff_h5.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
+#include "ff_snap.h"
 #include "ff_steady.h"
 
 static const char *const columns[] = {
@@ -77,6 +79,15 @@ static int write_steady(ff_h5 *h, const ff_steady_report *r, ff_err *err)
     return ff_h5_attr_real(h, "steady", "dt_last", r->dt_last, err);
 }
 
+/* Frame K of a transient run: the fields (ff_snap.h) and the step. */
+static int write_frame(ff_h5 *h, int k, ff_sim *sim, ff_err *err)
+{
+    char g[64];
+    snprintf(g, sizeof g, "frames/frame_%d", k);
+    FF_TRY(ff_snap_write(h, g, sim, err));
+    return ff_h5_attr_int(h, g, "step", sim->step, err);
+}
+
 static int run(const ff_scene *s, const char *out, int argc, char **argv,
                int quiet, int verbose, ff_err *err)
 {
@@ -104,15 +115,33 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
         }
         unconverged = !rc && !rep.converged;
     }
+    int every = s->mode == FF_MODE_TRANSIENT ? s->snapshot_every : 0;
+    int frames = 0;
+    long framed = -1; /* step of the last frame written */
+    if (!rc && every > 0) {
+        rc = write_frame(h, frames++, &sim, err);
+        framed = sim.step;
+    }
     while (!rc && s->mode == FF_MODE_TRANSIENT && sim.t < s->t_end * (1 - 1e-12) &&
            sim.step < s->steps_max) {
         double dt = fmin(s->dt, s->t_end - sim.t);
         rc = ff_sim_step(&sim, dt, err);
-        if (!rc && (sim.step % s->series_every == 0 || sim.t >= s->t_end * (1 - 1e-12))) {
+        int last = sim.t >= s->t_end * (1 - 1e-12) || sim.step >= s->steps_max;
+        if (!rc && (sim.step % s->series_every == 0 || last)) {
             series_row(&sim.diag, row);
             rc = ff_h5_series_append(h, row, err);
         }
+        if (!rc && every > 0 && (sim.step % every == 0 || last)) {
+            rc = write_frame(h, frames++, &sim, err);
+            framed = sim.step;
+        }
+        if (!rc && verbose && every > 0 && framed == sim.step)
+            fprintf(stderr, "ffsim: frame %d at step %ld, t = %g, V = %.6e, "
+                    "res_rho %.2e res_shape %.2e\n", frames - 1, sim.step,
+                    sim.t, sim.diag.V, sim.diag.res_rho, sim.diag.res_shape);
     }
+    if (!rc && every > 0) rc = ff_h5_attr_int(h, "frames", "count", frames, err);
+    if (!rc && every > 0) rc = ff_h5_attr_int(h, "frames", "every", every, err);
     if (!rc) rc = write_final(h, &sim, err);
     if (!rc) {
         rc = ff_h5_commit(h, err);

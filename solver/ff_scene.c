@@ -139,6 +139,9 @@ static const key_def keys[] = {
      NULL, "pseudo-time steps allowed per steady state"},
     {"output", "series_every", FF_KEY_INT, OFF(series_every), 0, 1, 1, 1e9, 0,
      0, NULL, "write one time-series row every this many steps"},
+    {"output", "snapshot_every", FF_KEY_INT, OFF(snapshot_every), 0, 0, 0, 1e9,
+     0, 0, NULL, "transient runs: write the fields as group /frames/frame_K "
+     "at step 0 and every this many steps (and at the last step); 0: none"},
 };
 
 #define NKEYS ((int)(sizeof keys / sizeof keys[0]))

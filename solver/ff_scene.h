@@ -66,6 +66,8 @@ typedef struct {
     int st_steps_max;
     /* [output] */
     int series_every; /* write a time-series row every this many steps     */
+    int snapshot_every; /* write the fields as /frames/frame_K every this
+                           many steps of a transient run (0: never)        */
 
     /* bookkeeping */
     char path[512];   /* scene file it was read from                        */

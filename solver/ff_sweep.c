@@ -65,10 +65,13 @@ static int on_foreign(void *ctx, const char *section, const char *name,
         if (!strcmp(name, "coarsen") || !strcmp(name, "order")) {
             char *end;
             double x = strtod(value, &end);
-            if (*end || !(x > (strcmp(name, "order") ? 1.0 : 0.0)) || !isfinite(x))
+            int is_order = !strcmp(name, "order");
+            /* coarsen = 0 exactly: no coarse solve, no error estimate */
+            if (*end || !isfinite(x) || !(x > (is_order ? 0.0 : 1.0) ||
+                                          (!is_order && x == 0.0)))
                 return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.%s: '%s' must be "
                                   "a number > %s", file, line, name, value,
-                                  strcmp(name, "order") ? "1" : "0");
+                                  is_order ? "0" : "1 (or 0: no error estimate)");
             if (!strcmp(name, "order")) w->order = x;
             else w->coarsen = x;
             return FF_OK;
@@ -92,14 +95,20 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             return FF_OK;
         }
         if (!strcmp(name, "snapshots")) {
-            char buf[2048], *best;
+            char buf[2048], *word;
             snprintf(buf, sizeof buf, "%s", value);
-            if ((best = strstr(buf, "best"))) {
+            if ((word = strstr(buf, "best"))) {
                 cv->snap_best = 1;
-                memset(best, ' ', 4);
-                if (strspn(buf, " \t,") == strlen(buf)) return FF_OK;
+                memset(word, ' ', 4);
             }
-            if (number_list(buf, cv->snap, 8, &cv->n_snap))
+            if ((word = strstr(buf, "all"))) {
+                cv->snap_all = 1;
+                memset(word, ' ', 3);
+            }
+            if ((cv->snap_best || cv->snap_all) &&
+                strspn(buf, " \t,") == strlen(buf))
+                return FF_OK;
+            if (number_list(buf, cv->snap, FF_SWEEP_MAX_SNAP, &cv->n_snap))
                 return ff_err_set(err, FF_EINPUT, "%s:%d: %s.snapshots: '%s' is "
                                   "not a list of numbers", file, line, section, value);
             return FF_OK;

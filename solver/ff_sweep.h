@@ -2,11 +2,13 @@
  * shared by all its points) plus
  *   [sweep]        param = section.key swept; values = v1 v2 ... or
  *                  logspace = log10(first) log10(last) count;
- *                  coarsen = mesh factor of the error-estimate solve;
+ *                  coarsen = mesh factor of the error-estimate solve
+ *                  (> 1; 0: no coarse solve and no error estimate);
  *                  order = convergence order used to extrapolate it
  *   [curve NAME]   section.key = value overrides for one curve; label;
- *                  snapshots = values whose fields are written, and/or
- *                  the word best: the converged point of largest E
+ *                  snapshots = values whose fields are written (at most
+ *                  FF_SWEEP_MAX_SNAP), and/or the word best: the converged
+ *                  point of largest E, and/or the word all: every value
  * Each curve is one continuation: every point starts from the previous
  * steady state. */
 #ifndef FF_SWEEP_H
@@ -17,22 +19,24 @@
 #define FF_SWEEP_MAX_VALUES 128
 #define FF_SWEEP_MAX_CURVES 32
 #define FF_SWEEP_MAX_OVER 16
+#define FF_SWEEP_MAX_SNAP 8
 
 typedef struct {
     char name[64];
     char label[128];
     char over[FF_SWEEP_MAX_OVER][128]; /* "section.key=value" */
     int n_over;
-    double snap[8];
+    double snap[FF_SWEEP_MAX_SNAP];
     int n_snap;
     int snap_best; /* also write the converged point of largest E */
+    int snap_all;  /* write every point of the sweep (movies)     */
 } ff_curve;
 
 typedef struct {
     char param[64];                    /* "section.key"        */
     double values[FF_SWEEP_MAX_VALUES];
     int n_values;
-    double coarsen;                    /* > 1                  */
+    double coarsen;                    /* > 1, or 0: no estimate */
     double order;                      /* > 0                  */
     ff_curve curves[FF_SWEEP_MAX_CURVES];
     int n_curves;

@@ -6,6 +6,8 @@
  * sweep.coarsen, and estimates the discretisation error of V and E at every
  * point by Richardson extrapolation with sweep.order:
  *     err(Q) = |Q_h - Q_{c h}| / (c^p - 1).
+ * sweep.coarsen = 0: only the panel's mesh, no estimate (V_err = E_err = 0,
+ * V_coarse = E_coarse = NaN, wall_coarse = factorizations_coarse = 0).
  * A point that does not converge is kept, flagged (converged = 0) and its
  * reason written; the next point then starts cold from the rest state.
  * Output (one HDF5 file, group named after the curve):
@@ -13,9 +15,10 @@
  *           V, E, V_coarse, E_coarse, V_err, E_err, converged, steps,
  *           rejected, iterations, factorizations, wall, res_rho, res_shape,
  *           res_V (1-D, one entry per value)
- *   /NAME/snap_K  fields of the fine solve at snapshot K: x, tri, bnd, v,
- *           rho, f_fr, eta_t (tangent friction coefficient); attrs value, V,
- *           E, rho_star, best (1 for the snapshot of largest E)
+ *   /NAME/snap_K  fields of the fine solve at snapshot K (ff_snap.h): x,
+ *           tri, bnd, v, rho, f_fr, eta_t (tangent friction coefficient);
+ *           attrs value, index (in the sweep), converged, t, V, E, Yc,
+ *           rho_star, best (1 for the snapshot of largest E)
  *   /scene, /provenance as for ffsim. */
 #include <math.h>
 #include <stdio.h>
@@ -26,6 +29,7 @@
 
 #include "ff_h5.h"
 #include "ff_sim.h"
+#include "ff_snap.h"
 #include "ff_steady.h"
 #include "ff_sweep.h"
 
@@ -42,41 +46,20 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/* Nodal friction traction f_fr(v_i) and tangent coefficient d|f|/d|v|
- * at the nodes (for pictures). */
-static void nodal_friction(ff_sim *sim, double *f, double *eta_t)
-{
-    ff_friction_prepare(sim, sim->mesh.x);
-    for (int i = 0; i < sim->mesh.nn; i++) {
-        ff_fpoint p = {sim->mesh.x[2 * i], sim->mesh.x[2 * i + 1], sim->rho[i],
-                       sim->dist[i]};
-        double K[4];
-        sim->friction.eval(&sim->friction, &p, sim->v + 2 * i, f + 2 * i, K);
-        eta_t[i] = sim->friction.coef(&sim->friction, &p, sim->v + 2 * i);
-    }
-}
-
-static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
-                          int best, ff_sim *sim, ff_err *err)
+/* Snapshot K of a curve: the fields (ff_snap.h) plus the swept value, its
+ * index i in the sweep, whether it converged and whether it is the curve's
+ * point of largest E. */
+static int write_snapshot(ff_h5 *h, const char *curve, int k, int i,
+                          double value, int converged, int best, ff_sim *sim,
+                          ff_err *err)
 {
     char g[160];
     snprintf(g, sizeof g, "%s/snap_%d", curve, k);
-    const ff_mesh *m = &sim->mesh;
-    double *f = malloc(3 * (size_t)m->nn * sizeof *f), *eta_t = f + 2 * m->nn;
-    if (!f) return ff_err_set(err, FF_ENOMEM, "snapshot: out of memory");
-    nodal_friction(sim, f, eta_t);
-    int rc = ff_h5_write_mesh(h, g, m, err);
-    if (!rc) rc = ff_h5_write_array(h, g, "v", sim->v, m->nn, 2, err);
-    if (!rc) rc = ff_h5_write_array(h, g, "rho", sim->rho, m->nn, 1, err);
-    if (!rc) rc = ff_h5_write_array(h, g, "f_fr", f, m->nn, 2, err);
-    if (!rc) rc = ff_h5_write_array(h, g, "eta_t", eta_t, m->nn, 1, err);
-    if (!rc) rc = ff_h5_attr_real(h, g, "value", value, err);
-    if (!rc) rc = ff_h5_attr_real(h, g, "best", best, err);
-    if (!rc) rc = ff_h5_attr_real(h, g, "V", sim->diag.V, err);
-    if (!rc) rc = ff_h5_attr_real(h, g, "E", sim->diag.E, err);
-    if (!rc) rc = ff_h5_attr_real(h, g, "rho_star", sim->rho_star, err);
-    free(f);
-    return rc;
+    FF_TRY(ff_snap_write(h, g, sim, err));
+    FF_TRY(ff_h5_attr_real(h, g, "value", value, err));
+    FF_TRY(ff_h5_attr_int(h, g, "index", i, err));
+    FF_TRY(ff_h5_attr_int(h, g, "converged", converged, err));
+    return ff_h5_attr_real(h, g, "best", best, err);
 }
 
 /* The converged state of largest E met so far along a curve. */
@@ -139,9 +122,12 @@ static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
             snprintf(reasons + n, rlen - n, "%s %s = %g: %s\n", tag, w->param,
                      w->values[i], rep.reason);
         }
+        int want = h && cv->snap_all;
         for (int k = 0; h && k < cv->n_snap; k++)
-            if (fabs(cv->snap[k] - w->values[i]) <= 1e-9 * fabs(cv->snap[k]))
-                FF_TRY(write_snapshot(h, cv->name, snap++, w->values[i], 0, &sim, err));
+            want |= fabs(cv->snap[k] - w->values[i]) <= 1e-9 * fabs(cv->snap[k]);
+        if (want)
+            FF_TRY(write_snapshot(h, cv->name, snap++, i, w->values[i],
+                                  rep.converged, 0, &sim, err));
         if (h && cv->snap_best && rep.converged && sim.diag.E > best.E)
             FF_TRY(best_keep(&best, &sim, i, err));
         if (tty) {
@@ -169,7 +155,8 @@ static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
             memcpy(sim.v, best.v, 2 * nn * sizeof(double));
             memcpy(sim.rho, best.rho, nn * sizeof(double));
             ff_diag_compute(&sim, sim.rho, 0.0);
-            rc = write_snapshot(h, cv->name, snap++, w->values[best.i], 1, &sim, err);
+            rc = write_snapshot(h, cv->name, snap++, best.i, w->values[best.i],
+                                1, 1, &sim, err);
         }
     }
     free(best.x);
@@ -216,7 +203,7 @@ int main(int argc, char **argv)
     if (!rc) rc = ff_h5_write_scene(h, &s, &err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, &err);
     if (!rc) rc = run_curve(&s, &w, cv, fine, reasons, sizeof reasons, h, "fine", &err);
-    if (!rc) {
+    if (!rc && w.coarsen > 0) {
         ff_scene sc = s;
         char buf[64];
         snprintf(buf, sizeof buf, "mesh.h=%.17g", s.h * w.coarsen);
@@ -230,10 +217,15 @@ int main(int argc, char **argv)
         int n = w.n_values;
         double f = pow(w.coarsen, w.order) - 1.0;
         double Verr[FF_SWEEP_MAX_VALUES], Eerr[FF_SWEEP_MAX_VALUES];
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < n && w.coarsen > 0; i++) {
             Verr[i] = fabs(fine[C_V][i] - coarse[C_V][i]) / f;
             Eerr[i] = fabs(fine[C_E][i] - coarse[C_E][i]) / f;
             fine[C_CONV][i] = fine[C_CONV][i] && coarse[C_CONV][i];
+        }
+        for (int i = 0; i < n && !(w.coarsen > 0); i++) { /* no estimate */
+            Verr[i] = Eerr[i] = 0;
+            coarse[C_V][i] = coarse[C_E][i] = NAN;
+            coarse[C_WALL][i] = coarse[C_FACT][i] = 0;
         }
         const char *g = cv->name;
         rc = ff_h5_write_array(h, g, "value", w.values, n, 1, &err);

@@ -1,0 +1,97 @@
+/* vtk: VTK XML writers; see vtk.h. */
+#include "vtk.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <unistd.h>
+
+/* Open path's temporary twin path.tmp.PID for writing. */
+static FILE *open_tmp(const char *path, char *tmp, size_t n)
+{
+    if (snprintf(tmp, n, "%s.tmp.%ld", path, (long)getpid()) >= (int)n) {
+        errno = ENAMETOOLONG;
+        return NULL;
+    }
+    return fopen(tmp, "w");
+}
+
+/* Close f (written without error so far if ok), rename tmp to path; on
+ * any failure remove tmp and return -1 with errno. */
+static int close_rename(FILE *f, int ok, const char *tmp, const char *path)
+{
+    int e = errno;
+    if (ferror(f)) ok = 0;
+    if (fclose(f) != 0 && ok) { ok = 0; e = errno; }
+    if (ok && rename(tmp, path) != 0) { ok = 0; e = errno; }
+    if (!ok) {
+        unlink(tmp);
+        errno = e ? e : EIO;
+        return -1;
+    }
+    return 0;
+}
+
+int vtk_write_vtu(const char *path, int nn, const double *x, int nt,
+                  const int *tri, int nf, const vtk_field *fields)
+{
+    char tmp[4200];
+    FILE *f = open_tmp(path, tmp, sizeof tmp);
+    if (!f) return -1;
+    fprintf(f, "<?xml version=\"1.0\"?>\n"
+               "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+               "byte_order=\"LittleEndian\">\n"
+               "  <UnstructuredGrid>\n"
+               "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n",
+            nn, nt);
+    fprintf(f, "      <PointData>\n");
+    for (int k = 0; k < nf; k++) {
+        const vtk_field *v = &fields[k];
+        int nc = v->ncomp == 1 ? 1 : 3;
+        fprintf(f, "        <DataArray type=\"Float64\" Name=\"%s\" "
+                   "NumberOfComponents=\"%d\" format=\"ascii\">\n", v->name, nc);
+        for (int i = 0; i < nn; i++) {
+            if (v->ncomp == 1)
+                fprintf(f, "%.17g\n", v->a[i]);
+            else
+                fprintf(f, "%.17g %.17g 0\n", v->a[2 * i], v->a[2 * i + 1]);
+        }
+        fprintf(f, "        </DataArray>\n");
+    }
+    fprintf(f, "      </PointData>\n      <Points>\n"
+               "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+               "format=\"ascii\">\n");
+    for (int i = 0; i < nn; i++)
+        fprintf(f, "%.17g %.17g 0\n", x[2 * i], x[2 * i + 1]);
+    fprintf(f, "        </DataArray>\n      </Points>\n      <Cells>\n"
+               "        <DataArray type=\"Int32\" Name=\"connectivity\" "
+               "format=\"ascii\">\n");
+    for (int t = 0; t < nt; t++)
+        fprintf(f, "%d %d %d\n", tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]);
+    fprintf(f, "        </DataArray>\n"
+               "        <DataArray type=\"Int32\" Name=\"offsets\" "
+               "format=\"ascii\">\n");
+    for (int t = 0; t < nt; t++) fprintf(f, "%d\n", 3 * (t + 1));
+    fprintf(f, "        </DataArray>\n"
+               "        <DataArray type=\"UInt8\" Name=\"types\" "
+               "format=\"ascii\">\n");
+    for (int t = 0; t < nt; t++) fprintf(f, "5\n");
+    int ok = fprintf(f, "        </DataArray>\n      </Cells>\n    </Piece>\n"
+                        "  </UnstructuredGrid>\n</VTKFile>\n") > 0;
+    return close_rename(f, ok, tmp, path);
+}
+
+int vtk_write_pvd(const char *path, int n, const char *const *files,
+                  const double *times)
+{
+    char tmp[4200];
+    FILE *f = open_tmp(path, tmp, sizeof tmp);
+    if (!f) return -1;
+    fprintf(f, "<?xml version=\"1.0\"?>\n"
+               "<VTKFile type=\"Collection\" version=\"0.1\" "
+               "byte_order=\"LittleEndian\">\n  <Collection>\n");
+    for (int k = 0; k < n; k++)
+        fprintf(f, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" "
+                   "file=\"%s\"/>\n", times[k], files[k]);
+    int ok = fprintf(f, "  </Collection>\n</VTKFile>\n") > 0;
+    return close_rename(f, ok, tmp, path);
+}
