@@ -5,6 +5,9 @@
 #                   unit and physics tests and the paper's claims
 #   make figures    every figure panel: HDF5 under build/, PDF+PNG under
 #                   build/figures/ (parallel: make -j2 figures)
+#   make movies     the paper's movies: HDF5 under build/, frames (PPM), VTK
+#                   series (.vtu + .pvd), mp4 and PNG still under
+#                   build/movies/NAME/ (parallel: make -j2 movies)
 #   make deps       only the package check / install
 #
 # Everything generated goes under build/.
@@ -22,7 +25,7 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 # Debian packages the build and the tests need.
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
-            plplot-driver-cairo
+            plplot-driver-cairo libxml2-dev ffmpeg
 
 LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
@@ -30,7 +33,7 @@ TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c clean figures \
-        convergence bench
+        convergence bench movies
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -73,6 +76,40 @@ figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_n
 $(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h | $(BUILD)/obj
 	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
 	    $(LDLIBS) -lplplot -o $@
+# ---- movies --------------------------------------------------------------
+# MOVIES: what `make movies` makes.  movie6 needs the self-propelled friction
+# law (model.friction = propelled, issue 5); once that is merged add
+#   MOVIES += movie6
+MOVIES := movie1 movie2 movie3 movie4 movie5
+
+# Movie 1 is a transient run writing frames; movies 2-6 are sweep panels
+# (one curve, snapshots = all, no error estimate).
+$(BUILD)/movie1.h5: params/movie1.ini $(BUILD)/ffsim
+	$(BUILD)/ffsim $< -o $@
+$(foreach m,movie2 movie3 movie4 movie5 movie6,$(eval $(call panel,$(m))))
+
+# movie(NAME): build/NAME.h5 -> build/movies/NAME/: frame_KKKK.ppm and .vtu,
+# NAME.pvd, NAME.png, NAME.mp4 (movies/frames.mk, one rule per frame, so the
+# frames render in parallel under make -j)
+define movie
+.PHONY: $(1)
+$(1): $(BUILD)/$(1).h5 $(BUILD)/ffmovie
+	@info=$$$$($(BUILD)/ffmovie count $(1) $(BUILD)/$(1).h5) || exit 1; \
+	 set -- $$$$info; echo "$(1): $$$$1 frames"; \
+	 $$(MAKE) --no-print-directory -f movies/frames.mk MOVIE=$(1) \
+	     IN=$(BUILD)/$(1).h5 OUT=$(BUILD)/movies/$(1) N=$$$$1 FPS=$$$$2 \
+	     FFMOVIE=$(BUILD)/ffmovie
+endef
+$(foreach m,movie1 movie2 movie3 movie4 movie5 movie6,$(eval $(call movie,$(m))))
+
+movies: deps
+	@$(MAKE) --no-print-directory $(MOVIES)
+
+MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
+             figures/ppm.c figures/sample.c figures/vtk.c
+$(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
+	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
+
 all: $(BUILD)/ffsim $(BUILD)/ffsweep
 
 deps:
@@ -94,6 +131,10 @@ $(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
 
 $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
 	$(CC) $(CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
+
+# the movie test parses the VTK files with libxml2 and runs the programs
+$(BUILD)/tests/t30_movie: CFLAGS += -I/usr/include/libxml2
+$(BUILD)/tests/t30_movie: LDLIBS += -lxml2
 
 $(BUILD)/obj $(BUILD)/tests:
 	mkdir -p $@
@@ -132,7 +173,7 @@ claims-fig2c: $(BUILD)/claims_fig2c $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(TEST_BIN)
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
 

@@ -208,6 +208,11 @@ double *panel_series(hid_t f, const char *file, const char *name, int *n)
     return a;
 }
 
+int panel_attr_str(hid_t f, const char *path, const char *name, char *buf, size_t n)
+{
+    return read_attr_str(f, path, name, buf, n);
+}
+
 double panel_scene_real(hid_t f, const char *file, const char *key)
 {
     return attr_real(f, file, "/scene", key, 0, 0);

@@ -52,6 +52,9 @@ int panel_frame_count(hid_t f, const char *file);
 void panel_frame(hid_t f, const char *file, int k, snapshot *s);
 /* The time-series column /series/NAME (malloc'd, *n entries). */
 double *panel_series(hid_t f, const char *file, const char *name, int *n);
+/* A string attribute of object path into buf (n bytes); 0, or -1 when
+ * absent (no exit: callers decide). */
+int panel_attr_str(hid_t f, const char *path, const char *name, char *buf, size_t n);
 /* A numeric attribute of /scene (the scene key "section.key"). */
 double panel_scene_real(hid_t f, const char *file, const char *key);
 /* Index of the curve whose label is "nu = NU, alpha = ALPHA", or -1. */

@@ -145,7 +145,7 @@ void plot_quiver(int n, const double *xy, const double *uv, double scale,
     }
 }
 
-void plot_colorbar_below(double lo, double hi, const char *label)
+void plot_colorbar_below(double lo, double hi, const char *label, double offset)
 {
     PLFLT cw, ch;
     PLINT nvals[1] = {64};
@@ -159,7 +159,7 @@ void plot_colorbar_below(double lo, double hi, const char *label)
     PLINT subt[1] = {0};
     plcol0(1);
     plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_BOTTOM,
-               PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, 0.0, 0.04, 0.8, 0.035,
+               PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, 0.0, offset, 0.8, 0.035,
                0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis, ticks,
                subt, nvals, (const PLFLT *const *)values);
 }

@@ -39,8 +39,9 @@ void plot_arrows(int n, const double *xy, const double *uv, double scale,
 void plot_quiver(int n, const double *xy, const double *uv, double scale,
                  double head);
 
-/* Horizontal colour bar below the current viewport for [lo, hi]. */
-void plot_colorbar_below(double lo, double hi, const char *label);
+/* Horizontal colour bar for [lo, hi] below the current viewport, offset
+ * (normalised viewport units) under it. */
+void plot_colorbar_below(double lo, double hi, const char *label, double offset);
 
 /* Closed polyline through the nodes listed in loop. */
 void plot_loop(int n, const int *loop, const double *x);

@@ -1,0 +1,507 @@
+/* ffmovie: the paper's six movies, rendered headless from the solver's
+ * HDF5 results (re-rendering never re-runs the solver).
+ *
+ *   ffmovie count MOVIE IN.h5            print "FRAMES FPS"
+ *   ffmovie frame MOVIE IN.h5 K OUTDIR   OUTDIR/frame_KKKK.ppm (P6, drawn by
+ *                                        PLplot's memcairo device) and
+ *                                        OUTDIR/frame_KKKK.vtu (VTK XML)
+ *   ffmovie index MOVIE IN.h5 OUTDIR     OUTDIR/MOVIE.pvd: the .vtu series
+ *                                        with each frame's time or value
+ *   ffmovie still MOVIE IN.h5 OUT.png    one frame as PNG (pngcairo)
+ *
+ * MOVIE is movie1 ... movie6 (table kinds[]).  movie1 reads the frames of a
+ * transient ffsim run; the others read the converged snapshots of a sweep
+ * panel with one curve (ffsweep with snapshots = all), one frame per swept
+ * value.  A frame: the density rho/rho* (diverging map, white at rho*)
+ * with the cluster-frame velocity v - V e_y as black arrows; for the
+ * friction movies the friction traction f_fr as blue arrows over the
+ * tangent friction coefficient log10 eta_t (viridis: zeta itself for
+ * uniform friction, eta(x) when patterned, d|f|/d|v| for stick-slip) or
+ * over |f_fr|; for self-propulsion also v0 over |v0|; insets of E and V
+ * against the swept value (or of V and the displacement against t) with
+ * the current frame marked.  Colour ranges and windows are shared by all
+ * frames of a movie; arrows are scaled per frame (longest = 0.9 grid
+ * spacing) and their largest magnitude is printed above the panel.
+ * Every output file is written under a temporary name and renamed.
+ * Exit status: 0, 2 bad usage, 3 bad input (message names the file),
+ * 6 output failure. */
+#include <errno.h>
+#include <math.h>
+#include <plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "movie.h"
+#include "plot.h"
+#include "ppm.h"
+#include "sample.h"
+#include "vtk.h"
+
+#define W 1280
+#define H 720
+#define GRID 19       /* arrows across a map window */
+#define MAXGRID (GRID * GRID)
+
+typedef enum { MAP_NONE, MAP_COEF, MAP_FMAG } map_kind;
+
+/* A scene key shown in the heading: its symbol (PLplot escapes). */
+typedef struct {
+    const char *sym, *key;
+} shown_key;
+
+/* What distinguishes the movies. */
+typedef struct {
+    const char *name;
+    int transient;          /* frames of a transient run, else a sweep      */
+    const char *title;      /* heading                                      */
+    shown_key keys[4];      /* scene keys printed after the heading         */
+    const char *param;      /* the swept key a sweep movie needs            */
+    const char *sym;        /* its symbol                                   */
+    int xlog;               /* insets: log axis for the swept value         */
+    map_kind fric;          /* map under the friction arrows (NONE: no panel) */
+    int v0_panel;           /* a panel of v0 arrows when the data have v0   */
+    int fps;
+} movie_kind;
+
+#define NU {"#gn", "model.nu"}
+#define ALPHA {"#ga", "model.alpha"}
+#define ZETA {"#gz", "model.zeta"}
+static const movie_kind kinds[] = {
+    {"movie1", 1, "Movie 1: from rest to the steady state, uniform friction",
+     {NU, ALPHA, ZETA}, "t", "t", 0, MAP_NONE, 0, 10},
+    {"movie2", 0, "Movie 2: steady states, uniform friction, across #gz",
+     {NU, ALPHA}, "model.zeta", "#gz", 1, MAP_COEF, 0, 4},
+    {"movie3", 0, "Movie 3: steady states, stick-slip friction, across v#u*#d",
+     {NU, ALPHA, {"#gz#d1#u", "friction.zeta_stick"}, {"#gz#d2#u", "friction.zeta_slip"}},
+     "friction.vstar", "v#u*#d", 1, MAP_COEF, 0, 4},
+    {"movie4", 0, "Movie 4: steady states, peripheral friction band, across #gy#dp#u/#gy#di#u",
+     {NU, ALPHA, {"#gz#di#u", "model.zeta"}}, "friction.contrast", "#gy#dp#u/#gy#di#u", 1,
+     MAP_COEF, 0, 4},
+    {"movie5", 0, "Movie 5: steady states, (1-#gl) line tension + #gl edge traction, across #gl",
+     {NU, ALPHA, {"F#d0#u", "model.F0"}, ZETA}, "model.lambda", "#gl", 0, MAP_FMAG, 0, 4},
+    {"movie6", 0, "Movie 6: steady states, self-propulsion v#d0#u = -#gb #(2266)#gr, across #gb",
+     {NU, ALPHA, ZETA}, "friction.beta", "#gb", 0, MAP_FMAG, 1, 4},
+};
+
+static const movie_kind *find_kind(const char *name)
+{
+    for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
+        if (!strcmp(kinds[k].name, name)) return &kinds[k];
+    return NULL;
+}
+
+/* ---- drawing -------------------------------------------------------- */
+
+enum { COL_BG, COL_FG, COL_MARK, COL_FRIC, COL_REF };
+
+static void colours(void)
+{
+    plscol0(COL_FG, 0, 0, 0);
+    plscol0(COL_MARK, 215, 25, 28);
+    plscol0(COL_FRIC, 30, 80, 255);
+    plscol0(COL_REF, 120, 120, 120);
+}
+
+/* Page heading: the movie, the scene's fixed parameters, the frame. */
+static void heading(const movie_kind *mk, const movie *m, int k, const snapshot *s)
+{
+    char line[512], buf[128];
+    int n = snprintf(line, sizeof line, "%s      ", mk->title);
+    for (int j = 0; j < 4 && mk->keys[j].sym; j++) {
+        snprintf(buf, sizeof buf, "%s%s = %g", j ? ", " : "", mk->keys[j].sym,
+                 panel_scene_real(m->f, m->file, mk->keys[j].key));
+        n += snprintf(line + n, sizeof line - (size_t)n, "%s", buf);
+    }
+    plvpor(0, 1, 0, 1);
+    plwind(0, 1, 0, 1);
+    plcol0(COL_FG);
+    plschr(0, 1.0);
+    plptex(0.015, 0.955, 1, 0, 0, line);
+    if (mk->transient)
+        snprintf(line, sizeof line, "t = %.1f #gm/k      V = %.4e R#d0#uk/#gm      "
+                 "#fiE#fn = %.3e      frame %d of %d", s->t, s->V, s->E, k + 1, m->n);
+    else
+        snprintf(line, sizeof line, "%s = %.3g      V = %.3e R#d0#uk/#gm      "
+                 "#fiE#fn = %.3e      frame %d of %d", mk->sym, s->value, s->V, s->E,
+                 k + 1, m->n);
+    plschr(0, 0.9);
+    plptex(0.015, 0.905, 1, 0, 0, line);
+}
+
+/* Square map viewport in the page box and world window centred on (cx, cy)
+ * of half width half. */
+static void map_window(const double box[4], double cx, double cy, double half)
+{
+    plvpas(box[0], box[1], box[2], box[3], 1.0);
+    plwind(cx - half, cx + half, cy - half, cy + half);
+}
+
+/* Arrows of the P1 vector field u (nn x 2) sampled on a regular grid over
+ * the window, colour col, longest 0.9 grid spacing; returns max |u| on the
+ * grid. */
+static double grid_arrows(const snapshot *s, const double *u, double cx, double cy,
+                          double half, int col)
+{
+    static double p[2 * MAXGRID], uv[2 * MAXGRID];
+    static sample_loc loc[MAXGRID];
+    double d = 2 * half / GRID, umax = 0;
+    int n = sample_grid(s->nt, s->tri, s->x, cx - half, cx + half, cy - half, cy + half,
+                        d, MAXGRID, p, loc);
+    sample_eval(n, loc, s->tri, u, 2, uv);
+    for (int i = 0; i < n; i++) umax = fmax(umax, hypot(uv[2 * i], uv[2 * i + 1]));
+    plcol0(col);
+    plwidth(1.6);
+    if (umax > 0) plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d);
+    plwidth(1.0);
+    return umax;
+}
+
+static void edge(const snapshot *s)
+{
+    plcol0(COL_FG);
+    plwidth(1.8);
+    plot_loop(s->nb, s->bnd, s->x);
+    plwidth(1.0);
+}
+
+/* Density rho/rho* with cluster-frame velocity arrows. */
+static void panel_density(const movie *m, const snapshot *s, const double *vc,
+                          const double box[4], double cx, double cy, double half,
+                          double bar_offset)
+{
+    double *rn = malloc((size_t)s->nn * sizeof *rn);
+    if (!rn) { fprintf(stderr, "ffmovie: out of memory\n"); exit(3); }
+    for (int i = 0; i < s->nn; i++) rn[i] = s->rho[i] / s->rho_star;
+    double d = fmax(fmax(m->rhi - 1, 1 - m->rlo), 1e-6);
+    map_window(box, cx, cy, half);
+    plot_diverging();
+    plot_field(s->nt, s->tri, s->x, rn, 1 - d, 1 + d);
+    edge(s);
+    double vmax = grid_arrows(s, vc, cx, cy, half, COL_FG);
+    char t[128];
+    snprintf(t, sizeof t, "density, cluster-frame velocity (max %.2e)", vmax);
+    plcol0(COL_FG);
+    plschr(0, 0.75);
+    plmtex("t", 0.8, 0.5, 0.5, t);
+    plot_colorbar_below(1 - d, 1 + d, "#gr/#gr#u*#d", bar_offset);
+    free(rn);
+}
+
+/* A scalar map (viridis) of f on [lo, hi] with arrows of u (colour col). */
+static void panel_map(const snapshot *s, const double *f, double lo, double hi,
+                      const double *u, int col, const char *what, const char *label,
+                      const double box[4], double cx, double cy, double half)
+{
+    if (!(hi > lo)) { lo -= 0.5; hi += 0.5; } /* a uniform field */
+    map_window(box, cx, cy, half);
+    plot_viridis();
+    plot_field(s->nt, s->tri, s->x, f, lo, hi);
+    edge(s);
+    double umax = grid_arrows(s, u, cx, cy, half, col);
+    char t[160];
+    snprintf(t, sizeof t, "%s (max %.2e)", what, umax);
+    plcol0(COL_FG);
+    plschr(0, 0.75);
+    plmtex("t", 0.8, 0.5, 0.5, t);
+    plot_colorbar_below(lo, hi, label, 0.04);
+}
+
+/* |u| at the nodes and its maximum. */
+static double magnitude(int nn, const double *u, double *mag)
+{
+    double mx = 0;
+    for (int i = 0; i < nn; i++) mx = fmax(mx, mag[i] = hypot(u[2 * i], u[2 * i + 1]));
+    return mx;
+}
+
+/* One inset: y against x (world: log10 where logx/logy), the frame's
+ * point (x0, y0) marked with a dashed vertical line and a red dot. */
+static void inset(const double vp[4], int n, const double *x, const double *y, int logx,
+                  int logy, double x0, double y0, const char *xlabel, const char *ylabel)
+{
+    static PLFLT px[100000], py[100000];
+    double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
+    int m = 0;
+    for (int i = 0; i < n && m < 100000; i++) {
+        if ((logx && !(x[i] > 0)) || (logy && !(y[i] > 0)) || !isfinite(y[i])) continue;
+        px[m] = logx ? log10(x[i]) : x[i];
+        py[m] = logy ? log10(y[i]) : y[i];
+        xlo = fmin(xlo, px[m]); xhi = fmax(xhi, px[m]);
+        ylo = fmin(ylo, py[m]); yhi = fmax(yhi, py[m]);
+        m++;
+    }
+    if (!m) return;
+    if (!logy) { ylo = fmin(ylo, 0); yhi = fmax(yhi, 0); }
+    if (!(xhi > xlo)) { xlo -= 0.5; xhi += 0.5; }
+    if (!(yhi > ylo)) { ylo -= 0.5; yhi += 0.5; }
+    double py_pad = 0.08 * (yhi - ylo);
+    plschr(0, 0.7);
+    plot_axes(vp[0], vp[1], vp[2], vp[3], xlo, xhi, ylo - py_pad, yhi + py_pad, logx, logy,
+              xlabel, ylabel, "");
+    plcol0(COL_FG);
+    plwidth(1.8);
+    plline(m, px, py);
+    plwidth(1.0);
+    if (!logy) { /* zero line */
+        PLFLT zx[2] = {xlo, xhi}, zy[2] = {0, 0};
+        plcol0(COL_REF); pllsty(2); plline(2, zx, zy); pllsty(1);
+    }
+    PLFLT mx = logx ? log10(x0) : x0, my = logy ? log10(y0) : y0;
+    if (isfinite(mx)) {
+        PLFLT lx[2] = {mx, mx}, ly[2] = {ylo - py_pad, yhi + py_pad};
+        plcol0(COL_MARK); pllsty(2); plline(2, lx, ly); pllsty(1);
+        if (isfinite(my)) {
+            plssym(0, 1.6);
+            plpoin(1, &mx, &my, 17);
+            plssym(0, 1.0);
+        }
+    }
+}
+
+/* Movie 1: the cluster in the lab frame with its initial centre and edge
+ * as references, the displacement of its centre as text; insets V(t) and
+ * the displacement Yc(t) - Yc(0). */
+static void draw_transient(const movie *m, const snapshot *s, const double *vc)
+{
+    snapshot s0;
+    movie_frame(m, 0, &s0);
+    double cx = 0.5 * (m->box[0] + m->box[1]), cy = 0.5 * (m->box[2] + m->box[3]);
+    double half = 0.55 * fmax(m->box[1] - m->box[0], m->box[3] - m->box[2]);
+    const double box[4] = {0.03, 0.60, 0.22, 0.83};
+    panel_density(m, s, vc, box, cx, cy, half, 0.11);
+    /* references: the first frame's edge (dashed grey), the initial centre
+     * (grey cross and dashed horizontal line); the centre now (red dot) */
+    plcol0(COL_REF);
+    pllsty(2);
+    plot_loop(s0.nb, s0.bnd, s0.x);
+    PLFLT hx[2] = {cx - half, cx + half}, hy[2] = {m->Yc0, m->Yc0};
+    plline(2, hx, hy);
+    pllsty(1);
+    plwidth(2.0);
+    double a = 0.05 * half;
+    PLFLT c1x[2] = {m->Xc0 - a, m->Xc0 + a}, c1y[2] = {m->Yc0, m->Yc0};
+    PLFLT c2x[2] = {m->Xc0, m->Xc0}, c2y[2] = {m->Yc0 - a, m->Yc0 + a};
+    plline(2, c1x, c1y);
+    plline(2, c2x, c2y);
+    plwidth(1.0);
+    plcol0(COL_MARK);
+    PLFLT px = m->Xc0, py = s->Yc;
+    plssym(0, 1.4);
+    plpoin(1, &px, &py, 17);
+    plssym(0, 1.0);
+    plcol0(COL_FG);
+    plschr(0, 0.7);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+    char t[200];
+    snprintf(t, sizeof t, "Y#dc#u(t) - Y#dc#u(0) = %+.4f R#d0#u", s->Yc - m->Yc0);
+    plvpor(0, 1, 0, 1);
+    plwind(0, 1, 0, 1);
+    plschr(0, 0.8);
+    plcol0(COL_MARK);
+    plptex(0.64, 0.85, 1, 0, 0, "centre displacement");
+    plptex(0.64, 0.81, 1, 0, 0, t);
+    plcol0(COL_REF);
+    plschr(0, 0.7);
+    plptex(0.64, 0.77, 1, 0, 0, "grey: initial edge and centre; red dot: centre now");
+    const double v1[4] = {0.72, 0.97, 0.45, 0.68}, v2[4] = {0.72, 0.97, 0.12, 0.35};
+    inset(v1, m->nc, m->cx, m->cV, 0, 0, s->t, s->V, "", "V / (R#d0#uk/#gm)");
+    inset(v2, m->nc, m->cx, m->cY, 0, 0, s->t, s->Yc - m->Yc0, "t / (#gm/k)",
+          "Y#dc#u - Y#dc#u(0)");
+    panel_snapshot_free(&s0);
+}
+
+/* Movies 2-6: density and velocity, then friction (and v0) panels, in the
+ * cluster's own frame; insets E and V against the swept value. */
+static void draw_sweep(const movie_kind *mk, const movie *m, const snapshot *s,
+                       const double *vc)
+{
+    int np = 1 + (mk->fric != MAP_NONE && s->f_fr) + (mk->v0_panel && s->v0);
+    double x0 = 0.01, x1 = 0.76, w = (x1 - x0) / np;
+    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+    for (int i = 0; i < s->nn; i++) {
+        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
+        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
+    }
+    double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax), half = 1.08 * m->half;
+    int p = 0;
+    double box[4] = {x0 + 0.01, x0 + w - 0.01, 0.19, 0.82};
+    panel_density(m, s, vc, box, cx, cy, half, 0.04);
+    p++;
+    double *f = malloc((size_t)s->nn * sizeof *f);
+    if (!f) { fprintf(stderr, "ffmovie: out of memory\n"); exit(3); }
+    if (mk->v0_panel && s->v0) {
+        box[0] = x0 + p * w + 0.01; box[1] = x0 + (p + 1) * w - 0.01;
+        double mx = magnitude(s->nn, s->v0, f);
+        panel_map(s, f, 0, mx, s->v0, COL_FG, "self-propulsion v#d0#u",
+                  "|v#d0#u| / (R#d0#uk/#gm)", box, cx, cy, half);
+        p++;
+    }
+    if (mk->fric != MAP_NONE && s->f_fr) {
+        box[0] = x0 + p * w + 0.01; box[1] = x0 + (p + 1) * w - 0.01;
+        if (mk->fric == MAP_COEF && s->eta_t) {
+            for (int i = 0; i < s->nn; i++) f[i] = log10(fmax(s->eta_t[i], 1e-300));
+            panel_map(s, f, m->clo, m->chi, s->f_fr, COL_FRIC, "friction traction",
+                      "log#d10#u #gy#dt#u R#d0#u#u2#d/#gm", box, cx, cy, half);
+        } else {
+            double mx = magnitude(s->nn, s->f_fr, f);
+            panel_map(s, f, 0, mx, s->f_fr, COL_FRIC, "friction traction",
+                      "|f#dfr#u| / (k/R#d0#u)", box, cx, cy, half);
+        }
+    }
+    free(f);
+    const double v1[4] = {0.82, 0.97, 0.56, 0.84}, v2[4] = {0.82, 0.97, 0.16, 0.44};
+    char xl[64];
+    snprintf(xl, sizeof xl, "%s", mk->sym);
+    inset(v1, m->nc, m->cx, m->cE, mk->xlog, 1, s->value, s->E, "", "#fiE");
+    inset(v2, m->nc, m->cx, m->cV, mk->xlog, 0, s->value, s->V, xl, "V / (R#d0#uk/#gm)");
+}
+
+/* Draw frame k on the open page. */
+static void draw(const movie_kind *mk, const movie *m, int k, const snapshot *s)
+{
+    double *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
+    if (!vc) { fprintf(stderr, "ffmovie: out of memory\n"); exit(3); }
+    for (int i = 0; i < s->nn; i++) { /* velocity in the cluster frame */
+        vc[2 * i] = s->v[2 * i];
+        vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
+    }
+    colours();
+    heading(mk, m, k, s);
+    if (mk->transient) draw_transient(m, s, vc);
+    else draw_sweep(mk, m, s, vc);
+    free(vc);
+}
+
+/* ---- commands ------------------------------------------------------- */
+
+static int out_fail(const char *path)
+{
+    fprintf(stderr, "ffmovie: %s: %s\n", path, strerror(errno));
+    return 6;
+}
+
+/* The .vtu of frame s: point data density, velocity, cluster-frame
+ * velocity, friction traction, and eta_t and v0 when present. */
+static int write_vtu(const char *path, const snapshot *s)
+{
+    double *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
+    if (!vc) { errno = ENOMEM; return out_fail(path); }
+    for (int i = 0; i < s->nn; i++) {
+        vc[2 * i] = s->v[2 * i];
+        vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
+    }
+    vtk_field fl[6];
+    int nf = 0;
+    fl[nf++] = (vtk_field){"density", 1, s->rho};
+    fl[nf++] = (vtk_field){"velocity", 2, s->v};
+    fl[nf++] = (vtk_field){"velocity_cluster_frame", 2, vc};
+    if (s->f_fr) fl[nf++] = (vtk_field){"friction_traction", 2, s->f_fr};
+    if (s->eta_t) fl[nf++] = (vtk_field){"eta_t", 1, s->eta_t};
+    if (s->v0) fl[nf++] = (vtk_field){"v0", 2, s->v0};
+    int rc = vtk_write_vtu(path, s->nn, s->x, s->nt, s->tri, nf, fl);
+    free(vc);
+    return rc ? out_fail(path) : 0;
+}
+
+static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *dir)
+{
+    if (k < 0 || k >= m->n) {
+        fprintf(stderr, "ffmovie: %s: frame %d out of range (%d frames)\n", m->file, k, m->n);
+        return 2;
+    }
+    snapshot s;
+    movie_frame(m, k, &s);
+    static unsigned char rgb[W * H * 3];
+    plot_open("memcairo", NULL, W, H, rgb);
+    draw(mk, m, k, &s);
+    plot_close();
+    char ppm[4096], vtu[4096];
+    snprintf(ppm, sizeof ppm, "%s/frame_%04d.ppm", dir, k);
+    snprintf(vtu, sizeof vtu, "%s/frame_%04d.vtu", dir, k);
+    int rc = ppm_write(ppm, W, H, rgb) ? out_fail(ppm) : 0;
+    if (!rc) rc = write_vtu(vtu, &s);
+    if (rc) unlink(ppm); /* a frame is its picture and its data */
+    panel_snapshot_free(&s);
+    return rc;
+}
+
+static int cmd_still(const movie_kind *mk, const movie *m, const char *png)
+{
+    int k = movie_still_frame(m);
+    snapshot s;
+    movie_frame(m, k, &s);
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", png, (long)getpid());
+    plot_open("pngcairo", tmp, W, H, NULL);
+    draw(mk, m, k, &s);
+    plot_close();
+    panel_snapshot_free(&s);
+    if (access(tmp, F_OK) != 0 || rename(tmp, png) != 0) {
+        int e = errno;
+        unlink(tmp);
+        errno = e;
+        return out_fail(png);
+    }
+    return 0;
+}
+
+static int cmd_index(const movie_kind *mk, const movie *m, const char *dir)
+{
+    char pvd[4096];
+    snprintf(pvd, sizeof pvd, "%s/%s.pvd", dir, mk->name);
+    char (*names)[32] = calloc((size_t)m->n, sizeof *names);
+    const char **files = calloc((size_t)m->n, sizeof *files);
+    if (!names || !files) { free(names); free(files); errno = ENOMEM; return out_fail(pvd); }
+    for (int k = 0; k < m->n; k++) {
+        snprintf(names[k], sizeof names[k], "frame_%04d.vtu", k);
+        files[k] = names[k];
+    }
+    int rc = vtk_write_pvd(pvd, m->n, files, m->key) ? out_fail(pvd) : 0;
+    free(names);
+    free(files);
+    return rc;
+}
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: ffmovie count MOVIE IN.h5\n"
+                    "       ffmovie frame MOVIE IN.h5 K OUTDIR\n"
+                    "       ffmovie index MOVIE IN.h5 OUTDIR\n"
+                    "       ffmovie still MOVIE IN.h5 OUT.png\n"
+                    "  MOVIE: movie1 ... movie6\n");
+    return 2;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 4) return usage();
+    const char *cmd = argv[1], *file = argv[3];
+    const movie_kind *mk = find_kind(argv[2]);
+    if (!mk) return usage();
+    int need = !strcmp(cmd, "count") ? 4 : !strcmp(cmd, "frame") ? 6
+             : !strcmp(cmd, "index") || !strcmp(cmd, "still") ? 5 : 0;
+    if (!need || argc != need) return usage();
+    long k = 0;
+    if (!strcmp(cmd, "frame")) {
+        char *end;
+        k = strtol(argv[4], &end, 10);
+        if (*end || end == argv[4]) return usage();
+    }
+    movie m;
+    movie_open(&m, file, mk->transient);
+    if (!mk->transient && strcmp(m.param, mk->param)) {
+        fprintf(stderr, "%s: sweeps %s, but %s sweeps %s\n", file, m.param, mk->name,
+                mk->param);
+        movie_close(&m);
+        return 3;
+    }
+    int rc = 0;
+    if (!strcmp(cmd, "count")) printf("%d %d\n", m.n, mk->fps);
+    else if (!strcmp(cmd, "frame")) rc = cmd_frame(mk, &m, (int)k, argv[5]);
+    else if (!strcmp(cmd, "index")) rc = cmd_index(mk, &m, argv[4]);
+    else rc = cmd_still(mk, &m, argv[4]);
+    movie_close(&m);
+    return rc;
+}
