@@ -181,9 +181,10 @@ static void panel_density(const movie *m, const snapshot *s, const double *vc,
     edge(s);
     double vmax = grid_arrows(s, vc, cx, cy, half, COL_FG);
     char t[128];
-    snprintf(t, sizeof t, "density, cluster-frame velocity (max %.2e)", vmax);
+    snprintf(t, sizeof t, "arrows: max |v - V e#dy#u| = %.2e", vmax);
     plcol0(COL_FG);
     plschr(0, 0.75);
+    plmtex("t", 2.3, 0.5, 0.5, "density, cluster-frame velocity");
     plmtex("t", 0.8, 0.5, 0.5, t);
     plot_colorbar_below(1 - d, 1 + d, "#gr/#gr#u*#d", bar_offset);
     free(rn);
@@ -201,9 +202,10 @@ static void panel_map(const snapshot *s, const double *f, double lo, double hi,
     edge(s);
     double umax = grid_arrows(s, u, cx, cy, half, col);
     char t[160];
-    snprintf(t, sizeof t, "%s (max %.2e)", what, umax);
+    snprintf(t, sizeof t, "arrows: max %.2e", umax);
     plcol0(COL_FG);
     plschr(0, 0.75);
+    plmtex("t", 2.3, 0.5, 0.5, what);
     plmtex("t", 0.8, 0.5, 0.5, t);
     plot_colorbar_below(lo, hi, label, 0.04);
 }
@@ -269,7 +271,7 @@ static void draw_transient(const movie *m, const snapshot *s, const double *vc)
     movie_frame(m, 0, &s0);
     double cx = 0.5 * (m->box[0] + m->box[1]), cy = 0.5 * (m->box[2] + m->box[3]);
     double half = 0.55 * fmax(m->box[1] - m->box[0], m->box[3] - m->box[2]);
-    const double box[4] = {0.03, 0.60, 0.22, 0.83};
+    const double box[4] = {0.03, 0.60, 0.21, 0.79};
     panel_density(m, s, vc, box, cx, cy, half, 0.11);
     /* references: the first frame's edge (dashed grey), the initial centre
      * (grey cross and dashed horizontal line); the centre now (red dot) */
