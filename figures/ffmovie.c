@@ -151,9 +151,14 @@ static double grid_arrows(const snapshot *s, const double *u, double cx, double 
                         d, MAXGRID, p, loc);
     sample_eval(n, loc, s->tri, u, 2, uv);
     for (int i = 0; i < n; i++) umax = fmax(umax, hypot(uv[2 * i], uv[2 * i + 1]));
-    plcol0(col);
-    plwidth(1.6);
-    if (umax > 0) plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d);
+    if (umax > 0) { /* a white halo first: arrows stay visible on dark colours */
+        plcol0(COL_BG);
+        plwidth(3.5);
+        plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d, 1);
+        plcol0(col);
+        plwidth(1.6);
+        plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d, 0);
+    }
     plwidth(1.0);
     return umax;
 }
@@ -328,7 +333,7 @@ static void draw_sweep(const movie_kind *mk, const movie *m, const snapshot *s,
     }
     double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax), half = 1.08 * m->half;
     int p = 0;
-    double box[4] = {x0 + 0.01, x0 + w - 0.01, 0.19, 0.82};
+    double box[4] = {x0 + 0.01, x0 + w - 0.01, 0.19, 0.79};
     panel_density(m, s, vc, box, cx, cy, half, 0.04);
     p++;
     double *f = malloc((size_t)s->nn * sizeof *f);

@@ -151,11 +151,7 @@ void movie_frame(const movie *m, int k, snapshot *s)
 
 int movie_still_frame(const movie *m)
 {
-    if (m->transient) return m->n - 1;
-    int best = 0;
-    for (int k = 1; k < m->n; k++)
-        if (m->E[k] > m->E[best]) best = k;
-    return best;
+    return m->transient ? m->n - 1 : m->n / 2;
 }
 
 void movie_close(movie *m)

@@ -42,8 +42,8 @@ void movie_open(movie *m, const char *file, int transient);
 /* The fields of frame k (0 <= k < m->n). */
 void movie_frame(const movie *m, int k, snapshot *s);
 
-/* The frame shown as the movie's still: the last frame of a transient run,
- * the converged point of largest E of a sweep. */
+/* The frame shown as the movie's still: the last frame of a transient run
+ * (the steady state), the middle frame of a sweep. */
 int movie_still_frame(const movie *m);
 
 void movie_close(movie *m);

@@ -126,22 +126,24 @@ void plot_colorbar(double lo, double hi, const char *label)
 }
 
 void plot_quiver(int n, const double *xy, const double *uv, double scale,
-                 double head)
+                 double head, int outline)
 {
     for (int i = 0; i < n; i++) {
         double dx = uv[2 * i] * scale, dy = uv[2 * i + 1] * scale;
         double L = hypot(dx, dy);
-        if (!(L > 1e-12)) continue;
+        if (!(L > 1e-12) || (outline && L < 1.5 * head)) continue;
         double x0 = xy[2 * i] - 0.5 * dx, y0 = xy[2 * i + 1] - 0.5 * dy;
         double hl = fmin(head, 0.6 * L), ux = dx / L, uy = dy / L;
-        /* shaft to the base of the head, then a filled head */
+        /* shaft to the base of the head, then the head: a triangle of
+         * length hl and half width 0.4 hl */
         PLFLT lx[2] = {x0, x0 + dx - 0.8 * hl * ux}, ly[2] = {y0, y0 + dy - 0.8 * hl * uy};
         plline(2, lx, ly);
-        PLFLT hx[3] = {x0 + dx, x0 + dx - hl * ux + 0.4 * hl * uy,
-                       x0 + dx - hl * ux - 0.4 * hl * uy};
-        PLFLT hy[3] = {y0 + dy, y0 + dy - hl * uy - 0.4 * hl * ux,
-                       y0 + dy - hl * uy + 0.4 * hl * ux};
-        plfill(3, hx, hy);
+        PLFLT hx[4] = {x0 + dx, x0 + dx - hl * ux + 0.4 * hl * uy,
+                       x0 + dx - hl * ux - 0.4 * hl * uy, x0 + dx};
+        PLFLT hy[4] = {y0 + dy, y0 + dy - hl * uy - 0.4 * hl * ux,
+                       y0 + dy - hl * uy + 0.4 * hl * ux, y0 + dy};
+        if (outline) plline(4, hx, hy);
+        else plfill(3, hx, hy);
     }
 }
 

@@ -34,10 +34,12 @@ void plot_field(int nt, const int *tri, const double *x, const double *f,
 void plot_arrows(int n, const double *xy, const double *uv, double scale,
                  int stride, double head);
 
-/* Arrows centred on the points xy along uv * scale (world units), filled
- * heads of length head; zero vectors skipped. */
+/* Arrows centred on the points xy along uv * scale (world units), heads
+ * of length head, filled, or only their outline with the shaft (outline:
+ * drawn wide in the background colour first, a halo; arrows shorter than
+ * 1.5 head get none); zero vectors skipped. */
 void plot_quiver(int n, const double *xy, const double *uv, double scale,
-                 double head);
+                 double head, int outline);
 
 /* Horizontal colour bar for [lo, hi] below the current viewport, offset
  * (normalised viewport units) under it. */
