@@ -33,7 +33,7 @@ TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c clean figures \
-        convergence bench movies
+        convergence bench movies movie-stills
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -104,6 +104,11 @@ $(foreach m,movie1 movie2 movie3 movie4 movie5 movie6,$(eval $(call movie,$(m)))
 
 movies: deps
 	@$(MAKE) --no-print-directory $(MOVIES)
+
+# the stills shown in README.md are kept in the repository
+movie-stills:
+	@mkdir -p movies/stills
+	@for m in $(MOVIES); do cp $(BUILD)/movies/$$m/$$m.png movies/stills/; done
 
 MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
              figures/ppm.c figures/sample.c figures/vtk.c

@@ -223,41 +223,76 @@ static double magnitude(int nn, const double *u, double *mag)
     return mx;
 }
 
-/* One inset: y against x (world: log10 where logx/logy), the frame's
+/* One inset: y against x (world: log10 where logx/logy) through the
+ * points with ok[i], joined only between consecutive such points; the
+ * others (unconverged) as grey crosses on the lower axis; the frame's
  * point (x0, y0) marked with a dashed vertical line and a red dot. */
-static void inset(const double vp[4], int n, const double *x, const double *y, int logx,
-                  int logy, double x0, double y0, const char *xlabel, const char *ylabel)
+/* Tick labels of a log axis (PLplot label callback): 10^k at every
+ * *data-th decade, none in between. */
+static void decade_label(PLINT axis, PLFLT value, char *label, PLINT len, PLPointer data)
 {
-    static PLFLT px[100000], py[100000];
+    int every = *(const int *)data, k = (int)lround(value);
+    (void)axis;
+    if (fabs(value - k) > 1e-6 || k % every) label[0] = 0;
+    else snprintf(label, (size_t)len, "10#u%d#d", k);
+}
+
+static int inset(const double vp[4], int n, const double *x, const double *y,
+                 const int *ok, int logx, int logy, double x0, double y0,
+                 const char *xlabel, const char *ylabel)
+{
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
-    int m = 0;
-    for (int i = 0; i < n && m < 100000; i++) {
-        if ((logx && !(x[i] > 0)) || (logy && !(y[i] > 0)) || !isfinite(y[i])) continue;
-        px[m] = logx ? log10(x[i]) : x[i];
-        py[m] = logy ? log10(y[i]) : y[i];
-        xlo = fmin(xlo, px[m]); xhi = fmax(xhi, px[m]);
-        ylo = fmin(ylo, py[m]); yhi = fmax(yhi, py[m]);
-        m++;
+    int bad = 0;
+#define WX(v) (logx ? log10(v) : (v))
+#define WY(v) (logy ? log10(v) : (v))
+#define USABLE(i) (ok[i] && isfinite(WY(y[i])) && isfinite(WX(x[i])))
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(WX(x[i]))) continue;
+        xlo = fmin(xlo, WX(x[i]));
+        xhi = fmax(xhi, WX(x[i]));
+        if (!USABLE(i)) { bad++; continue; }
+        ylo = fmin(ylo, WY(y[i]));
+        yhi = fmax(yhi, WY(y[i]));
     }
-    if (!m) return;
+    if (!(yhi >= ylo)) return bad;
     if (!logy) { ylo = fmin(ylo, 0); yhi = fmax(yhi, 0); }
     if (!(xhi > xlo)) { xlo -= 0.5; xhi += 0.5; }
     if (!(yhi > ylo)) { ylo -= 0.5; yhi += 0.5; }
-    double py_pad = 0.08 * (yhi - ylo);
+    double pad = 0.08 * (yhi - ylo), y_lo = ylo - pad, y_hi = yhi + pad;
     plschr(0, 0.7);
-    plot_axes(vp[0], vp[1], vp[2], vp[3], xlo, xhi, ylo - py_pad, yhi + py_pad, logx, logy,
-              xlabel, ylabel, "");
+    plvpor(vp[0], vp[1], vp[2], vp[3]);
+    plwind(xlo, xhi, y_lo, y_hi);
     plcol0(COL_FG);
+    /* a log x axis spanning many decades: a label every second decade */
+    static int every = 2;
+    int sparse = logx && xhi - xlo > 4.5;
+    if (sparse) plslabelfunc(decade_label, &every);
+    plbox(logx ? (sparse ? "bcnstlo" : "bcnstl") : "bcnst", 0, 0,
+          logy ? "bcnstvl" : "bcnstv", 0, 0);
+    if (sparse) plslabelfunc(NULL, NULL);
+    pllab(xlabel, ylabel, "");
     plwidth(1.8);
-    plline(m, px, py);
+    for (int i = 0; i + 1 < n; i++)
+        if (USABLE(i) && USABLE(i + 1)) {
+            PLFLT sx[2] = {WX(x[i]), WX(x[i + 1])}, sy[2] = {WY(y[i]), WY(y[i + 1])};
+            plline(2, sx, sy);
+        }
     plwidth(1.0);
     if (!logy) { /* zero line */
         PLFLT zx[2] = {xlo, xhi}, zy[2] = {0, 0};
         plcol0(COL_REF); pllsty(2); plline(2, zx, zy); pllsty(1);
     }
-    PLFLT mx = logx ? log10(x0) : x0, my = logy ? log10(y0) : y0;
+    if (bad) { /* unconverged points */
+        plcol0(COL_REF);
+        for (int i = 0; i < n; i++)
+            if (!USABLE(i) && isfinite(WX(x[i]))) {
+                PLFLT px = WX(x[i]), py = y_lo + 0.06 * (y_hi - y_lo);
+                plpoin(1, &px, &py, 5);
+            }
+    }
+    PLFLT mx = WX(x0), my = WY(y0);
     if (isfinite(mx)) {
-        PLFLT lx[2] = {mx, mx}, ly[2] = {ylo - py_pad, yhi + py_pad};
+        PLFLT lx[2] = {mx, mx}, ly[2] = {y_lo, y_hi};
         plcol0(COL_MARK); pllsty(2); plline(2, lx, ly); pllsty(1);
         if (isfinite(my)) {
             plssym(0, 1.6);
@@ -265,6 +300,10 @@ static void inset(const double vp[4], int n, const double *x, const double *y, i
             plssym(0, 1.0);
         }
     }
+#undef WX
+#undef WY
+#undef USABLE
+    return bad;
 }
 
 /* Movie 1: the cluster in the lab frame with its initial centre and edge
@@ -313,8 +352,8 @@ static void draw_transient(const movie *m, const snapshot *s, const double *vc)
     plschr(0, 0.7);
     plptex(0.64, 0.77, 1, 0, 0, "grey: initial edge and centre; red dot: centre now");
     const double v1[4] = {0.72, 0.97, 0.45, 0.68}, v2[4] = {0.72, 0.97, 0.12, 0.35};
-    inset(v1, m->nc, m->cx, m->cV, 0, 0, s->t, s->V, "", "V / (R#d0#uk/#gm)");
-    inset(v2, m->nc, m->cx, m->cY, 0, 0, s->t, s->Yc - m->Yc0, "t / (#gm/k)",
+    inset(v1, m->nc, m->cx, m->cV, m->cok, 0, 0, s->t, s->V, "", "V / (R#d0#uk/#gm)");
+    inset(v2, m->nc, m->cx, m->cY, m->cok, 0, 0, s->t, s->Yc - m->Yc0, "t / (#gm/k)",
           "Y#dc#u - Y#dc#u(0)");
     panel_snapshot_free(&s0);
 }
@@ -361,8 +400,15 @@ static void draw_sweep(const movie_kind *mk, const movie *m, const snapshot *s,
     const double v1[4] = {0.82, 0.97, 0.56, 0.84}, v2[4] = {0.82, 0.97, 0.16, 0.44};
     char xl[64];
     snprintf(xl, sizeof xl, "%s", mk->sym);
-    inset(v1, m->nc, m->cx, m->cE, mk->xlog, 1, s->value, s->E, "", "#fiE");
-    inset(v2, m->nc, m->cx, m->cV, mk->xlog, 0, s->value, s->V, xl, "V / (R#d0#uk/#gm)");
+    inset(v1, m->nc, m->cx, m->cE, m->cok, mk->xlog, 1, s->value, s->E, "", "#fiE");
+    if (inset(v2, m->nc, m->cx, m->cV, m->cok, mk->xlog, 0, s->value, s->V, xl,
+              "V / (R#d0#uk/#gm)")) {
+        plvpor(0, 1, 0, 1);
+        plwind(0, 1, 0, 1);
+        plcol0(COL_REF);
+        plschr(0, 0.7);
+        plptex(0.985, 0.03, 1, 0, 1.0, "x: not converged (no frame)");
+    }
 }
 
 /* Draw frame k on the open page. */

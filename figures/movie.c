@@ -80,7 +80,11 @@ static void open_transient(movie *m)
     m->Xc0 = Xc[0];
     free(Xc);
     m->nc = nt;
-    for (int i = 0; i < nt; i++) m->cY[i] -= m->Yc0; /* displacement */
+    m->cok = alloc(m->file, sizeof(int) * (size_t)nt);
+    for (int i = 0; i < nt; i++) {
+        m->cY[i] -= m->Yc0; /* displacement */
+        m->cok[i] = 1;
+    }
 }
 
 /* The converged snapshots of the panel's one curve, and the curve. */
@@ -123,13 +127,14 @@ static void open_sweep(movie *m)
     m->cx = alloc(m->file, sizeof(double) * (size_t)c->n);
     m->cE = alloc(m->file, sizeof(double) * (size_t)c->n);
     m->cV = alloc(m->file, sizeof(double) * (size_t)c->n);
-    for (int i = 0; i < c->n; i++)
-        if (c->conv[i]) {
-            m->cx[m->nc] = c->x[i];
-            m->cE[m->nc] = c->E[i];
-            m->cV[m->nc] = c->V[i];
-            m->nc++;
-        }
+    m->cok = alloc(m->file, sizeof(int) * (size_t)c->n);
+    m->nc = c->n;
+    for (int i = 0; i < c->n; i++) {
+        m->cx[i] = c->x[i];
+        m->cE[i] = c->E[i];
+        m->cV[i] = c->V[i];
+        m->cok[i] = c->conv[i] != 0;
+    }
 }
 
 void movie_open(movie *m, const char *file, int transient)
@@ -165,6 +170,7 @@ void movie_close(movie *m)
     free(m->cE);
     free(m->cV);
     free(m->cY);
+    free(m->cok);
     memset(m, 0, sizeof *m);
     m->f = -1;
 }

@@ -21,9 +21,11 @@ typedef struct {
     double *key;        /* n: its time (transient) or swept value (sweep) */
     double *E, *V;      /* n: its efficiency and velocity                 */
     int has_v0;         /* some frame has a v0 field                      */
-    /* insets: the sweep's converged points, or the time series */
+    /* insets: the sweep's points (unconverged ones flagged), or the time
+     * series */
     int nc;
     double *cx, *cE, *cV, *cY; /* cY: transient centre Yc(t), else NULL   */
+    int *cok;           /* nc: 1 converged (every row of a time series)   */
     char param[64];     /* the swept key "section.key"; "t" transient    */
     /* ranges over all frames */
     double rlo, rhi;    /* rho / rho*                                     */
