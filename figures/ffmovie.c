@@ -121,13 +121,16 @@ static void heading(const movie_kind *mk, const movie *m, int k, const snapshot 
     plptex(0.015, 0.955, 1, 0, 0, line);
     if (mk->transient)
         snprintf(line, sizeof line, "t = %.1f #gm/k      V = %.4e R#d0#uk/#gm      "
-                 "#fiE#fn = %.3e      frame %d of %d", s->t, s->V, s->E, k + 1, m->n);
+                 "#fiE#fn = %.3e", s->t, s->V, s->E);
     else
         snprintf(line, sizeof line, "%s = %.3g      V = %.3e R#d0#uk/#gm      "
-                 "#fiE#fn = %.3e      frame %d of %d", mk->sym, s->value, s->V, s->E,
-                 k + 1, m->n);
+                 "#fiE#fn = %.3e", mk->sym, s->value, s->V, s->E);
     plschr(0, 0.9);
     plptex(0.015, 0.905, 1, 0, 0, line);
+    snprintf(line, sizeof line, "frame %d of %d", k + 1, m->n);
+    plschr(0, 0.75);
+    plcol0(COL_REF);
+    plptex(0.985, 0.905, 1, 0, 1.0, line);
 }
 
 /* Square map viewport in the page box and world window centred on (cx, cy)
