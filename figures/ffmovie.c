@@ -76,10 +76,10 @@ static const movie_kind kinds[] = {
     {"movie3", 0, "Movie 3: steady states, stick-slip friction, across v#u*#d",
      {NU, ALPHA, {"#gz#d1#u", "friction.zeta_stick"}, {"#gz#d2#u", "friction.zeta_slip"}},
      "friction.vstar", "v#u*#d", 1, MAP_COEF, 0, 4},
-    {"movie4", 0, "Movie 4: steady states, peripheral friction band, across #gy#dp#u/#gy#di#u",
+    {"movie4", 0, "Movie 4: steady states, friction band at the edge, across #gy#dp#u/#gy#di#u",
      {NU, ALPHA, {"#gz#di#u", "model.zeta"}}, "friction.contrast", "#gy#dp#u/#gy#di#u", 1,
      MAP_COEF, 0, 4},
-    {"movie5", 0, "Movie 5: steady states, (1-#gl) line tension + #gl edge traction, across #gl",
+    {"movie5", 0, "Movie 5: steady states, (1-#gl) tension + #gl traction, across #gl",
      {NU, ALPHA, {"F#d0#u", "model.F0"}, ZETA}, "model.lambda", "#gl", 0, MAP_FMAG, 0, 4},
     {"movie6", 0, "Movie 6: steady states, self-propulsion v#d0#u = -#gb #(2266)#gr, across #gb",
      {NU, ALPHA, ZETA}, "friction.beta", "#gb", 0, MAP_FMAG, 1, 4},
@@ -108,7 +108,8 @@ static void colours(void)
 static void heading(const movie_kind *mk, const movie *m, int k, const snapshot *s)
 {
     char line[512], buf[128];
-    int n = snprintf(line, sizeof line, "%s      ", mk->title);
+    int n = 0;
+    line[0] = 0;
     for (int j = 0; j < 4 && mk->keys[j].sym; j++) {
         snprintf(buf, sizeof buf, "%s%s = %g", j ? ", " : "", mk->keys[j].sym,
                  panel_scene_real(m->f, m->file, mk->keys[j].key));
@@ -118,7 +119,9 @@ static void heading(const movie_kind *mk, const movie *m, int k, const snapshot 
     plwind(0, 1, 0, 1);
     plcol0(COL_FG);
     plschr(0, 1.0);
-    plptex(0.015, 0.955, 1, 0, 0, line);
+    plptex(0.015, 0.955, 1, 0, 0, mk->title);
+    plschr(0, 0.85);
+    plptex(0.985, 0.955, 1, 0, 1.0, line);
     if (mk->transient)
         snprintf(line, sizeof line, "t = %.1f #gm/k      V = %.4e R#d0#uk/#gm      "
                  "#fiE#fn = %.3e", s->t, s->V, s->E);

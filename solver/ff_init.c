@@ -131,6 +131,10 @@ int ff_sim_update_model(ff_sim *sim, ff_err *err)
     FF_TRY(ff_friction_init(&sim->friction, sim->scene, err));
     ff_edge_init(&sim->edge, sim->scene);
     sim->eos.p = sim->scene->eos_exp;
+    /* the alpha = 0 rest state of the changed edge (only reported: the
+     * state is kept) */
+    FF_TRY(ff_rest_radius(sim->scene, &sim->R_star, err));
+    sim->rho_star = 1.0 / (sim->R_star * sim->R_star);
     return FF_OK;
 }
 

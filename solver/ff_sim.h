@@ -93,7 +93,8 @@ typedef struct {
 int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err);
 
 /* Rebuild the friction law, edge activity and equation of state from the
- * (changed) scene, keeping the state: continuation along a sweep. */
+ * (changed) scene, and its rest state R*, rho*, keeping the state:
+ * continuation along a sweep. */
 int ff_sim_update_model(ff_sim *sim, ff_err *err);
 
 /* Advance by dt.  On failure the state is left as before the step. */
