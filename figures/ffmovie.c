@@ -150,8 +150,8 @@ static void map_window(const double box[4], double cx, double cy, double half)
 static double grid_arrows(const snapshot *s, const double *u, double cx, double cy,
                           double half, int col)
 {
-    static double p[2 * MAXGRID], uv[2 * MAXGRID];
-    static sample_loc loc[MAXGRID];
+    double p[2 * MAXGRID], uv[2 * MAXGRID];
+    sample_loc loc[MAXGRID];
     double d = 2 * half / GRID, umax = 0;
     int n = sample_grid(s->nt, s->tri, s->x, cx - half, cx + half, cy - half, cy + half,
                         d, MAXGRID, p, loc);
@@ -270,7 +270,7 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
     plwind(xlo, xhi, y_lo, y_hi);
     plcol0(COL_FG);
     /* a log x axis spanning many decades: a label every second decade */
-    static int every = 2;
+    int every = 2;
     int sparse = logx && xhi - xlo > 4.5;
     if (sparse) plslabelfunc(decade_label, &every);
     plbox(logx ? (sparse ? "bcnstlo" : "bcnstl") : "bcnst", 0, 0,
@@ -472,7 +472,12 @@ static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *di
     }
     snapshot s;
     movie_frame(m, k, &s);
-    static unsigned char rgb[W * H * 3];
+    unsigned char *rgb = malloc((size_t)W * H * 3);
+    if (!rgb) {
+        panel_snapshot_free(&s);
+        fprintf(stderr, "ffmovie: out of memory\n");
+        return 3;
+    }
     plot_open("memcairo", NULL, W, H, rgb);
     draw(mk, m, k, &s);
     plot_close();
@@ -482,6 +487,7 @@ static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *di
     int rc = ppm_write(ppm, W, H, rgb) ? out_fail(ppm) : 0;
     if (!rc) rc = write_vtu(vtu, &s);
     if (rc) unlink(ppm); /* a frame is its picture and its data */
+    free(rgb);
     panel_snapshot_free(&s);
     return rc;
 }

@@ -90,7 +90,7 @@ static void open_transient(movie *m)
 /* The converged snapshots of the panel's one curve, and the curve. */
 static void open_sweep(movie *m)
 {
-    static curve cs[MAXC];
+    curve *cs = alloc(m->file, sizeof(curve) * MAXC);
     if (H5Lexists(m->f, "/frames", H5P_DEFAULT) > 0 || H5Lexists(m->f, "/series", H5P_DEFAULT) > 0)
         die(m->file, "is a transient run (ffsim), not a sweep panel (ffsweep)");
     int ncv = panel_curves(m->f, m->file, cs);
@@ -135,6 +135,7 @@ static void open_sweep(movie *m)
         m->cV[i] = c->V[i];
         m->cok[i] = c->conv[i] != 0;
     }
+    free(cs);
 }
 
 void movie_open(movie *m, const char *file, int transient)
