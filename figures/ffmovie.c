@@ -43,6 +43,7 @@
 #define H 720
 #define GRID 19       /* arrows across a map window */
 #define MAXGRID (GRID * GRID)
+#define SUBDIV 3      /* maps: each triangle drawn as SUBDIV^2 pieces */
 
 typedef enum { MAP_NONE, MAP_COEF, MAP_FMAG } map_kind;
 
@@ -188,7 +189,7 @@ static void panel_density(const movie *m, const snapshot *s, const double *vc,
     double d = fmax(fmax(m->rhi - 1, 1 - m->rlo), 1e-6);
     map_window(box, cx, cy, half);
     plot_diverging();
-    plot_field(s->nt, s->tri, s->x, rn, 1 - d, 1 + d);
+    plot_field_p1(s->nt, s->tri, s->x, rn, 1 - d, 1 + d, SUBDIV);
     edge(s);
     double vmax = grid_arrows(s, vc, cx, cy, half, COL_FG);
     char t[128];
@@ -209,7 +210,7 @@ static void panel_map(const snapshot *s, const double *f, double lo, double hi,
     if (!(hi > lo)) { lo -= 0.5; hi += 0.5; } /* a uniform field */
     map_window(box, cx, cy, half);
     plot_viridis();
-    plot_field(s->nt, s->tri, s->x, f, lo, hi);
+    plot_field_p1(s->nt, s->tri, s->x, f, lo, hi, SUBDIV);
     edge(s);
     double umax = grid_arrows(s, u, cx, cy, half, col);
     char t[160];

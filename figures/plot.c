@@ -165,3 +165,35 @@ void plot_colorbar_below(double lo, double hi, const char *label, double offset)
                0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis, ticks,
                subt, nvals, (const PLFLT *const *)values);
 }
+
+void plot_field_p1(int nt, const int *tri, const double *x, const double *f,
+                   double lo, double hi, int n)
+{
+    for (int t = 0; t < nt; t++) {
+        const int *c = tri + 3 * t;
+        double x0 = x[2 * c[0]], y0 = x[2 * c[0] + 1], f0 = f[c[0]];
+        double ax = x[2 * c[1]] - x0, ay = x[2 * c[1] + 1] - y0, af = f[c[1]] - f0;
+        double bx = x[2 * c[2]] - x0, by = x[2 * c[2] + 1] - y0, bf = f[c[2]] - f0;
+        /* sub-triangle with vertices at (a, b) = (i, j)/n + the offsets */
+        for (int i = 0; i < n; i++)
+            for (int j = 0; i + j < n; j++)
+                for (int down = 0; down < 2 && (down == 0 || i + j < n - 1); down++) {
+                    static const double up_o[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+                    static const double dn_o[3][2] = {{1, 0}, {1, 1}, {0, 1}};
+                    const double (*o)[2] = down ? dn_o : up_o;
+                    PLFLT px[3], py[3];
+                    double ca = 0, cb = 0;
+                    for (int v = 0; v < 3; v++) {
+                        double a = (i + o[v][0]) / n, b = (j + o[v][1]) / n;
+                        px[v] = x0 + a * ax + b * bx;
+                        py[v] = y0 + a * ay + b * by;
+                        ca += a / 3;
+                        cb += b / 3;
+                    }
+                    double m = f0 + ca * af + cb * bf; /* P1 value at its centroid */
+                    double cc = hi > lo ? (m - lo) / (hi - lo) : 0.5;
+                    plcol1(cc < 0 ? 0 : cc > 1 ? 1 : cc);
+                    plfill(3, px, py);
+                }
+    }
+}

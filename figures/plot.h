@@ -34,6 +34,12 @@ void plot_field(int nt, const int *tri, const double *x, const double *f,
 void plot_arrows(int n, const double *xy, const double *uv, double scale,
                  int stride, double head);
 
+/* Filled P1 field on triangles, each triangle cut into n^2 similar ones
+ * coloured by the P1 interpolant at their centroids (mapped linearly from
+ * [lo, hi]): a smooth picture without interpolating colours. */
+void plot_field_p1(int nt, const int *tri, const double *x, const double *f,
+                   double lo, double hi, int n);
+
 /* Arrows centred on the points xy along uv * scale (world units), heads
  * of length head, filled, or only their outline with the shaft (outline:
  * drawn wide in the background colour first, a halo; arrows shorter than
