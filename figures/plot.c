@@ -157,7 +157,11 @@ void plot_colorbar_below(double lo, double hi, const char *label, double offset)
     const char *labels[1] = {label};
     PLINT lopt[1] = {PL_COLORBAR_LABEL_BOTTOM};
     const char *axis[1] = {"bcnt"};
-    PLFLT ticks[1] = {0};
+    /* labels every 1, 2 or 5 x 10^k, the smallest such step giving at most
+     * five intervals (narrow bars stay legible) */
+    double span = hi - lo, step = span > 0 ? pow(10, floor(log10(span / 5))) : 0;
+    if (step > 0) step *= span / step <= 5 ? 1 : span / step <= 10 ? 2 : span / step <= 25 ? 5 : 10;
+    PLFLT ticks[1] = {step};
     PLINT subt[1] = {0};
     plcol0(1);
     plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_BOTTOM,
