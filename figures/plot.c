@@ -3,6 +3,7 @@
 #include <math.h>
 #include <plplot.h>
 #include <stdlib.h>
+#include <string.h>
 
 void plot_open(const char *dev, const char *file, int w, int h,
                unsigned char *mem)
@@ -13,7 +14,10 @@ void plot_open(const char *dev, const char *file, int w, int h,
     if (file) plsfnam(file);
     plsetopt("geometry", geom);
     plscolbg(255, 255, 255);
-    if (mem) plsmem(w, h, mem);
+    if (mem) { /* memcairo starts from the buffer's content: a white page */
+        memset(mem, 255, (size_t)w * (size_t)h * 3);
+        plsmem(w, h, mem);
+    }
     plinit();
     plfontld(1);
     pladv(0);
@@ -119,4 +123,81 @@ void plot_colorbar(double lo, double hi, const char *label)
     plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT, 0.03, 0.0,
                0.03, 0.85, 0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis,
                ticks, subt, nvals, (const PLFLT *const *)values);
+}
+
+void plot_quiver(int n, const double *xy, const double *uv, double scale,
+                 double head, int outline)
+{
+    for (int i = 0; i < n; i++) {
+        double dx = uv[2 * i] * scale, dy = uv[2 * i + 1] * scale;
+        double L = hypot(dx, dy);
+        if (!(L > 1e-12) || (outline && L < 1.5 * head)) continue;
+        double x0 = xy[2 * i] - 0.5 * dx, y0 = xy[2 * i + 1] - 0.5 * dy;
+        double hl = fmin(head, 0.6 * L), ux = dx / L, uy = dy / L;
+        /* shaft to the base of the head, then the head: a triangle of
+         * length hl and half width 0.4 hl */
+        PLFLT lx[2] = {x0, x0 + dx - 0.8 * hl * ux}, ly[2] = {y0, y0 + dy - 0.8 * hl * uy};
+        plline(2, lx, ly);
+        PLFLT hx[4] = {x0 + dx, x0 + dx - hl * ux + 0.4 * hl * uy,
+                       x0 + dx - hl * ux - 0.4 * hl * uy, x0 + dx};
+        PLFLT hy[4] = {y0 + dy, y0 + dy - hl * uy - 0.4 * hl * ux,
+                       y0 + dy - hl * uy + 0.4 * hl * ux, y0 + dy};
+        if (outline) plline(4, hx, hy);
+        else plfill(3, hx, hy);
+    }
+}
+
+void plot_colorbar_below(double lo, double hi, const char *label, double offset)
+{
+    PLFLT cw, ch;
+    PLINT nvals[1] = {64};
+    PLFLT vals[64];
+    PLFLT *values[1] = {vals};
+    for (int i = 0; i < 64; i++) vals[i] = lo + (hi - lo) * i / 63.0;
+    const char *labels[1] = {label};
+    PLINT lopt[1] = {PL_COLORBAR_LABEL_BOTTOM};
+    const char *axis[1] = {"bcnt"};
+    /* labels every 1, 2 or 5 x 10^k, the smallest such step giving at most
+     * five intervals (narrow bars stay legible) */
+    double span = hi - lo, step = span > 0 ? pow(10, floor(log10(span / 5))) : 0;
+    if (step > 0) step *= span / step <= 5 ? 1 : span / step <= 10 ? 2 : span / step <= 25 ? 5 : 10;
+    PLFLT ticks[1] = {step};
+    PLINT subt[1] = {0};
+    plcol0(1);
+    plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_BOTTOM,
+               PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, 0.0, offset, 0.8, 0.035,
+               0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis, ticks,
+               subt, nvals, (const PLFLT *const *)values);
+}
+
+void plot_field_p1(int nt, const int *tri, const double *x, const double *f,
+                   double lo, double hi, int n)
+{
+    for (int t = 0; t < nt; t++) {
+        const int *c = tri + 3 * t;
+        double x0 = x[2 * c[0]], y0 = x[2 * c[0] + 1], f0 = f[c[0]];
+        double ax = x[2 * c[1]] - x0, ay = x[2 * c[1] + 1] - y0, af = f[c[1]] - f0;
+        double bx = x[2 * c[2]] - x0, by = x[2 * c[2] + 1] - y0, bf = f[c[2]] - f0;
+        /* sub-triangle with vertices at (a, b) = (i, j)/n + the offsets */
+        for (int i = 0; i < n; i++)
+            for (int j = 0; i + j < n; j++)
+                for (int down = 0; down < 2 && (down == 0 || i + j < n - 1); down++) {
+                    static const double up_o[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+                    static const double dn_o[3][2] = {{1, 0}, {1, 1}, {0, 1}};
+                    const double (*o)[2] = down ? dn_o : up_o;
+                    PLFLT px[3], py[3];
+                    double ca = 0, cb = 0;
+                    for (int v = 0; v < 3; v++) {
+                        double a = (i + o[v][0]) / n, b = (j + o[v][1]) / n;
+                        px[v] = x0 + a * ax + b * bx;
+                        py[v] = y0 + a * ay + b * by;
+                        ca += a / 3;
+                        cb += b / 3;
+                    }
+                    double m = f0 + ca * af + cb * bf; /* P1 value at its centroid */
+                    double cc = hi > lo ? (m - lo) / (hi - lo) : 0.5;
+                    plcol1(cc < 0 ? 0 : cc > 1 ? 1 : cc);
+                    plfill(3, px, py);
+                }
+    }
 }

@@ -5,7 +5,9 @@
 #define PLOT_H
 
 /* Open a page of w x h pixels (PNG) or points (PDF) on device dev
- * ("pdfcairo", "pngcairo", "memcairo") writing to file (NULL for mem). */
+ * ("pdfcairo", "pngcairo", "memcairo") writing to file (NULL for mem).
+ * memcairo draws into mem, w x h RGB pixels (3 bytes each, rows from the
+ * top), which plot_open clears to white. */
 void plot_open(const char *dev, const char *file, int w, int h,
                unsigned char *mem);
 void plot_close(void);
@@ -31,6 +33,23 @@ void plot_field(int nt, const int *tri, const double *x, const double *f,
  * length head (world units). */
 void plot_arrows(int n, const double *xy, const double *uv, double scale,
                  int stride, double head);
+
+/* Filled P1 field on triangles, each triangle cut into n^2 similar ones
+ * coloured by the P1 interpolant at their centroids (mapped linearly from
+ * [lo, hi]): a smooth picture without interpolating colours. */
+void plot_field_p1(int nt, const int *tri, const double *x, const double *f,
+                   double lo, double hi, int n);
+
+/* Arrows centred on the points xy along uv * scale (world units), heads
+ * of length head, filled, or only their outline with the shaft (outline:
+ * drawn wide in the background colour first, a halo; arrows shorter than
+ * 1.5 head get none); zero vectors skipped. */
+void plot_quiver(int n, const double *xy, const double *uv, double scale,
+                 double head, int outline);
+
+/* Horizontal colour bar for [lo, hi] below the current viewport, offset
+ * (normalised viewport units) under it. */
+void plot_colorbar_below(double lo, double hi, const char *label, double offset);
 
 /* Closed polyline through the nodes listed in loop. */
 void plot_loop(int n, const int *loop, const double *x);
