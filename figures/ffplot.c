@@ -286,9 +286,11 @@ static void draw_v0(const snapshot *s, double vx0, double vx1, double vy0, doubl
     plcol0(5);
     plot_arrows(s->nn, s->x, s->f_fr, fm > 0 ? 0.12 * r / fm : 0, 3, 0.025 * r);
     plcol0(1);
-    char title[128];
-    snprintf(title, sizeof title, "v#d0#u (black) max %.2e, f#dfr#u (blue) max %.2e", vm, fm);
-    plmtex("t", 1.0, 0.5, 0.5, title);
+    char t1[64], t2[64];
+    snprintf(t1, sizeof t1, "v#d0#u (black): max %.2e", vm);
+    snprintf(t2, sizeof t2, "f#dfr#u (blue): max %.2e", fm);
+    plmtex("t", 2.4, 0.5, 0.5, t1);
+    plmtex("t", 1.0, 0.5, 0.5, t2);
 }
 
 static void render(const panel_kind *pk, hid_t f, const char *file, const char *dev,
@@ -332,7 +334,7 @@ static void render(const panel_kind *pk, hid_t f, const char *file, const char *
             draw_coef(&s[k], 0.80, 0.95, y0, y1, clo, chi);
         } else if (pk->second_map == 2 && s[k].v0 && s[k].f_fr) {
             draw_density(pk, lab[k], &s[k], 0.55, 0.72, y0, y1, 1 - d, 1 + d);
-            draw_v0(&s[k], 0.79, 0.96, y0, y1);
+            draw_v0(&s[k], 0.81, 0.97, y0, y1);
         } else {
             draw_density(pk, lab[k], &s[k], 0.58, 0.90, y0, y1, 1 - d, 1 + d);
         }
