@@ -107,7 +107,12 @@ void plot_loop(int n, const int *loop, const double *x)
     free(py);
 }
 
-void plot_colorbar(double lo, double hi, const char *label)
+/* A gradient colour bar of the current cmap1 for [lo, hi] (64 samples):
+ * placement (pos, x, y, w, h) and label side as plcolorbar takes them,
+ * axis the options of its value axis, tick its spacing (0: PLplot's). */
+static void colorbar(double lo, double hi, const char *label, PLINT label_side,
+                     PLINT pos, double x, double y, double w, double h,
+                     const char *axis_opt, double tick)
 {
     PLFLT cw, ch;
     PLINT nvals[1] = {64};
@@ -115,14 +120,20 @@ void plot_colorbar(double lo, double hi, const char *label)
     PLFLT *values[1] = {vals};
     for (int i = 0; i < 64; i++) vals[i] = lo + (hi - lo) * i / 63.0;
     const char *labels[1] = {label};
-    PLINT lopt[1] = {PL_COLORBAR_LABEL_RIGHT};
-    const char *axis[1] = {"bcvtm"};
-    PLFLT ticks[1] = {0};
+    PLINT lopt[1] = {label_side};
+    const char *axis[1] = {axis_opt};
+    PLFLT ticks[1] = {tick};
     PLINT subt[1] = {0};
     plcol0(1);
-    plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT, 0.03, 0.0,
-               0.03, 0.85, 0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis,
+    plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT | (label_side == PL_COLORBAR_LABEL_BOTTOM ? label_side : 0),
+               pos, x, y, w, h, 0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis,
                ticks, subt, nvals, (const PLFLT *const *)values);
+}
+
+void plot_colorbar(double lo, double hi, const char *label)
+{
+    colorbar(lo, hi, label, PL_COLORBAR_LABEL_RIGHT, PL_POSITION_RIGHT, 0.03, 0.0,
+             0.03, 0.85, "bcvtm", 0);
 }
 
 void plot_quiver(int n, const double *xy, const double *uv, double scale,
@@ -149,25 +160,12 @@ void plot_quiver(int n, const double *xy, const double *uv, double scale,
 
 void plot_colorbar_below(double lo, double hi, const char *label, double offset)
 {
-    PLFLT cw, ch;
-    PLINT nvals[1] = {64};
-    PLFLT vals[64];
-    PLFLT *values[1] = {vals};
-    for (int i = 0; i < 64; i++) vals[i] = lo + (hi - lo) * i / 63.0;
-    const char *labels[1] = {label};
-    PLINT lopt[1] = {PL_COLORBAR_LABEL_BOTTOM};
-    const char *axis[1] = {"bcnt"};
     /* labels every 1, 2 or 5 x 10^k, the smallest such step giving at most
      * five intervals (narrow bars stay legible) */
     double span = hi - lo, step = span > 0 ? pow(10, floor(log10(span / 5))) : 0;
     if (step > 0) step *= span / step <= 5 ? 1 : span / step <= 10 ? 2 : span / step <= 25 ? 5 : 10;
-    PLFLT ticks[1] = {step};
-    PLINT subt[1] = {0};
-    plcol0(1);
-    plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_BOTTOM,
-               PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, 0.0, offset, 0.8, 0.035,
-               0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis, ticks,
-               subt, nvals, (const PLFLT *const *)values);
+    colorbar(lo, hi, label, PL_COLORBAR_LABEL_BOTTOM,
+             PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE, 0.0, offset, 0.8, 0.035, "bcnt", step);
 }
 
 void plot_field_p1(int nt, const int *tri, const double *x, const double *f,

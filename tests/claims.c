@@ -34,6 +34,20 @@ int claims_unconverged(const curve *c)
     return n;
 }
 
+int claims_unconverged_all(const curve *cs, int nc)
+{
+    int n = 0;
+    for (int k = 0; k < nc; k++) n += claims_unconverged(&cs[k]);
+    return n;
+}
+
+double claims_vc_max(const snapshot *s)
+{
+    double m = 0;
+    for (int i = 0; i < s->nn; i++) m = fmax(m, hypot(s->v[2 * i], s->v[2 * i + 1] - s->V));
+    return m;
+}
+
 int claims_run(const char *tsv, claims_eval eval)
 {
     FILE *cf = fopen(tsv, "r");

@@ -29,4 +29,10 @@ int claims_need(const curve *cs, int nc, const char *name, const char *file);
 /* Unconverged points of curve c. */
 int claims_unconverged(const curve *c);
 
+/* Unconverged points of the curves cs[0 .. nc-1]. */
+int claims_unconverged_all(const curve *cs, int nc);
+
+/* Largest cluster-frame speed max_i |v_i - V e_y| of a snapshot. */
+double claims_vc_max(const snapshot *s);
+
 #endif

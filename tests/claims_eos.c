@@ -55,7 +55,7 @@ int main(int argc, char **argv)
     nc = panel_curves(f, argv[2], cs);
     kg[0] = claims_need(cs, nc, "g", argv[2]);
     kg[1] = claims_need(cs, nc, "g2", argv[2]);
-    int unconverged = claims_unconverged(&cs[kg[0]]) + claims_unconverged(&cs[kg[1]]);
+    int unconverged = claims_unconverged_all(cs, nc);
     int fails = claims_run(argv[1], eval);
     printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
     H5Fclose(f);

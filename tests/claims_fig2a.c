@@ -79,14 +79,6 @@ static double spread(const snapshot *s)
     return (hi - lo) / s->rho_star;
 }
 
-static double vcmax(const snapshot *s)
-{
-    double m = 0;
-    for (int i = 0; i < s->nn; i++)
-        m = fmax(m, hypot(s->v[2 * i], s->v[2 * i + 1] - s->V));
-    return m;
-}
-
 static double rear(const snapshot *s)
 {
     double ymin = 1e300, ymax = -1e300;
@@ -150,7 +142,7 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *m = f1 / f0;
         *pass = *m < tol;
     } else if (!strcmp(id, "speeds_fall")) {
-        *m = vcmax(&hi) / vcmax(&lo);
+        *m = claims_vc_max(&hi) / claims_vc_max(&lo);
         *pass = *m < tol;
     } else if (!strcmp(id, "density_gradient_low")) {
         *m = spread(&hi) / spread(&lo);
@@ -178,8 +170,7 @@ int main(int argc, char **argv)
     a1 = need(panel_find(cs, nc, 0.2, 1.0), "nu 0.2 alpha 1");
     panel_snapshot(f, argv[2], cs[a1].name, 0, &lo);
     panel_snapshot(f, argv[2], cs[a1].name, 1, &hi);
-    int unconverged = 0;
-    for (int k = 0; k < nc; k++) unconverged += claims_unconverged(&cs[k]);
+    int unconverged = claims_unconverged_all(cs, nc);
     int fails = claims_run(argv[1], eval);
     printf("%d unconverged points in the panel; %d claim(s) failed\n", unconverged, fails);
     panel_snapshot_free(&lo);

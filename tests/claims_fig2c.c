@@ -59,13 +59,6 @@ static double band_share(const snapshot *s)
     return in / all;
 }
 
-static double vcmax(const snapshot *s)
-{
-    double m = 0;
-    for (int i = 0; i < s->nn; i++) m = fmax(m, hypot(s->v[2 * i], s->v[2 * i + 1] - s->V));
-    return m;
-}
-
 static int eval(const char *id, double tol, double *m, int *pass)
 {
     int ks[4] = {k01, k02, k04, ka1};
@@ -133,7 +126,7 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *m = band_share(&s_hi) / band_share(&s_lo);
         *pass = *m > tol;
     } else if (!strcmp(id, "speeds_fall")) {
-        *m = vcmax(&s_hi) / vcmax(&s_lo);
+        *m = claims_vc_max(&s_hi) / claims_vc_max(&s_lo);
         *pass = *m < tol;
     } else {
         return -1;
@@ -166,7 +159,7 @@ int main(int argc, char **argv)
         return 1;
     }
     int unconverged = claims_unconverged(&ncc[0]);
-    for (int k = 0; k < nc; k++) unconverged += claims_unconverged(&cs[k]);
+    unconverged += claims_unconverged_all(cs, nc);
     printf("snapshots at contrast %g and %g\n", s_lo.value, s_hi.value);
     int fails = claims_run(argv[1], eval);
     printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);

@@ -16,13 +16,6 @@ static curve cs[MAXC];
 static int nc, kz[3];
 static snapshot s0, s1;
 
-static double vcmax(const snapshot *s)
-{
-    double m = 0;
-    for (int i = 0; i < s->nn; i++) m = fmax(m, hypot(s->v[2 * i], s->v[2 * i + 1] - s->V));
-    return m;
-}
-
 /* V of a rigid translation under the traction edge alone:
  * (1/(eta A)) sum_e n_y,e int_e F ds, F = lambda F0 [1 - 2 alpha (y - Yc)/Ly]
  * linear along each edge (trapezoid exact), Yc the area centroid. */
@@ -55,7 +48,7 @@ static double V_rigid(const snapshot *s, double lambda, double F0, double alpha,
 static int eval(const char *id, double tol, double *m, int *pass)
 {
     if (!strcmp(id, "rigid_lambda1")) {
-        *m = vcmax(&s1) / fabs(s1.V);
+        *m = claims_vc_max(&s1) / fabs(s1.V);
         *pass = *m < tol;
     } else if (!strcmp(id, "V_net_force_lambda1")) {
         const curve *c = &cs[kz[1]];
@@ -100,7 +93,7 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *m = fmin(cs[kz[0]].E[1] / cs[kz[1]].E[1], cs[kz[1]].E[1] / cs[kz[2]].E[1]);
         *pass = *m > tol;
     } else if (!strcmp(id, "fountain_fades")) {
-        *m = vcmax(&s1) / vcmax(&s0);
+        *m = claims_vc_max(&s1) / claims_vc_max(&s0);
         *pass = *m < tol;
     } else {
         return -1;
@@ -124,8 +117,7 @@ int main(int argc, char **argv)
     }
     panel_snapshot(f, argv[2], cs[kz[1]].name, 0, &s0);
     panel_snapshot(f, argv[2], cs[kz[1]].name, 1, &s1);
-    int unconverged = 0;
-    for (int k = 0; k < nc; k++) unconverged += claims_unconverged(&cs[k]);
+    int unconverged = claims_unconverged_all(cs, nc);
     int fails = claims_run(argv[1], eval);
     printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
     panel_snapshot_free(&s0);

@@ -88,8 +88,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "claims_fig3b: %s: snapshot without v0\n", argv[2]);
         return 1;
     }
-    int unconverged = 0;
-    for (int k = 0; k < nc; k++) unconverged += claims_unconverged(&cs[k]);
+    int unconverged = claims_unconverged_all(cs, nc);
     printf("large-beta snapshot at beta = %g\n", s_hi.value);
     int fails = claims_run(argv[1], eval);
     printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
