@@ -25,7 +25,8 @@ typedef struct {
     double step[FF_NEWTON_TRACE]; /* accepted line-search step of k        */
 } ff_newton_report;
 
-/* Pi(v) on positions x with nodal pressure g and edge load load. */
+/* Pi(v) on positions x with nodal pressure g and edge load load, the
+ * friction law prepared for x and sim->rho_new (ff_friction_prepare). */
 double ff_newton_energy(ff_sim *sim, const double *x, const double *g,
                         const double *load, const double *v);
 
