@@ -250,10 +250,17 @@ void ff_edge_load(const ff_sim *sim, const double *x, double *load)
 {
     ff_mesh mx = sim->mesh;
     mx.x = (double *)x;
-    const ff_mesh *m = &mx;
     double ctr[2], ymin, ymax;
-    ff_mesh_area(m, ctr);
-    double Ly = ff_mesh_extent_y(m, &ymin, &ymax), Yc = ctr[1];
+    ff_mesh_area(&mx, ctr);
+    ff_edge_load_at(sim, x, ctr[1], ff_mesh_extent_y(&mx, &ymin, &ymax), load);
+}
+
+void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
+                     double *load)
+{
+    ff_mesh mx = sim->mesh;
+    mx.x = (double *)x;
+    const ff_mesh *m = &mx;
     memset(load, 0, sizeof *load * 2 * (size_t)m->nn);
     for (int k = 0; k < m->nb; k++) {
         int a = m->bnd[k], b = m->bnd[(k + 1) % m->nb];
@@ -330,19 +337,21 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
     }
 }
 
-/* Jacobian of the coupled backward-Euler residual in z = (v, rho^{n+1}),
- * three unknowns per node (v_x, v_y, rho), into sim->J:
- *   d R_v / d v     viscous + friction tangent
- *                   + dt sum_e (gamma_e/|e|) n_e n_e^T on edge jumps
- *                     (the tension's response to the edge motion),
- *   d R_v / d rho_b = g'(rho_b) int_T phi_b d_c phi_a          (on x^{n+1}),
- *   d R_rho / d v_b = dt int_T phi_a div(rho phi_b e_c)         (on x^{n+1/2}),
- *   d R_rho / d rho = M(x^{n+1}) - dt C(x^{n+1/2}, v - u).
- * The density row is the derivative with the mesh following the flow's
- * normal motion: the mesh velocity's effect on M(x^{n+1}) and on C
- * cancels in the interior (geometric conservation) and, at the edge,
- * removes the boundary flux that C alone would show; what is left is the
- * Eulerian compression and advection div(rho dv).  Quadrature as above. */
+/* Jacobian of the coupled backward-Euler residual in
+ * z = (v_x, v_y, rho per node; s per edge node) into sim->J, the parts at
+ * fixed node positions x^{n+1} (the columns of the ray displacements s in
+ * the velocity and density rows are added by ff_step.c):
+ *   d R_v / d v     viscous + friction tangent,
+ *   d R_v / d rho_b g'(rho_b) int_T phi_b d_c phi_a + the friction's
+ *                   density dependence (rho and, for self-propulsion, the
+ *                   element gradient of rho; the recovered gradient's wider
+ *                   stencil is approximated by the element's),
+ *   d R_rho / d rho M(x^{n+1}) - dt C(x^{n+1/2}, v - u),
+ *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x^{n+1/2}),
+ *   d G_k / d v_k   -dt N_k / |N_k^n|,
+ *   d G_k / d s_j   [d_k . N_k] (j = k), +-(w_k . rot d_j) (j = k +- 1),
+ *                   divided by |N_k^n|, w_k = x_k^{n+1} - x_k^n - dt v_k.
+ * Quadrature as for the residuals. */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err)
@@ -351,10 +360,12 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     ff_mesh mx = sim->mesh;
     mx.x = (double *)x_new;
     const ff_mesh *m = &mx;
+    const ff_friction *fr = &sim->friction;
     ff_csc *J = &sim->J;
+    int nn = m->nn, nb = m->nb;
     ff_csc_zero(J);
-    ff_vertex_normals(m, sim->nrm);
     ff_friction_prepare(sim, x_new, rho);
+    const ff_quad_tri *q = ff_quad_tri_rule(4);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2], Ke[6][6], ve[6], r[3], gp[3];
@@ -370,32 +381,51 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
         }
         ff_p1_viscous(area, g, Ke);
         friction_element(sim, m->x, tn, area, ve, rho, Ke, NULL);
+        /* d(-int f . phi_a e_c)/d rho_b, f depending on rho at the point
+         * (l_b) and on grad rho (g_b): one-sided differences per point */
+        double Kr[6][3] = {{0}};
+        if (fr->uses_gradient || fr->uses_density) {
+            for (int k = 0; k < q->n; k++) {
+                const double *l = q->l[k];
+                double wq = q->w[k] * area, vq[2] = {0, 0}, f0[2], f1[2], Kq[4];
+                ff_fpoint p, pp;
+                ff_fpoint_at(sim, m->x, rho, tn, l, &p);
+                for (int a = 0; a < 3; a++) {
+                    vq[0] += l[a] * ve[2 * a];
+                    vq[1] += l[a] * ve[2 * a + 1];
+                }
+                fr->eval(fr, &p, vq, f0, Kq);
+                double dfr[2], dfg[2][2];
+                double hr = 1e-7 * fmax(1.0, fabs(p.rho));
+                pp = p; pp.rho += hr;
+                fr->eval(fr, &pp, vq, f1, Kq);
+                for (int c = 0; c < 2; c++) dfr[c] = (f1[c] - f0[c]) / hr;
+                for (int e = 0; e < 2; e++) {
+                    dfg[e][0] = dfg[e][1] = 0;
+                    if (!fr->uses_gradient) continue;
+                    double hg = 1e-7 * fmax(1.0, fabs(p.grho[e]));
+                    pp = p; pp.grho[e] += hg;
+                    fr->eval(fr, &pp, vq, f1, Kq);
+                    for (int c = 0; c < 2; c++) dfg[e][c] = (f1[c] - f0[c]) / hg;
+                }
+                for (int a = 0; a < 3; a++)
+                    for (int c = 0; c < 2; c++)
+                        for (int b = 0; b < 3; b++) {
+                            double df = dfr[c] * l[b] + dfg[0][c] * g[b][0] +
+                                        dfg[1][c] * g[b][1];
+                            Kr[2 * a + c][b] -= wq * l[a] * df;
+                        }
+            }
+        }
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++) {
                 int row = 3 * tn[a] + c;
                 for (int b = 0; b < 3; b++) {
                     for (int d = 0; d < 2; d++)
                         ff_csc_add(J, row, 3 * tn[b] + d, Ke[2 * a + c][2 * b + d]);
-                    ff_csc_add(J, row, 3 * tn[b] + 2, gp[b] * area / 3.0 * g[a][c]);
+                    ff_csc_add(J, row, 3 * tn[b] + 2,
+                               gp[b] * area / 3.0 * g[a][c] + Kr[2 * a + c][b]);
                 }
-            }
-        /* pressure on the moving edge: |T| grad phi_a is half the rotated
-         * opposite side, linear in the vertices; only edge nodes move with
-         * v (normal part), interior motion is left out */
-        double gbar = (sim->g_node[tn[0]] + sim->g_node[tn[1]] + sim->g_node[tn[2]]) / 3;
-        for (int a = 0; a < 3; a++)
-            for (int o = 1; o <= 2; o++) {
-                int b = (a + o) % 3, kb = m->bpos[tn[b]];
-                if (kb < 0) continue;
-                double sg = (o == 1 ? 0.5 : -0.5) * gbar * dt;
-                const double *nb = sim->nrm + 2 * kb;
-                /* d(|T| grad phi_a)/d x_b = sg [[0, 1], [-1, 0]] */
-                double S[2][2] = {{0, sg}, {-sg, 0}};
-                for (int c = 0; c < 2; c++)
-                    for (int d = 0; d < 2; d++) {
-                        double Sn = S[c][0] * nb[0] + S[c][1] * nb[1];
-                        ff_csc_add(J, 3 * tn[a] + c, 3 * tn[b] + d, Sn * nb[d]);
-                    }
             }
         /* density rows on the mid-step and new meshes */
         double xm[3][2], gm[3][2], gd[3][2], w[3][2];
@@ -407,68 +437,83 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], gm);
         double An = ff_p1_gradients(x_new + 2 * tn[0], x_new + 2 * tn[1],
                                     x_new + 2 * tn[2], gd);
-        double rsum = r[0] + r[1] + r[2], grho[2] = {0, 0};
-        for (int a = 0; a < 3; a++)
-            for (int c = 0; c < 2; c++) grho[c] += r[a] * gm[a][c];
+        double rsum = r[0] + r[1] + r[2];
         for (int a = 0; a < 3; a++) {
             int row = 3 * tn[a] + 2;
-            double irho = Am / 12.0 * (r[a] + rsum); /* int rho phi_a */
             for (int b = 0; b < 3; b++) {
                 double mass = (a == b ? 2.0 : 1.0) / 12.0, iw[2];
                 for (int c = 0; c < 2; c++)
                     iw[c] = Am / 12.0 * (w[b][c] + w[0][c] + w[1][c] + w[2][c]);
                 double cab = gm[a][0] * iw[0] + gm[a][1] * iw[1];
                 ff_csc_add(J, row, 3 * tn[b] + 2, An * mass - dt * cab);
-                /* dt int phi_a div(rho phi_b e_c) */
+                /* -dt d_c phi_a int rho phi_b */
+                double irb = Am / 12.0 * (r[b] + rsum);
                 for (int c = 0; c < 2; c++)
-                    ff_csc_add(J, row, 3 * tn[b] + c,
-                               dt * (irho * gm[b][c] + grho[c] * Am * mass));
+                    ff_csc_add(J, row, 3 * tn[b] + c, -dt * gm[a][c] * irb);
             }
         }
     }
-    /* edge: the tension's response to the motion of the edge */
-    double Yc, Ly, ymin, ymax, ctr[2];
-    ff_mesh_area(m, ctr);
-    Yc = ctr[1];
-    Ly = ff_mesh_extent_y(m, &ymin, &ymax);
-    if (sim->edge.tension > 0 || sim->edge.traction > 0) {
-        for (int k = 0; k < m->nb; k++) {
-            int kk[2] = {k, (k + 1) % m->nb};
-            int e[2] = {m->bnd[kk[0]], m->bnd[kk[1]]};
-            const double *xa = m->x + 2 * e[0], *xb = m->x + 2 * e[1];
-            double d[2] = {xb[0] - xa[0], xb[1] - xa[1]};
-            double L = hypot(d[0], d[1]);
-            double n[2] = {d[1] / L, -d[0] / L};
-            double gam = sim->edge.tension *
-                         (1.0 + ff_edge_f(&sim->edge, 0.5 * (xa[1] + xb[1]), Yc, Ly));
-            double s = sim->edge.tension > 0 ? dt * gam / L : 0.0;
-            /* trial: the edge nodes move with the normal part n_j n_j . v_j */
-            double pn[2][2];
-            for (int j = 0; j < 2; j++) {
-                const double *nj = sim->nrm + 2 * kk[j];
-                double c = n[0] * nj[0] + n[1] * nj[1];
-                pn[j][0] = c * nj[0];
-                pn[j][1] = c * nj[1];
-            }
-            double Fa = sim->edge.traction * (1.0 - ff_edge_f(&sim->edge, xa[1], Yc, Ly));
-            double Fb = sim->edge.traction * (1.0 - ff_edge_f(&sim->edge, xb[1], Yc, Ly));
-            double wF[2] = {(2 * Fa + Fb) / 6.0, (Fa + 2 * Fb) / 6.0};
-            for (int i = 0; i < 4; i++)
-                for (int j = 0; j < 4; j++) {
-                    int ni = i / 2, c = i % 2, nj = j / 2, dd = j % 2;
-                    double sgn = (ni == nj) ? 1.0 : -1.0;
-                    /* tension: rotation of t_e (gamma_e held fixed) */
-                    double v = sgn * s * n[c] * pn[nj][dd];
-                    /* traction: -int F n . w = rotated edge vector, linear
-                     * in the ends: d(-L n)/d x_b = [[0,-1],[1,0]] = -d/d x_a */
-                    double R90[2][2] = {{0, -1}, {1, 0}};
-                    double sb = nj ? 1.0 : -1.0;
-                    const double *nv = sim->nrm + 2 * kk[nj];
-                    double Rn = R90[c][0] * nv[0] + R90[c][1] * nv[1];
-                    v += wF[ni] * sb * dt * Rn * nv[dd];
-                    ff_csc_add(J, 3 * e[ni] + c, 3 * e[nj] + dd, v);
-                }
-        }
+    /* kinematic rows */
+    const double *d = sim->rays.ray;
+    for (int k = 0; k < nb; k++) {
+        int kp = (k + 1) % nb, km = (k + nb - 1) % nb;
+        int i = m->bnd[k], ip = m->bnd[kp], im = m->bnd[km];
+        double N[2] = {x_new[2 * ip + 1] - x_new[2 * im + 1],
+                       -(x_new[2 * ip] - x_new[2 * im])};
+        double No = hypot(x_old[2 * ip] - x_old[2 * im],
+                          x_old[2 * ip + 1] - x_old[2 * im + 1]);
+        double wk[2] = {x_new[2 * i] - x_old[2 * i] - dt * v[2 * i],
+                        x_new[2 * i + 1] - x_old[2 * i + 1] - dt * v[2 * i + 1]};
+        int row = 3 * nn + k;
+        ff_csc_add(J, row, 3 * i, -dt * N[0] / No);
+        ff_csc_add(J, row, 3 * i + 1, -dt * N[1] / No);
+        ff_csc_add(J, row, 3 * nn + k, (d[2 * k] * N[0] + d[2 * k + 1] * N[1]) / No);
+        /* rot(a) = (a_y, -a_x): N_k = rot(x_{k+1} - x_{k-1}) */
+        ff_csc_add(J, row, 3 * nn + kp,
+                   (wk[0] * d[2 * kp + 1] - wk[1] * d[2 * kp]) / No);
+        ff_csc_add(J, row, 3 * nn + km,
+                   -(wk[0] * d[2 * km + 1] - wk[1] * d[2 * km]) / No);
     }
     return FF_OK;
+}
+
+int ff_coupled_pattern(ff_sim *sim, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    const ff_rays *ry = &sim->rays;
+    int nn = m->nn, nb = m->nb, n = 3 * nn + nb;
+    long np = (long)m->nt * 81 + (long)ry->ring_ptr[nb] * 3 + 5L * nb;
+    int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
+    if (!row || !col) {
+        free(row); free(col);
+        return ff_err_set(err, FF_ENOMEM, "ff_coupled_pattern: out of memory");
+    }
+    long q = 0;
+    for (int t = 0; t < m->nt; t++)
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                for (int c = 0; c < 3; c++)
+                    for (int e = 0; e < 3; e++) {
+                        row[q] = 3 * m->tri[3 * t + a] + c;
+                        col[q++] = 3 * m->tri[3 * t + b] + e;
+                    }
+    for (int k = 0; k < nb; k++) {
+        for (int p = ry->ring_ptr[k]; p < ry->ring_ptr[k + 1]; p++)
+            for (int c = 0; c < 3; c++) {
+                row[q] = 3 * ry->ring[p] + c;
+                col[q++] = 3 * nn + k;
+            }
+        for (int o = -1; o <= 1; o++) {
+            row[q] = 3 * nn + k;
+            col[q++] = 3 * nn + (k + nb + o) % nb;
+        }
+        for (int c = 0; c < 2; c++) {
+            row[q] = 3 * nn + k;
+            col[q++] = 3 * m->bnd[k] + c;
+        }
+    }
+    int rc = ff_csc_pairs(&sim->J, n, q, row, col, err);
+    free(row);
+    free(col);
+    return rc;
 }

@@ -83,13 +83,17 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     sim->v = calloc(2 * nn, sizeof(double));
     sim->rho = malloc(nn * sizeof(double));
     sim->work = calloc(3 * nn, sizeof(double));
-    sim->v_it = calloc(3 * nn, sizeof(double));
-    sim->g_it = calloc(3 * nn, sizeof(double));
-    sim->dz = calloc(3 * nn, sizeof(double));
+    size_t nz = 3 * nn + nb;
+    sim->v_it = calloc(nz, sizeof(double));
+    sim->g_it = calloc(nz, sizeof(double));
+    sim->dz = calloc(nz, sizeof(double));
+    sim->Fp = calloc(nz, sizeof(double));
+    sim->xp = calloc(2 * nn, sizeof(double));
+    sim->up = calloc(2 * nn, sizeof(double));
     sim->v_step = calloc(2 * nn, sizeof(double));
     sim->R_rho = calloc(nn, sizeof(double));
-    sim->Fz = calloc(3 * nn, sizeof(double));
-    sim->z_ok = calloc(3 * nn, sizeof(double));
+    sim->Fz = calloc(nz, sizeof(double));
+    sim->z_ok = calloc(nz, sizeof(double));
     sim->R = calloc(2 * nn, sizeof(double));
     sim->g_node = calloc(nn, sizeof(double));
     sim->b_rho = calloc(nn, sizeof(double));
@@ -107,7 +111,8 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
         !sim->load || !sim->u || !sim->nrm || !sim->tau || !sim->x_old ||
         !sim->rho_old || !sim->x_new || !sim->rho_new || !sim->v_it ||
         !sim->g_it || !sim->R || !sim->g_node || !sim->b_rho || !sim->dz ||
-        !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok || !sim->dist || !sim->grho)
+        !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok || !sim->dist || !sim->grho ||
+        !sim->Fp || !sim->xp || !sim->up)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
     for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
@@ -117,12 +122,13 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     FF_TRY(ff_chol_analyze(&sim->chol, &sim->K, err));
     FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
     FF_TRY(ff_lu_analyze(&sim->lu, &sim->D, err));
+    FF_TRY(ff_motion_init(sim, err));
+    FF_TRY(ff_rays_init(sim, err));
     if (s->solver == FF_SOLVER_COUPLED) {
-        FF_TRY(ff_csc_mesh(&sim->J, &sim->mesh, 3, 0, err));
+        FF_TRY(ff_coupled_pattern(sim, err));
         FF_TRY(ff_lu_analyze(&sim->lu_J, &sim->J, err));
     }
-    FF_TRY(ff_motion_init(sim, err));
-    FF_TRY(ff_accel_init(&sim->accel, 3 * sim->mesh.nn, s->anderson, err));
+    FF_TRY(ff_accel_init(&sim->accel, (int)nz, s->anderson, err));
     ff_diag_compute(sim, sim->rho, 0.0);
     return FF_OK;
 }
@@ -148,6 +154,8 @@ void ff_sim_free(ff_sim *sim)
     free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->grho); free(sim->v_it); free(sim->g_it);
     free(sim->R); free(sim->g_node); free(sim->b_rho); free(sim->dz);
     free(sim->v_step); free(sim->R_rho); free(sim->Fz); free(sim->z_ok);
+    free(sim->Fp); free(sim->xp); free(sim->up);
+    ff_rays_free(&sim->rays);
     ff_csc_free(&sim->K);
     ff_csc_free(&sim->D);
     ff_csc_free(&sim->Lap);

@@ -212,6 +212,7 @@ int ff_friction_init(ff_friction *fr, const ff_scene *s, ff_err *err)
         fr->name = "density";
         fr->eval = density_eval;
         fr->coef = density_coef;
+        fr->uses_density = 1;
         return FF_OK;
     case FF_FRICTION_STICKSLIP:
         fr->name = "stickslip";

@@ -69,6 +69,7 @@ struct ff_friction {
     double (*coef)(const ff_friction *fr, const ff_fpoint *p, const double v[2]);
     int uses_distance; /* eval needs ff_fpoint.d                       */
     int uses_gradient; /* eval needs ff_fpoint.grho                    */
+    int uses_density;  /* eval needs ff_fpoint.rho                     */
     int recover;       /* grho from the recovered nodal field (else the
                           element gradient)                            */
     /* self-propulsion velocity v0 at p (NULL: none) */

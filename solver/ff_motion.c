@@ -1,6 +1,24 @@
 /* ff_motion: how the mesh moves (ALE).
  *
- * Edge node i moves with
+ * Coupled step (ff_step.c): every edge node k slides on a ray of fixed
+ * direction d_k (the unit vector from the reference disk's centre to the
+ * node), carried rigidly with the frame: over a step of length dt
+ *     x_k^{n+1} = x_k^n + dt Vf e_y + s_k d_k,
+ * (plus a pull of the rays' origin onto the area centroid of x^n, zero at
+ * a steady state), with the ray displacements s_k unknowns of the step, fixed by the
+ * kinematic condition on the NEW edge,
+ *     G_k = (x_k^{n+1} - x_k^n - dt v_k) . N_k(x^{n+1}) / |N_k(x^n)| = 0,
+ *     N_k = rot(x_{k+1} - x_{k-1}) (outward vertex normal, not normalised).
+ * Evaluating N_k on the new edge makes the transport of the edge shape by
+ * the tangential flow implicit: with the normal of the old edge it is an
+ * explicit advection, stable only for dt |v_t| < h_edge where no tension
+ * damps it (the alpha = 1 zero-tension point; measured, README).  Nodes
+ * keep their angular order on the rays, so the edge cannot fold.
+ * Interior nodes follow the edge displacement by a harmonic extension (the
+ * reference mesh's Laplacian, factorised once).  At a steady state every
+ * s_k = 0 and the mesh translates rigidly with Vf = V.
+ *
+ * SPD step (time.solver = spd): edge node i moves with
  *     u_i = Vf e_y + n_i n_i . (v_i - Vf e_y) + tau_i t_i,
  * i.e. with the fluid's normal speed (kinematic condition, n_i the normal of
  * the polygon at the vertex, parallel to the derivative of the enclosed area
@@ -73,29 +91,21 @@ int ff_motion_init(ff_sim *sim, ff_err *err)
     return ff_chol_factor(&sim->lap_chol, &sim->Lap, err);
 }
 
-int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
-                     ff_err *err)
+/* Harmonic extension of edge displacements db (2 nb, per edge position)
+ * into dx (2 nn): each component solves the reference Laplacian with db as
+ * Dirichlet data. */
+int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh, *r = &sim->ref;
-    double Vf = sim->Vf;
-    ff_vertex_normals(m, sim->nrm);
-    redistribution(m, sim->scene->redist, dt, sim->tau);
     double *ub = sim->work, *rhs = sim->work + m->nn, *sol = sim->work + 2 * m->nn;
-    memset(u, 0, sizeof *u * 2 * (size_t)m->nn);
-    for (int k = 0; k < m->nb; k++) {
-        int i = m->bnd[k];
-        const double *n = sim->nrm + 2 * k;
-        double t[2] = {-n[1], n[0]};
-        double vn = n[0] * v[2 * i] + n[1] * (v[2 * i + 1] - Vf);
-        u[2 * i] = vn * n[0] + sim->tau[k] * t[0];
-        u[2 * i + 1] = vn * n[1] + sim->tau[k] * t[1];
-    }
-    /* harmonic extension of each component of u - Vf e_y */
     for (int c = 0; c < 2; c++) {
         memset(rhs, 0, sizeof *rhs * (size_t)m->nn);
-        for (int i = 0; i < m->nn; i++) ub[i] = u[2 * i + c];
+        memset(ub, 0, sizeof *ub * (size_t)m->nn);
+        for (int k = 0; k < m->nb; k++) ub[m->bnd[k]] = db[2 * k + c];
         for (int t = 0; t < r->nt; t++) {
             const int *tn = r->tri + 3 * t;
+            if (r->bpos[tn[0]] < 0 && r->bpos[tn[1]] < 0 && r->bpos[tn[2]] < 0)
+                continue;
             double g[3][2];
             double A = ff_p1_gradients(r->x + 2 * tn[0], r->x + 2 * tn[1],
                                        r->x + 2 * tn[2], g);
@@ -109,8 +119,160 @@ int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
         }
         for (int k = 0; k < m->nb; k++) rhs[m->bnd[k]] = ub[m->bnd[k]];
         FF_TRY(ff_chol_solve(&sim->lap_chol, rhs, sol, err));
-        for (int i = 0; i < m->nn; i++) u[2 * i + c] = sol[i];
+        for (int i = 0; i < m->nn; i++) dx[2 * i + c] = sol[i];
     }
+    return FF_OK;
+}
+
+int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
+                     ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    double Vf = sim->Vf, *db = sim->rays.db;
+    ff_vertex_normals(m, sim->nrm);
+    redistribution(m, sim->scene->redist, dt, sim->tau);
+    for (int k = 0; k < m->nb; k++) {
+        int i = m->bnd[k];
+        const double *n = sim->nrm + 2 * k;
+        double t[2] = {-n[1], n[0]};
+        double vn = n[0] * v[2 * i] + n[1] * (v[2 * i + 1] - Vf);
+        db[2 * k] = vn * n[0] + sim->tau[k] * t[0];
+        db[2 * k + 1] = vn * n[1] + sim->tau[k] * t[1];
+    }
+    FF_TRY(ff_motion_extend(sim, db, u, err));
     for (int i = 0; i < m->nn; i++) u[2 * i + 1] += Vf;
     return FF_OK;
+}
+
+/* ---- edge nodes on rays (the coupled step) ---------------------------- */
+
+int ff_rays_init(ff_sim *sim, ff_err *err)
+{
+    const ff_mesh *m = &sim->ref;
+    ff_rays *ry = &sim->rays;
+    int nb = m->nb, nn = m->nn;
+    double *c = ry->c;
+    ff_mesh_area(m, c);
+    ry->ray = malloc(sizeof *ry->ray * 2 * (size_t)nb);
+    ry->ring_ptr = calloc((size_t)nb + 1, sizeof *ry->ring_ptr);
+    ry->color = malloc(sizeof *ry->color * (size_t)nb);
+    ry->db = calloc(2 * (size_t)nb, sizeof *ry->db);
+    int *cnt = calloc((size_t)nb, sizeof *cnt);
+    if (!ry->ray || !ry->ring_ptr || !ry->color || !ry->db || !cnt) {
+        free(cnt);
+        return ff_err_set(err, FF_ENOMEM, "ff_rays_init: out of memory");
+    }
+    for (int k = 0; k < nb; k++) {
+        const double *x = m->x + 2 * m->bnd[k];
+        double d[2] = {x[0] - c[0], x[1] - c[1]}, L = hypot(d[0], d[1]);
+        ry->ray[2 * k] = d[0] / L;
+        ry->ray[2 * k + 1] = d[1] / L;
+    }
+    /* ring(k): the nodes of the triangles around edge node k, with
+     * repetitions (3 per triangle) */
+    for (int t = 0; t < m->nt; t++)
+        for (int a = 0; a < 3; a++) {
+            int k = m->bpos[m->tri[3 * t + a]];
+            if (k >= 0) ry->ring_ptr[k + 1] += 3;
+        }
+    for (int k = 0; k < nb; k++) ry->ring_ptr[k + 1] += ry->ring_ptr[k];
+    ry->ring = malloc(sizeof *ry->ring * (size_t)(ry->ring_ptr[nb] + 1));
+    if (!ry->ring) {
+        free(cnt);
+        return ff_err_set(err, FF_ENOMEM, "ff_rays_init: out of memory");
+    }
+    for (int t = 0; t < m->nt; t++)
+        for (int a = 0; a < 3; a++) {
+            int k = m->bpos[m->tri[3 * t + a]];
+            if (k < 0) continue;
+            for (int b = 0; b < 3; b++)
+                ry->ring[ry->ring_ptr[k] + cnt[k]++] = m->tri[3 * t + b];
+        }
+    free(cnt);
+    /* colour the edge nodes so that no two of one colour share a ring node:
+     * moving all nodes of a colour at once changes disjoint residual rows
+     * (greedy, in loop order) */
+    int *owner = malloc(sizeof *owner * (size_t)nn * 64);
+    if (!owner) return ff_err_set(err, FF_ENOMEM, "ff_rays_init: out of memory");
+    for (long q = 0; q < (long)nn * 64; q++) owner[q] = 0;
+    ry->n_color = 0;
+    for (int k = 0; k < nb; k++) {
+        int col = 0;
+        for (; col < 64; col++) {
+            int clash = 0;
+            for (int q = ry->ring_ptr[k]; q < ry->ring_ptr[k + 1] && !clash; q++)
+                clash = owner[(long)ry->ring[q] * 64 + col];
+            if (!clash) break;
+        }
+        if (col == 64) {
+            free(owner);
+            return ff_err_set(err, FF_ENUM, "ff_rays_init: more than 64 colours");
+        }
+        ry->color[k] = col;
+        if (col + 1 > ry->n_color) ry->n_color = col + 1;
+        for (int q = ry->ring_ptr[k]; q < ry->ring_ptr[k + 1]; q++)
+            owner[(long)ry->ring[q] * 64 + col] = 1;
+    }
+    free(owner);
+    return FF_OK;
+}
+
+void ff_rays_free(ff_rays *ry)
+{
+    free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color); free(ry->db);
+    memset(ry, 0, sizeof *ry);
+}
+
+int ff_rays_place(ff_sim *sim, double dt, const double *s, double *x_new,
+                  double *u, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    const ff_rays *ry = &sim->rays;
+    double *db = sim->rays.db, ctr[2];
+    /* the rigid part: the frame's translation, and the origin pulled onto
+     * the area centroid of x^n, so that a steady mesh (rays at fixed angles
+     * from the centroid, interior the extension of the edge) depends only
+     * on the steady shape, not on the path to it */
+    ff_mesh_area(m, ctr);
+    sim->rays.shift[0] = ctr[0] - ry->c[0];
+    sim->rays.shift[1] = ctr[1] - ry->c[1] + dt * sim->Vf;
+    for (int k = 0; k < m->nb; k++) {
+        db[2 * k] = s[k] * ry->ray[2 * k];
+        db[2 * k + 1] = s[k] * ry->ray[2 * k + 1];
+    }
+    FF_TRY(ff_motion_extend(sim, db, x_new, err));
+    for (int i = 0; i < m->nn; i++) {
+        x_new[2 * i] += ry->shift[0];
+        x_new[2 * i + 1] += ry->shift[1];
+        u[2 * i] = x_new[2 * i] / dt;
+        u[2 * i + 1] = x_new[2 * i + 1] / dt;
+        x_new[2 * i] += m->x[2 * i];
+        x_new[2 * i + 1] += m->x[2 * i + 1];
+    }
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        const double *a = x_new + 2 * tn[0], *b = x_new + 2 * tn[1],
+                     *c = x_new + 2 * tn[2];
+        double a2 = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+        if (!(a2 > 0))
+            return ff_err_set(err, FF_ENUM, "triangle %d inverted by the mesh "
+                              "motion", t);
+    }
+    return FF_OK;
+}
+
+void ff_rays_kinematic(const ff_sim *sim, double dt, const double *v,
+                       const double *x_new, double *G)
+{
+    const ff_mesh *m = &sim->mesh;
+    int nb = m->nb;
+    for (int k = 0; k < nb; k++) {
+        int i = m->bnd[k], ip = m->bnd[(k + 1) % nb], im = m->bnd[(k + nb - 1) % nb];
+        double N[2] = {x_new[2 * ip + 1] - x_new[2 * im + 1],
+                       -(x_new[2 * ip] - x_new[2 * im])};
+        double No = hypot(m->x[2 * ip] - m->x[2 * im], m->x[2 * ip + 1] - m->x[2 * im + 1]);
+        double w[2] = {x_new[2 * i] - m->x[2 * i] - dt * v[2 * i],
+                       x_new[2 * i + 1] - m->x[2 * i + 1] - dt * v[2 * i + 1]};
+        G[k] = (w[0] * N[0] + w[1] * N[1]) / No;
+    }
 }

@@ -41,6 +41,21 @@ typedef struct {
     double assemble, factor, solve, mesh, density, diag;
 } ff_timing;
 
+/* Edge nodes on rays (ff_motion.c): the fixed directions, and what the
+ * finite-difference columns of the ray displacements need. */
+typedef struct {
+    double *ray;     /* 2 nb unit direction d_k of edge node k's ray       */
+    int *ring_ptr;   /* nb + 1: ring(k) = ring[ring_ptr[k] .. ring_ptr[k+1]) */
+    int *ring;       /* nodes of the triangles around edge node k          */
+    int *color;      /* nb: colour of edge node k; nodes of one colour
+                        share no ring node                                  */
+    int n_color;
+    double c[2];     /* the rays' common origin                            */
+    double shift[2]; /* rigid part of the last placement: dt Vf e_y plus
+                        the origin's pull to the area centroid            */
+    double *db;      /* 2 nb scratch: edge displacements                   */
+} ff_rays;
+
 typedef struct {
     const ff_scene *scene;
     ff_eos eos;
@@ -65,14 +80,15 @@ typedef struct {
     ff_lu lu_J;
     ff_csc Lap;              /* reference Laplacian on interior nodes      */
     ff_chol lap_chol;
-    int *interior;           /* nn: index among interior nodes or -1       */
-    int n_interior;
+    ff_rays rays;            /* edge nodes on rays (coupled step)          */
     double *work;            /* scratch of ff_mesh_velocity, 3 nn          */
-    double *v_it, *g_it, *dz;/* 3 nn each: iterate, G(iterate), update     */
+    double *v_it, *g_it, *dz;/* 3 nn + nb each: iterate, G(iterate), update */
     double *v_step;          /* 2 nn: the step's velocity                  */
     double *R_rho;           /* nn: density residual                       */
-    double *Fz;              /* 3 nn: coupled residual                     */
-    double *z_ok;            /* 3 nn: last admissible iterate              */
+    double *Fz;              /* 3 nn + nb: coupled residual                */
+    double *z_ok;            /* 3 nn + nb: last admissible iterate         */
+    double *Fp;              /* 3 nn + nb: perturbed residual (Jacobian)   */
+    double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
     double *R, *load;        /* 2 nn each: residual, edge load             */
     double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
     double *u;               /* 2 nn mesh velocity                         */
@@ -122,13 +138,20 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
                          const double *load_new, double *R, int with_matrix,
                          ff_err *err);
 
-/* Residual F (3 nn, interleaved) of the coupled backward-Euler step at
- * z = (v_x, v_y, rho^{n+1}) per node (ff_step.c); leaves x_new, u, the
- * nodal pressure and the edge load of z in sim. */
+/* Residual F (3 nn + nb) of the coupled backward-Euler step at
+ * z = (v_x, v_y, rho^{n+1} per node; ray displacement s_k per edge node)
+ * (ff_step.c): velocity and density rows, then the kinematic rows G_k;
+ * leaves x_new, u, the nodal pressure and the edge load of z in sim. */
 int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
                         ff_err *err);
 
-/* Jacobian of the coupled step in (v, rho) into sim->J (ff_assemble.c). */
+/* The whole Jacobian of the coupled step into sim->J at the z of the last
+ * ff_coupled_residual, whose residual is F (ff_step.c). */
+int ff_coupled_jacobian(ff_sim *sim, double dt, const double *F, ff_err *err);
+
+/* Jacobian of the coupled step at fixed node positions, and the kinematic
+ * rows, into sim->J (ff_assemble.c); its pattern (ff_coupled_pattern)
+ * also holds the ray-displacement columns that ff_step.c fills. */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err);
@@ -136,6 +159,10 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
 /* Edge load on the edge with node positions x: for each node, the discrete
  * sum_e gamma_e t_e . (w_b - w_a) - int_e F n . w ds (2 nn). */
 void ff_edge_load(const ff_sim *sim, const double *x, double *load);
+/* Same with the centre Yc and extent Ly of the activity profile given. */
+void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
+                     double *load);
+int ff_coupled_pattern(ff_sim *sim, ff_err *err);
 
 /* Density matrix M(x_new) - dt C(x_old, v - u) into sim->D and right-hand
  * side M(x_old) rho_old into b. */
@@ -148,6 +175,18 @@ int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
                      ff_err *err);
 /* Factorise the reference Laplacian used by ff_mesh_velocity. */
 int ff_motion_init(ff_sim *sim, ff_err *err);
+/* Rays of the edge nodes, rings and colours (ff_motion.c). */
+int ff_rays_init(ff_sim *sim, ff_err *err);
+void ff_rays_free(ff_rays *ry);
+/* Positions x_new and mesh velocity u = (x_new - x)/dt of the ray
+ * displacements s (nb); FF_ENUM if a triangle inverts. */
+int ff_rays_place(ff_sim *sim, double dt, const double *s, double *x_new,
+                  double *u, ff_err *err);
+/* Harmonic extension dx (2 nn) of edge displacements db (2 nb). */
+int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err);
+/* Kinematic residuals G_k (nb) of velocity v on the new positions x_new. */
+void ff_rays_kinematic(const ff_sim *sim, double dt, const double *v,
+                       const double *x_new, double *G);
 /* Outward unit vertex normals of the edge loop (2 nb). */
 void ff_vertex_normals(const ff_mesh *m, double *nrm);
 

@@ -88,6 +88,42 @@ int ff_csc_mesh(ff_csc *A, const ff_mesh *m, int bs, int upper, ff_err *err)
     return FF_OK;
 }
 
+static int cmp_long(const void *a, const void *b)
+{
+    long x = *(const long *)a, y = *(const long *)b;
+    return (x > y) - (x < y);
+}
+
+int ff_csc_pairs(ff_csc *A, int n, long np, const int *row, const int *col,
+                 ff_err *err)
+{
+    memset(A, 0, sizeof *A);
+    long *key = malloc(sizeof *key * (size_t)(np > 0 ? np : 1));
+    if (!key) return ff_err_set(err, FF_ENOMEM, "ff_csc_pairs: out of memory");
+    for (long q = 0; q < np; q++) key[q] = (long)col[q] * n + row[q];
+    qsort(key, (size_t)np, sizeof *key, cmp_long);
+    long k = 0;
+    for (long q = 0; q < np; q++)
+        if (q == 0 || key[q] != key[q - 1]) key[k++] = key[q];
+    A->n = n;
+    A->bs = 1;
+    A->p = calloc((size_t)n + 1, sizeof *A->p);
+    A->i = malloc(sizeof *A->i * (size_t)(k > 0 ? k : 1));
+    A->x = calloc((size_t)(k > 0 ? k : 1), sizeof *A->x);
+    if (!A->p || !A->i || !A->x) {
+        free(key);
+        ff_csc_free(A);
+        return ff_err_set(err, FF_ENOMEM, "ff_csc_pairs: out of memory");
+    }
+    for (long q = 0; q < k; q++) {
+        A->i[q] = (int)(key[q] % n);
+        A->p[key[q] / n + 1]++;
+    }
+    for (int c = 0; c < n; c++) A->p[c + 1] += A->p[c];
+    free(key);
+    return FF_OK;
+}
+
 void ff_csc_free(ff_csc *A)
 {
     free(A->p);

@@ -24,6 +24,11 @@ typedef struct {
  * node, values zero. */
 int ff_csc_mesh(ff_csc *A, const ff_mesh *m, int bs, int upper, ff_err *err);
 
+/* General pattern of order n from np (row, col) pairs (duplicates
+ * allowed), values zero, bs = 1. */
+int ff_csc_pairs(ff_csc *A, int n, long np, const int *row, const int *col,
+                 ff_err *err);
+
 void ff_csc_free(ff_csc *A);
 void ff_csc_zero(ff_csc *A);
 

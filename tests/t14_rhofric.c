@@ -3,7 +3,9 @@
  * only a limit: the centre-of-mass velocity int rho v / N is the total
  * friction force over eta N (both integrals exact for P1 x P1), and the
  * total friction force equals the net edge load, which vanishes for a line
- * tension.  So |V| / max|v_c| must sit at roundoff on every mesh while the
+ * tension.  So |V| / max|v_c| must sit at the accuracy of a step's
+ * iteration (the momentum residual's sum is the total friction force:
+ * below 10 time.tol_step, measured ~1e-12) on every mesh while the
  * fountain flow itself is not small. */
 #include "tutil.h"
 
@@ -33,7 +35,7 @@ static void test_density_friction(void **state)
     (void)state;
     double vc1, vc2, vc3;
     double r1 = ratio(0.2, &vc1), r2 = ratio(0.1, &vc2), r3 = ratio(0.05, &vc3);
-    assert_true(r1 < 1e-12 && r2 < 1e-12 && r3 < 1e-12);
+    assert_true(r1 < 1e-9 && r2 < 1e-9 && r3 < 1e-9); /* 10 time.tol_step */
     assert_true(vc1 > 1e-3 && vc2 > 1e-3 && vc3 > 1e-3); /* there is a flow */
 }
 
