@@ -338,9 +338,9 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
 }
 
 /* Jacobian of the coupled backward-Euler residual in
- * z = (v_x, v_y, rho per node; s per edge node) into sim->J, the parts at
- * fixed node positions x^{n+1} (the columns of the ray displacements s in
- * the velocity and density rows are added by ff_step.c):
+ * z = (v_x, v_y, rho per node; s per edge node; sigma) into sim->J, the
+ * parts at fixed node positions x^{n+1} (the columns of s and sigma in the
+ * velocity and density rows are added by ff_step.c):
  *   d R_v / d v     viscous + friction tangent,
  *   d R_v / d rho_b g'(rho_b) int_T phi_b d_c phi_a + the friction's
  *                   density dependence (rho and, for self-propulsion, the
@@ -350,7 +350,10 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
  *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x^{n+1/2}),
  *   d G_k / d v_k   -dt N_k / |N_k^n|,
  *   d G_k / d s_j   [d_k . N_k] (j = k), +-(w_k . rot d_j) (j = k +- 1),
- *                   divided by |N_k^n|, w_k = x_k^{n+1} - x_k^n - dt v_k.
+ *                   divided by |N_k^n|, w_k = x_k^{n+1} - x_k^n - dt v_k,
+ *   d G_k / d sigma N_k / |N_k^n|,
+ *   d Gc / d s_k    the centroid's derivative along ray k (central
+ *                   differences of the polygon centroid).
  * Quadrature as for the residuals. */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,
@@ -473,7 +476,16 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                    (wk[0] * d[2 * kp + 1] - wk[1] * d[2 * kp]) / No);
         ff_csc_add(J, row, 3 * nn + km,
                    -(wk[0] * d[2 * km + 1] - wk[1] * d[2 * km]) / No);
+        /* d G_k / d sigma = N_k / |N_k^n| */
+        ff_csc_add(J, row, 3 * nn + nb, N[0] / No);
+        ff_csc_add(J, row, 3 * nn + nb + 1, N[1] / No);
     }
+    /* origin rows: d C / d s_k along the rays (C moves with sigma, so the
+     * rows do not depend on sigma) */
+    ff_rays_origin_grad(sim, x_new, sim->rays.dC);
+    for (int k = 0; k < nb; k++)
+        for (int c = 0; c < 2; c++)
+            ff_csc_add(J, 3 * nn + nb + c, 3 * nn + k, sim->rays.dC[2 * k + c]);
     return FF_OK;
 }
 
@@ -481,8 +493,8 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
     const ff_rays *ry = &sim->rays;
-    int nn = m->nn, nb = m->nb, n = 3 * nn + nb;
-    long np = (long)m->nt * 81 + (long)ry->ring_ptr[nb] * 3 + 5L * nb;
+    int nn = m->nn, nb = m->nb, n = 3 * nn + nb + 2;
+    long np = (long)m->nt * 81 + (long)ry->ring_ptr[nb] * 3 + 9L * nb + 2L * nn;
     int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
     if (!row || !col) {
         free(row); free(col);
@@ -510,8 +522,18 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
         for (int c = 0; c < 2; c++) {
             row[q] = 3 * nn + k;
             col[q++] = 3 * m->bnd[k] + c;
+            row[q] = 3 * nn + k;              /* G_k on sigma */
+            col[q++] = 3 * nn + nb + c;
+            row[q] = 3 * nn + nb + c;         /* origin rows on s_k */
+            col[q++] = 3 * nn + k;
         }
     }
+    /* density rows on sigma */
+    for (int i = 0; i < nn; i++)
+        for (int c = 0; c < 2; c++) {
+            row[q] = 3 * i + 2;
+            col[q++] = 3 * nn + nb + c;
+        }
     int rc = ff_csc_pairs(&sim->J, n, q, row, col, err);
     free(row);
     free(col);

@@ -83,7 +83,7 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     sim->v = calloc(2 * nn, sizeof(double));
     sim->rho = malloc(nn * sizeof(double));
     sim->work = calloc(3 * nn, sizeof(double));
-    size_t nz = 3 * nn + nb;
+    size_t nz = 3 * nn + nb + 2;
     sim->v_it = calloc(nz, sizeof(double));
     sim->g_it = calloc(nz, sizeof(double));
     sim->dz = calloc(nz, sizeof(double));

@@ -2,11 +2,16 @@
  *
  * Coupled step (ff_step.c): every edge node k slides on a ray of fixed
  * direction d_k (the unit vector from the reference disk's centre to the
- * node), carried rigidly with the frame: over a step of length dt
- *     x_k^{n+1} = x_k^n + dt Vf e_y + s_k d_k,
- * (plus a pull of the rays' origin onto the area centroid of x^n, zero at
- * a steady state), with the ray displacements s_k unknowns of the step, fixed by the
- * kinematic condition on the NEW edge,
+ * node) issued from a common origin c that is carried with the cluster:
+ * over a step of length dt
+ *     x_k^{n+1} = x_k^n + sigma + s_k d_k,      c^{n+1} = c^n + sigma,
+ * where the ray displacements s_k and the translation sigma (2) are
+ * unknowns of the step.  sigma keeps the origin on the area centroid,
+ *     C(x^{n+1}) - c^{n+1} = 0      (2 equations),
+ * so the mesh of a shape is unique (rays at fixed angles from its
+ * centroid, interior the extension of the edge) and a steady state,
+ * s = 0, sigma = dt V e_y, does not depend on the path to it; the s_k are
+ * fixed by the kinematic condition on the NEW edge,
  *     G_k = (x_k^{n+1} - x_k^n - dt v_k) . N_k(x^{n+1}) / |N_k(x^n)| = 0,
  *     N_k = rot(x_{k+1} - x_{k-1}) (outward vertex normal, not normalised).
  * Evaluating N_k on the new edge makes the transport of the edge shape by
@@ -15,8 +20,7 @@
  * damps it (the alpha = 1 zero-tension point; measured, README).  Nodes
  * keep their angular order on the rays, so the edge cannot fold.
  * Interior nodes follow the edge displacement by a harmonic extension (the
- * reference mesh's Laplacian, factorised once).  At a steady state every
- * s_k = 0 and the mesh translates rigidly with Vf = V.
+ * reference mesh's Laplacian, factorised once).
  *
  * SPD step (time.solver = spd): edge node i moves with
  *     u_i = Vf e_y + n_i n_i . (v_i - Vf e_y) + tau_i t_i,
@@ -157,8 +161,9 @@ int ff_rays_init(ff_sim *sim, ff_err *err)
     ry->ring_ptr = calloc((size_t)nb + 1, sizeof *ry->ring_ptr);
     ry->color = malloc(sizeof *ry->color * (size_t)nb);
     ry->db = calloc(2 * (size_t)nb, sizeof *ry->db);
+    ry->dC = calloc(2 * (size_t)nb, sizeof *ry->dC);
     int *cnt = calloc((size_t)nb, sizeof *cnt);
-    if (!ry->ray || !ry->ring_ptr || !ry->color || !ry->db || !cnt) {
+    if (!ry->ray || !ry->ring_ptr || !ry->color || !ry->db || !ry->dC || !cnt) {
         free(cnt);
         return ff_err_set(err, FF_ENOMEM, "ff_rays_init: out of memory");
     }
@@ -220,30 +225,24 @@ int ff_rays_init(ff_sim *sim, ff_err *err)
 void ff_rays_free(ff_rays *ry)
 {
     free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color); free(ry->db);
+    free(ry->dC);
     memset(ry, 0, sizeof *ry);
 }
 
-int ff_rays_place(ff_sim *sim, double dt, const double *s, double *x_new,
-                  double *u, ff_err *err)
+int ff_rays_place(ff_sim *sim, double dt, const double *s,
+                  const double sigma[2], double *x_new, double *u, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
     const ff_rays *ry = &sim->rays;
-    double *db = sim->rays.db, ctr[2];
-    /* the rigid part: the frame's translation, and the origin pulled onto
-     * the area centroid of x^n, so that a steady mesh (rays at fixed angles
-     * from the centroid, interior the extension of the edge) depends only
-     * on the steady shape, not on the path to it */
-    ff_mesh_area(m, ctr);
-    sim->rays.shift[0] = ctr[0] - ry->c[0];
-    sim->rays.shift[1] = ctr[1] - ry->c[1] + dt * sim->Vf;
+    double *db = sim->rays.db;
     for (int k = 0; k < m->nb; k++) {
         db[2 * k] = s[k] * ry->ray[2 * k];
         db[2 * k + 1] = s[k] * ry->ray[2 * k + 1];
     }
     FF_TRY(ff_motion_extend(sim, db, x_new, err));
     for (int i = 0; i < m->nn; i++) {
-        x_new[2 * i] += ry->shift[0];
-        x_new[2 * i + 1] += ry->shift[1];
+        x_new[2 * i] += sigma[0];
+        x_new[2 * i + 1] += sigma[1];
         u[2 * i] = x_new[2 * i] / dt;
         u[2 * i + 1] = x_new[2 * i + 1] / dt;
         x_new[2 * i] += m->x[2 * i];
@@ -259,6 +258,52 @@ int ff_rays_place(ff_sim *sim, double dt, const double *s, double *x_new,
                               "motion", t);
     }
     return FF_OK;
+}
+
+/* Area centroid of the edge polygon x (edge loop of m). */
+static void polygon_centroid(const ff_mesh *m, const double *x, double C[2])
+{
+    double A = 0, cx = 0, cy = 0;
+    for (int k = 0; k < m->nb; k++) {
+        const double *a = x + 2 * m->bnd[k], *b = x + 2 * m->bnd[(k + 1) % m->nb];
+        double cr = a[0] * b[1] - b[0] * a[1];
+        A += cr;
+        cx += (a[0] + b[0]) * cr;
+        cy += (a[1] + b[1]) * cr;
+    }
+    C[0] = cx / (3 * A);
+    C[1] = cy / (3 * A);
+}
+
+void ff_rays_origin(const ff_sim *sim, const double *x_new,
+                    const double sigma[2], double Gc[2])
+{
+    double C[2];
+    polygon_centroid(&sim->mesh, x_new, C);
+    Gc[0] = C[0] - sim->rays.c[0] - sigma[0];
+    Gc[1] = C[1] - sim->rays.c[1] - sigma[1];
+}
+
+void ff_rays_origin_grad(ff_sim *sim, const double *x_new, double *dC)
+{
+    const ff_mesh *m = &sim->mesh;
+    double *x = sim->xp, Cp[2], Cm[2];
+    memcpy(x, x_new, 2 * (size_t)m->nn * sizeof *x);
+    for (int k = 0; k < m->nb; k++) {
+        int i = m->bnd[k];
+        const double *d = sim->rays.ray + 2 * k;
+        double h = 1e-6 * sim->R_star, x0 = x[2 * i], y0 = x[2 * i + 1];
+        x[2 * i] = x0 + h * d[0];
+        x[2 * i + 1] = y0 + h * d[1];
+        polygon_centroid(m, x, Cp);
+        x[2 * i] = x0 - h * d[0];
+        x[2 * i + 1] = y0 - h * d[1];
+        polygon_centroid(m, x, Cm);
+        x[2 * i] = x0;
+        x[2 * i + 1] = y0;
+        dC[2 * k] = (Cp[0] - Cm[0]) / (2 * h);
+        dC[2 * k + 1] = (Cp[1] - Cm[1]) / (2 * h);
+    }
 }
 
 void ff_rays_kinematic(const ff_sim *sim, double dt, const double *v,

@@ -50,9 +50,9 @@ typedef struct {
     int *color;      /* nb: colour of edge node k; nodes of one colour
                         share no ring node                                  */
     int n_color;
-    double c[2];     /* the rays' common origin                            */
-    double shift[2]; /* rigid part of the last placement: dt Vf e_y plus
-                        the origin's pull to the area centroid            */
+    double c[2];     /* the rays' common origin, on the area centroid      */
+    double *dC;      /* 2 nb: derivative of the edge polygon's centroid
+                        along each ray (scratch of the Jacobian)           */
     double *db;      /* 2 nb scratch: edge displacements                   */
 } ff_rays;
 
@@ -82,12 +82,12 @@ typedef struct {
     ff_chol lap_chol;
     ff_rays rays;            /* edge nodes on rays (coupled step)          */
     double *work;            /* scratch of ff_mesh_velocity, 3 nn          */
-    double *v_it, *g_it, *dz;/* 3 nn + nb each: iterate, G(iterate), update */
+    double *v_it, *g_it, *dz;/* 3 nn + nb + 2: iterate, G(iterate), update */
     double *v_step;          /* 2 nn: the step's velocity                  */
     double *R_rho;           /* nn: density residual                       */
-    double *Fz;              /* 3 nn + nb: coupled residual                */
-    double *z_ok;            /* 3 nn + nb: last admissible iterate         */
-    double *Fp;              /* 3 nn + nb: perturbed residual (Jacobian)   */
+    double *Fz;              /* 3 nn + nb + 2: coupled residual            */
+    double *z_ok;            /* 3 nn + nb + 2: last admissible iterate     */
+    double *Fp;              /* 3 nn + nb + 2: perturbed residual          */
     double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
     double *R, *load;        /* 2 nn each: residual, edge load             */
     double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
@@ -138,9 +138,10 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
                          const double *load_new, double *R, int with_matrix,
                          ff_err *err);
 
-/* Residual F (3 nn + nb) of the coupled backward-Euler step at
- * z = (v_x, v_y, rho^{n+1} per node; ray displacement s_k per edge node)
- * (ff_step.c): velocity and density rows, then the kinematic rows G_k;
+/* Residual F (3 nn + nb + 2) of the coupled backward-Euler step at
+ * z = (v_x, v_y, rho^{n+1} per node; ray displacement s_k per edge node;
+ * translation sigma) (ff_step.c): velocity and density rows, the
+ * kinematic rows G_k, the origin rows;
  * leaves x_new, u, the nodal pressure and the edge load of z in sim. */
 int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
                         ff_err *err);
@@ -179,9 +180,15 @@ int ff_motion_init(ff_sim *sim, ff_err *err);
 int ff_rays_init(ff_sim *sim, ff_err *err);
 void ff_rays_free(ff_rays *ry);
 /* Positions x_new and mesh velocity u = (x_new - x)/dt of the ray
- * displacements s (nb); FF_ENUM if a triangle inverts. */
-int ff_rays_place(ff_sim *sim, double dt, const double *s, double *x_new,
-                  double *u, ff_err *err);
+ * displacements s (nb) and the translation sigma; FF_ENUM if a triangle
+ * inverts. */
+int ff_rays_place(ff_sim *sim, double dt, const double *s,
+                  const double sigma[2], double *x_new, double *u, ff_err *err);
+/* Origin residual Gc = C(x_new) - (c + sigma), C the area centroid. */
+void ff_rays_origin(const ff_sim *sim, const double *x_new,
+                    const double sigma[2], double Gc[2]);
+/* dC (2 nb): derivative of the centroid C(x_new) along each edge ray. */
+void ff_rays_origin_grad(ff_sim *sim, const double *x_new, double *dC);
 /* Harmonic extension dx (2 nn) of edge displacements db (2 nb). */
 int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err);
 /* Kinematic residuals G_k (nb) of velocity v on the new positions x_new. */

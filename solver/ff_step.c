@@ -32,14 +32,15 @@ static double now(void)
 }
 
 /* x_new and rho_new that follow from the velocity v over dt: with the ray
- * displacements s (coupled step), or with ff_mesh_velocity (s NULL). */
+ * displacements s and then the translation sigma (s[nb], s[nb + 1];
+ * coupled step), or with ff_mesh_velocity (s NULL). */
 static int advance_state(ff_sim *sim, double dt, const double *v,
                          const double *s, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
     double t0 = now();
     if (s) {
-        FF_TRY(ff_rays_place(sim, dt, s, sim->x_new, sim->u, err));
+        FF_TRY(ff_rays_place(sim, dt, s, s + m->nb, sim->x_new, sim->u, err));
     } else {
         ff_mesh mk = *m;
         mk.x = sim->x_new;
@@ -102,7 +103,8 @@ int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
         rho[i] = z[3 * i + 2];
     }
     double t0 = now();
-    FF_TRY(ff_rays_place(sim, dt, z + 3 * nn, sim->x_new, sim->u, err));
+    const double *sig = z + 3 * nn + m->nb;
+    FF_TRY(ff_rays_place(sim, dt, z + 3 * nn, sig, sim->x_new, sim->u, err));
     for (size_t i = 0; i < nn; i++)
         if (!(rho[i] > 0))
             return ff_err_set(err, FF_ENUM, "density %g at node %zu not "
@@ -110,13 +112,14 @@ int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
     double t1 = now();
     FF_TRY(field_residual(sim, dt, v, rho, sim->x_new, sim->u, NULL, F, err));
     ff_rays_kinematic(sim, dt, v, sim->x_new, F + 3 * nn);
+    ff_rays_origin(sim, sim->x_new, sig, F + 3 * nn + m->nb);
     sim->time.mesh += t1 - t0;
     sim->time.assemble += now() - t1;
     return FF_OK;
 }
 
-/* Columns of the ray displacements s_k in the velocity and density rows of
- * sim->J: one-sided differences of the field residual F0 (at sim->x_new,
+/* Columns of the ray displacements s_k (and of sigma) in the velocity and
+ * density rows of sim->J: one-sided differences of the field residual F0 (at sim->x_new,
  * sim->u), one residual per colour (the edge nodes of a colour are moved
  * together along their rays; their rings are disjoint).  The interior
  * nodes are held in place and Yc, Ly frozen: the harmonic extension's
@@ -157,6 +160,22 @@ static int ray_columns(ff_sim *sim, double dt, const double *F0, ff_err *err)
             }
         }
     }
+    /* sigma: a rigid translation of x^{n+1} (u moves with it); only the
+     * density rows respond (ALE advection by the translation) */
+    for (int c = 0; c < 2; c++) {
+        for (int i = 0; i < nn; i++) {
+            sim->xp[2 * i] = sim->x_new[2 * i] + (c == 0 ? eps : 0.0);
+            sim->xp[2 * i + 1] = sim->x_new[2 * i + 1] + (c == 1 ? eps : 0.0);
+            sim->up[2 * i] = sim->u[2 * i] + (c == 0 ? eps / dt : 0.0);
+            sim->up[2 * i + 1] = sim->u[2 * i + 1] + (c == 1 ? eps / dt : 0.0);
+        }
+        FF_TRY(field_residual(sim, dt, sim->v_step, sim->rho_new, sim->xp,
+                              sim->up, NULL, sim->Fp, err));
+        for (int i = 0; i < nn; i++) {
+            long e = ff_csc_find(&sim->J, 3 * i + 2, 3 * nn + nb + c);
+            if (e >= 0) sim->J.x[e] = (sim->Fp[3 * i + 2] - F0[3 * i + 2]) / eps;
+        }
+    }
     return FF_OK;
 }
 
@@ -167,7 +186,8 @@ int ff_coupled_jacobian(ff_sim *sim, double dt, const double *F, ff_err *err)
     return ray_columns(sim, dt, F, err);
 }
 
-/* Coupled iteration in z = (v, rho^{n+1} per node; s per edge node):
+/* Coupled iteration in z = (v, rho^{n+1} per node; s per edge node;
+ * sigma), converged iterate left in sim->g_it:
  * Newton (or chord, refactorising every time.refactor iterations) on the
  * residual of ff_coupled_residual, Anderson-accelerated; ends with the
  * exact density solve for the converged v and s, so N is conserved to
@@ -175,7 +195,7 @@ int ff_coupled_jacobian(ff_sim *sim, double dt, const double *F, ff_err *err)
 static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
 {
     size_t nn = (size_t)sim->mesh.nn, nb = (size_t)sim->mesh.nb;
-    size_t nz = 3 * nn + nb;
+    size_t nz = 3 * nn + nb + 2;
     const ff_scene *s = sim->scene;
     double *z = sim->v_it, *gz = sim->g_it, *dz = sim->dz, *F = sim->Fz;
     for (size_t i = 0; i < nn; i++) {
@@ -184,6 +204,8 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         z[3 * i + 2] = sim->rho[i];
     }
     for (size_t k = 0; k < nb; k++) z[3 * nn + k] = 0.0;
+    z[3 * nn + nb] = 0.0;
+    z[3 * nn + nb + 1] = dt * sim->Vf; /* translation guess: the last V */
     double *z_ok = sim->z_ok;
     ff_accel_reset(&sim->accel, (int)nz);
     for (int it = 1; it <= s->iter_max; it++) {
@@ -222,6 +244,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
             ndr = fmax(ndr, fabs(dz[3 * i + 2]));
         }
         double xmax = 0;
+        nds = fmax(fabs(dz[3 * nn + nb]), fabs(dz[3 * nn + nb + 1]));
         for (size_t k = 0; k < nb; k++) {
             int i = sim->mesh.bnd[k];
             nds = fmax(nds, fabs(dz[3 * nn + k]));
@@ -305,8 +328,8 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
         return ff_err_prefix(err, where);
     }
     if (sim->scene->solver == FF_SOLVER_COUPLED) {
-        sim->rays.c[0] += sim->rays.shift[0];
-        sim->rays.c[1] += sim->rays.shift[1];
+        sim->rays.c[0] += sim->g_it[3 * nn + m->nb];
+        sim->rays.c[1] += sim->g_it[3 * nn + m->nb + 1];
     }
     memcpy(sim->x_old, m->x, 2 * nn * sizeof(double));
     memcpy(sim->rho_old, sim->rho, nn * sizeof(double));

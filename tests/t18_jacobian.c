@@ -28,7 +28,7 @@ static double check(const char *law, const char *const *over, double dt,
     ff_sim sim;
     tu_init(&sim, &s);
     tu_run(&sim, 0.1, 2.0);
-    int nn = sim.mesh.nn, nb = sim.mesh.nb, n = 3 * nn + nb;
+    int nn = sim.mesh.nn, nb = sim.mesh.nb, n = 3 * nn + nb + 2;
     double *z = malloc(sizeof *z * n), *zp = malloc(sizeof *z * n);
     double *F = malloc(sizeof *z * n), *Fp = malloc(sizeof *z * n),
            *Fm = malloc(sizeof *z * n), *c = malloc(sizeof *z * n);
@@ -41,6 +41,8 @@ static double check(const char *law, const char *const *over, double dt,
         z[3 * i + 2] = sim.rho[i];
     }
     for (int k = 0; k < nb; k++) z[3 * nn + k] = 1e-3 * sin(3.0 * k);
+    z[3 * nn + nb] = 0;
+    z[3 * nn + nb + 1] = dt * sim.Vf;
     if (ff_coupled_residual(&sim, dt, z, F, &err)) fail_msg("%s", err.msg);
     if (ff_coupled_jacobian(&sim, dt, F, &err)) fail_msg("%s", err.msg);
     ff_csc J = sim.J; /* the residual calls below do not touch J */
@@ -51,7 +53,7 @@ static double check(const char *law, const char *const *over, double dt,
             int j;
             if (kind == 0) j = 3 * ((q * 97 + 11) % nn) + q % 2;     /* v   */
             else if (kind == 1) j = 3 * ((q * 89 + 5) % nn) + 2;     /* rho */
-            else j = 3 * nn + (q * nb) / 12;                          /* s   */
+            else j = q < 10 ? 3 * nn + (q * nb) / 10 : 3 * nn + nb + q - 10; /* s, sigma */
             if (q < 3 && kind < 2) j = 3 * sim.mesh.bnd[(q * nb) / 3] + (kind ? 2 : q % 2);
             double h = 1e-6 * fmax(1e-3, fabs(z[j]));
             if (kind == 2) h = 1e-7;
@@ -61,12 +63,15 @@ static double check(const char *law, const char *const *over, double dt,
             zp[j] -= 2 * h;
             if (ff_coupled_residual(&sim, dt, zp, Fm, &err)) fail_msg("%s", err.msg);
             column(&J, j, c);
-            double num = 0, den = 0;
+            double num = 0, den = 0, nin = 0;
             for (int i = 0; i < n; i++) {
                 double d = (Fp[i] - Fm[i]) / (2 * h);
                 num = fmax(num, fabs(c[i] - d));
+                if (ff_csc_find(&J, i, j) >= 0) nin = fmax(nin, fabs(c[i] - d));
                 den = fmax(den, fabs(d));
             }
+            if (getenv("T18_VERBOSE"))
+                printf("    col %d kind %d: err %.2e (in pattern %.2e) of %.2e\n", j, kind, num, nin, den);
             double e = num / den;
             if (e > worst[kind]) worst[kind] = e;
         }
