@@ -23,6 +23,7 @@
 #include "ff_sim.h"
 
 #define BACKTRACK_MAX 12
+#define REFRESH_RATE 0.5
 
 static double now(void)
 {
@@ -206,7 +207,8 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
     for (size_t k = 0; k < nb; k++) z[3 * nn + k] = 0.0;
     z[3 * nn + nb] = 0.0;
     z[3 * nn + nb + 1] = dt * sim->Vf; /* translation guess: the last V */
-    double *z_ok = sim->z_ok;
+    double *z_ok = sim->z_ok, e_prev = HUGE_VAL;
+    int last_refresh = 0, stalled = 0;
     ff_accel_reset(&sim->accel, (int)nz);
     for (int it = 1; it <= s->iter_max; it++) {
         /* an iterate that inverts the mesh or empties a node is pulled back
@@ -226,8 +228,16 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         }
         memcpy(z_ok, z, nz * sizeof *z);
         double t1 = now();
-        int refresh = (it - 1) % s->refactor == 0;
-        if (refresh) FF_TRY(ff_coupled_jacobian(sim, dt, F, err));
+        /* the matrix is refreshed on the first iteration, every
+         * time.refactor iterations, and whenever the last update shrank by
+         * less than REFRESH_RATE (the chord iteration has lost its
+         * contraction, e.g. a stick-slip step that leaves the stick
+         * branch) */
+        int refresh = it == 1 || it - last_refresh >= s->refactor || stalled;
+        if (refresh) {
+            FF_TRY(ff_coupled_jacobian(sim, dt, F, err));
+            last_refresh = it;
+        }
         double t2 = now();
         if (refresh) FF_TRY(ff_lu_factor(&sim->lu_J, &sim->J, err));
         double t3 = now();
@@ -253,6 +263,9 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         if (!isfinite(ndv + ndr + nds))
             return ff_err_set(err, FF_ENUM, "iterate not finite at iteration %d", it);
         sim->diag.iters = it;
+        double e = fmax(ndv / (nv + s->v_floor), ndr / nr);
+        stalled = it > last_refresh + 1 && e > REFRESH_RATE * e_prev;
+        e_prev = e;
         if (sim->verbose > 2)
             fprintf(stderr, "    it %d |dv| %.3e/%.3e |drho| %.3e |ds| %.3e\n",
                     it, ndv, nv, ndr, nds);
