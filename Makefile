@@ -178,11 +178,7 @@ convergence: deps $(BUILD)/ffconv
 
 bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	$(BUILD)/ffconv bench params/convergence.ini
-	@start=$$(date +%s.%N); \
-	 $(MAKE) --no-print-directory -j2 -W params/fig2a.ini $(BUILD)/fig2a.h5 >/dev/null; \
-	 end=$$(date +%s.%N); \
-	 awk -v a=$$start -v b=$$end 'BEGIN { printf "Fig. 2(a) panel (fine + coarse), make -j2: %.1f s wall\n", b - a }'
-	@$(BUILD)/ffplot stats $(BUILD)/fig2a.h5
+	@sh figures/bench.sh $(MAKE) $(BUILD) $(FIGURES) fig2c_ncc
 
 # The paper's claims, tested on the cheap panels.
 claims: claims-fig2a claims-fig2b claims-fig2c claims-fig3a claims-fig3b claims-eos

@@ -20,6 +20,10 @@
 #include "ff_h5.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
+
+/* a transient step that fails is split in two, at most this many times
+ * (dt / 64) */
+#define SUBSTEP_DEPTH 6
 #include "ff_snap.h"
 #include "ff_steady.h"
 
@@ -166,7 +170,7 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     while (!rc && s->mode == FF_MODE_TRANSIENT && sim.t < s->t_end * (1 - 1e-12) &&
            sim.step < s->steps_max) {
         double dt = fmin(s->dt, s->t_end - sim.t);
-        rc = ff_sim_step(&sim, dt, err);
+        rc = ff_sim_advance(&sim, dt, SUBSTEP_DEPTH, err);
         int last = sim.t >= s->t_end * (1 - 1e-12) || sim.step >= s->steps_max;
         if (!rc && (sim.step % s->series_every == 0 || last)) {
             series_row(&sim.diag, row);

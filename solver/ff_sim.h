@@ -33,6 +33,7 @@ typedef struct {
     double quality;  /* minimum triangle quality                            */
     int iters;       /* iterations of the last step                         */
     long backtracks; /* iterates pulled back (cumulative)                   */
+    long substeps;   /* steps split in two by ff_sim_advance (cumulative)   */
     double dt;       /* step just taken                                     */
 } ff_diag;
 
@@ -117,6 +118,11 @@ int ff_sim_update_model(ff_sim *sim, ff_err *err);
 
 /* Advance by dt.  On failure the state is left as before the step. */
 int ff_sim_step(ff_sim *sim, double dt, ff_err *err);
+
+/* Advance by dt in physical time: a step that fails numerically (FF_ENUM)
+ * is split into two half steps, recursively, at most depth times; the
+ * error of the last try is returned if that is not enough. */
+int ff_sim_advance(ff_sim *sim, double dt, int depth, ff_err *err);
 
 void ff_sim_free(ff_sim *sim);
 

@@ -358,3 +358,17 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
     sim->Vf = sim->diag.V;
     return FF_OK;
 }
+
+int ff_sim_advance(ff_sim *sim, double dt, int depth, ff_err *err)
+{
+    int rc = ff_sim_step(sim, dt, err);
+    if (rc != FF_ENUM || depth <= 0) return rc;
+    /* a step that fails numerically is retried as two half steps (the
+     * state was left as before it); each half may split again */
+    if (sim->verbose)
+        fprintf(stderr, "ffsim: t = %g: dt = %g split in two: %s\n", sim->t, dt,
+                err->msg);
+    sim->diag.substeps++;
+    FF_TRY(ff_sim_advance(sim, 0.5 * dt, depth - 1, err));
+    return ff_sim_advance(sim, 0.5 * dt, depth - 1, err);
+}

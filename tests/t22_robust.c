@@ -1,0 +1,77 @@
+/* Regressions of the steady driver at the points that failed before the
+ * edge nodes moved on rays with the kinematic condition on the new edge
+ * (issue 10), each a cold start from the alpha = 0 rest state on the CI
+ * mesh (h 0.12, h_edge 0.04, layer 0.3), nu 0.2, alpha 1, steady
+ * tolerances 1e-6, no cap on the pseudo-time step:
+ *   uniform friction, zeta = 1 and 0.01;
+ *   stick-slip 100 / 0.01 at v* = 3e-3 and 1e-2 (next to the optimum);
+ *   self-propulsion v0 = -grad rho on every cell (beta = 1, zeta = 1).
+ * Each must converge; steps, iterations and factorisations are printed,
+ * and the steady state must conserve N (relative drift < 1e-12). */
+#include "ff_steady.h"
+#include "tutil.h"
+
+static const char *ini =
+    "[model]\nnu = 0.2\nalpha = 1\nzeta = 1\n"
+    "[friction]\nzeta_stick = 100\nzeta_slip = 0.01\n"
+    "[mesh]\nh = 0.12\nh_edge = 0.04\nlayer = 0.3\n"
+    "[time]\ndt = 0.5\nt_end = 1\nmode = steady\n"
+    "[steady]\ndt0 = 0.5\ngrowth = 2\nsteps_max = 400\n"
+    "tol_rho = 1e-6\ntol_shape = 1e-6\ntol_V = 1e-6\n";
+
+static void point(const char *name, const char *const *over)
+{
+    ff_scene s;
+    tu_scene(&s, ini, over);
+    ff_sim sim;
+    tu_init(&sim, &s);
+    double N0 = sim.diag.N;
+    ff_steady_report rep;
+    ff_err err = {0, ""};
+    if (ff_steady_solve(&sim, &rep, &err)) fail_msg("%s: %s", name, err.msg);
+    printf("  %-22s converged %d: %3ld steps, %4ld rejected, %5ld iterations "
+           "(%.1f per step), %3ld factorisations, %.1f s; V = %.6e, E = %.6e\n",
+           name, rep.converged, rep.steps, rep.rejected, rep.iters,
+           (double)rep.iters / (double)(rep.steps > 0 ? rep.steps : 1),
+           rep.factorizations, rep.wall, sim.diag.V, sim.diag.E);
+    if (!rep.converged) printf("    reason: %s\n", rep.reason);
+    assert_true(rep.converged);
+    assert_true(fabs(sim.diag.N - N0) < 1e-12 * N0);
+    ff_sim_free(&sim);
+    ff_scene_free(&s);
+}
+
+static void test_uniform(void **state)
+{
+    (void)state;
+    const char *z1[] = {NULL};
+    const char *z001[] = {"model.zeta=0.01", NULL};
+    point("uniform zeta 1", z1);
+    point("uniform zeta 0.01", z001);
+}
+
+static void test_stickslip(void **state)
+{
+    (void)state;
+    const char *a[] = {"model.friction=stickslip", "friction.vstar=3e-3", NULL};
+    const char *b[] = {"model.friction=stickslip", "friction.vstar=1e-2", NULL};
+    point("stick-slip v* 3e-3", a);
+    point("stick-slip v* 1e-2", b);
+}
+
+static void test_propelled(void **state)
+{
+    (void)state;
+    const char *p[] = {"model.friction=propelled", "friction.beta=1",
+                       "friction.band=1e-6", "friction.transition=1e-6",
+                       "friction.recover=0", NULL};
+    point("propelled everywhere", p);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_uniform),
+                                       cmocka_unit_test(test_stickslip),
+                                       cmocka_unit_test(test_propelled)};
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
