@@ -337,24 +337,17 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
     }
 }
 
-/* Jacobian of the coupled backward-Euler residual in
- * z = (v_x, v_y, rho per node; s per edge node; sigma) into sim->J, the
- * parts at fixed node positions x^{n+1} (the columns of s and sigma in the
- * velocity and density rows are added by ff_step.c):
+/* The parts of the coupled step's Jacobian at fixed node positions
+ * x^{n+1} (ff_coupled.c has the unknowns and the rest), into sim->J with
+ * FF_ZB unknowns per node (v_x, v_y, rho first):
  *   d R_v / d v     viscous + friction tangent,
  *   d R_v / d rho_b g'(rho_b) int_T phi_b d_c phi_a + the friction's
  *                   density dependence (rho and, for self-propulsion, the
  *                   element gradient of rho; the recovered gradient's wider
  *                   stencil is approximated by the element's),
  *   d R_rho / d rho M(x^{n+1}) - dt C(x^{n+1/2}, v - u),
- *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x^{n+1/2}),
- *   d G_k / d v_k   -dt N_k / |N_k^n|,
- *   d G_k / d s_j   [d_k . N_k] (j = k), +-(w_k . rot d_j) (j = k +- 1),
- *                   divided by |N_k^n|, w_k = x_k^{n+1} - x_k^n - dt v_k,
- *   d G_k / d sigma N_k / |N_k^n|,
- *   d Gc / d s_k    the centroid's derivative along ray k (central
- *                   differences of the polygon centroid).
- * Quadrature as for the residuals. */
+ *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x^{n+1/2}).
+ * The matrix is zeroed first.  Quadrature as for the residuals. */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err)
@@ -365,7 +358,6 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     const ff_mesh *m = &mx;
     const ff_friction *fr = &sim->friction;
     ff_csc *J = &sim->J;
-    int nn = m->nn, nb = m->nb;
     ff_csc_zero(J);
     ff_friction_prepare(sim, x_new, rho);
     const ff_quad_tri *q = ff_quad_tri_rule(4);
@@ -422,11 +414,11 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
         }
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++) {
-                int row = 3 * tn[a] + c;
+                int row = FF_ZB * tn[a] + c;
                 for (int b = 0; b < 3; b++) {
                     for (int d = 0; d < 2; d++)
-                        ff_csc_add(J, row, 3 * tn[b] + d, Ke[2 * a + c][2 * b + d]);
-                    ff_csc_add(J, row, 3 * tn[b] + 2,
+                        ff_csc_add(J, row, FF_ZB * tn[b] + d, Ke[2 * a + c][2 * b + d]);
+                    ff_csc_add(J, row, FF_ZB * tn[b] + 2,
                                gp[b] * area / 3.0 * g[a][c] + Kr[2 * a + c][b]);
                 }
             }
@@ -442,100 +434,20 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                                     x_new + 2 * tn[2], gd);
         double rsum = r[0] + r[1] + r[2];
         for (int a = 0; a < 3; a++) {
-            int row = 3 * tn[a] + 2;
+            int row = FF_ZB * tn[a] + 2;
             for (int b = 0; b < 3; b++) {
                 double mass = (a == b ? 2.0 : 1.0) / 12.0, iw[2];
                 for (int c = 0; c < 2; c++)
                     iw[c] = Am / 12.0 * (w[b][c] + w[0][c] + w[1][c] + w[2][c]);
                 double cab = gm[a][0] * iw[0] + gm[a][1] * iw[1];
-                ff_csc_add(J, row, 3 * tn[b] + 2, An * mass - dt * cab);
+                ff_csc_add(J, row, FF_ZB * tn[b] + 2, An * mass - dt * cab);
                 /* -dt d_c phi_a int rho phi_b */
                 double irb = Am / 12.0 * (r[b] + rsum);
                 for (int c = 0; c < 2; c++)
-                    ff_csc_add(J, row, 3 * tn[b] + c, -dt * gm[a][c] * irb);
+                    ff_csc_add(J, row, FF_ZB * tn[b] + c, -dt * gm[a][c] * irb);
             }
         }
     }
-    /* kinematic rows */
-    const double *d = sim->rays.ray;
-    for (int k = 0; k < nb; k++) {
-        int kp = (k + 1) % nb, km = (k + nb - 1) % nb;
-        int i = m->bnd[k], ip = m->bnd[kp], im = m->bnd[km];
-        double N[2] = {x_new[2 * ip + 1] - x_new[2 * im + 1],
-                       -(x_new[2 * ip] - x_new[2 * im])};
-        double No = hypot(x_old[2 * ip] - x_old[2 * im],
-                          x_old[2 * ip + 1] - x_old[2 * im + 1]);
-        double wk[2] = {x_new[2 * i] - x_old[2 * i] - dt * v[2 * i],
-                        x_new[2 * i + 1] - x_old[2 * i + 1] - dt * v[2 * i + 1]};
-        int row = 3 * nn + k;
-        ff_csc_add(J, row, 3 * i, -dt * N[0] / No);
-        ff_csc_add(J, row, 3 * i + 1, -dt * N[1] / No);
-        ff_csc_add(J, row, 3 * nn + k, (d[2 * k] * N[0] + d[2 * k + 1] * N[1]) / No);
-        /* rot(a) = (a_y, -a_x): N_k = rot(x_{k+1} - x_{k-1}) */
-        ff_csc_add(J, row, 3 * nn + kp,
-                   (wk[0] * d[2 * kp + 1] - wk[1] * d[2 * kp]) / No);
-        ff_csc_add(J, row, 3 * nn + km,
-                   -(wk[0] * d[2 * km + 1] - wk[1] * d[2 * km]) / No);
-        /* d G_k / d sigma = N_k / |N_k^n| */
-        ff_csc_add(J, row, 3 * nn + nb, N[0] / No);
-        ff_csc_add(J, row, 3 * nn + nb + 1, N[1] / No);
-    }
-    /* origin rows: d C / d s_k along the rays (C moves with sigma, so the
-     * rows do not depend on sigma) */
-    ff_rays_origin_grad(sim, x_new, sim->rays.dC);
-    for (int k = 0; k < nb; k++)
-        for (int c = 0; c < 2; c++)
-            ff_csc_add(J, 3 * nn + nb + c, 3 * nn + k, sim->rays.dC[2 * k + c]);
     return FF_OK;
 }
 
-int ff_coupled_pattern(ff_sim *sim, ff_err *err)
-{
-    const ff_mesh *m = &sim->mesh;
-    const ff_rays *ry = &sim->rays;
-    int nn = m->nn, nb = m->nb, n = 3 * nn + nb + 2;
-    long np = (long)m->nt * 81 + (long)ry->ring_ptr[nb] * 3 + 9L * nb + 2L * nn;
-    int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
-    if (!row || !col) {
-        free(row); free(col);
-        return ff_err_set(err, FF_ENOMEM, "ff_coupled_pattern: out of memory");
-    }
-    long q = 0;
-    for (int t = 0; t < m->nt; t++)
-        for (int a = 0; a < 3; a++)
-            for (int b = 0; b < 3; b++)
-                for (int c = 0; c < 3; c++)
-                    for (int e = 0; e < 3; e++) {
-                        row[q] = 3 * m->tri[3 * t + a] + c;
-                        col[q++] = 3 * m->tri[3 * t + b] + e;
-                    }
-    for (int k = 0; k < nb; k++) {
-        for (int p = ry->ring_ptr[k]; p < ry->ring_ptr[k + 1]; p++)
-            for (int c = 0; c < 3; c++) {
-                row[q] = 3 * ry->ring[p] + c;
-                col[q++] = 3 * nn + k;
-            }
-        for (int o = -1; o <= 1; o++) {
-            row[q] = 3 * nn + k;
-            col[q++] = 3 * nn + (k + nb + o) % nb;
-        }
-        for (int c = 0; c < 2; c++) {
-            row[q] = 3 * nn + k;
-            col[q++] = 3 * m->bnd[k] + c;
-            row[q] = 3 * nn + k;              /* G_k on sigma */
-            col[q++] = 3 * nn + nb + c;
-            row[q] = 3 * nn + nb + c;         /* origin rows on s_k */
-            col[q++] = 3 * nn + k;
-        }
-    }
-    /* density rows on sigma */
-    for (int i = 0; i < nn; i++)
-        for (int c = 0; c < 2; c++) {
-            row[q] = 3 * i + 2;
-            col[q++] = 3 * nn + nb + c;
-        }
-    int rc = ff_csc_pairs(&sim->J, n, q, row, col, err);
-    free(row);
-    free(col);
-    return rc;
-}

@@ -83,11 +83,12 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     sim->v = calloc(2 * nn, sizeof(double));
     sim->rho = malloc(nn * sizeof(double));
     sim->work = calloc(3 * nn, sizeof(double));
-    size_t nz = 3 * nn + nb + 2;
+    size_t nz = FF_ZB * nn + 4;
     sim->v_it = calloc(nz, sizeof(double));
     sim->g_it = calloc(nz, sizeof(double));
     sim->dz = calloc(nz, sizeof(double));
-    sim->Fp = calloc(nz, sizeof(double));
+    sim->Fp = calloc(3 * nn, sizeof(double));
+    sim->Fz3 = calloc(3 * nn, sizeof(double));
     sim->xp = calloc(2 * nn, sizeof(double));
     sim->up = calloc(2 * nn, sizeof(double));
     sim->v_step = calloc(2 * nn, sizeof(double));
@@ -112,7 +113,7 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
         !sim->rho_old || !sim->x_new || !sim->rho_new || !sim->v_it ||
         !sim->g_it || !sim->R || !sim->g_node || !sim->b_rho || !sim->dz ||
         !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok || !sim->dist || !sim->grho ||
-        !sim->Fp || !sim->xp || !sim->up)
+        !sim->Fp || !sim->Fz3 || !sim->xp || !sim->up)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
     for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
@@ -123,7 +124,9 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
     FF_TRY(ff_lu_analyze(&sim->lu, &sim->D, err));
     FF_TRY(ff_motion_init(sim, err));
-    FF_TRY(ff_rays_init(sim, err));
+    FF_TRY(ff_coupled_init(sim, err));
+    sim->rays.db = calloc(2 * nb, sizeof(double));
+    if (!sim->rays.db) return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     if (s->solver == FF_SOLVER_COUPLED) {
         FF_TRY(ff_coupled_pattern(sim, err));
         FF_TRY(ff_lu_analyze(&sim->lu_J, &sim->J, err));
@@ -154,8 +157,9 @@ void ff_sim_free(ff_sim *sim)
     free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->grho); free(sim->v_it); free(sim->g_it);
     free(sim->R); free(sim->g_node); free(sim->b_rho); free(sim->dz);
     free(sim->v_step); free(sim->R_rho); free(sim->Fz); free(sim->z_ok);
-    free(sim->Fp); free(sim->xp); free(sim->up);
-    ff_rays_free(&sim->rays);
+    free(sim->Fp); free(sim->Fz3); free(sim->xp); free(sim->up);
+    free(sim->rays.db);
+    ff_coupled_free(&sim->rays);
     ff_csc_free(&sim->K);
     ff_csc_free(&sim->D);
     ff_csc_free(&sim->Lap);

@@ -42,19 +42,21 @@ typedef struct {
     double assemble, factor, solve, mesh, density, diag;
 } ff_timing;
 
-/* Edge nodes on rays (ff_motion.c): the fixed directions, and what the
- * finite-difference columns of the ray displacements need. */
+/* Unknowns per node of the coupled step (ff_coupled.c): v_x, v_y, rho,
+ * and the node's displacement y_x, y_y. */
+#define FF_ZB 5
+
+/* The coupled step's mesh-motion data (ff_coupled.c): the edge nodes' rays
+ * and the colouring of the nodes for the position columns. */
 typedef struct {
     double *ray;     /* 2 nb unit direction d_k of edge node k's ray       */
-    int *ring_ptr;   /* nb + 1: ring(k) = ring[ring_ptr[k] .. ring_ptr[k+1]) */
-    int *ring;       /* nodes of the triangles around edge node k          */
-    int *color;      /* nb: colour of edge node k; nodes of one colour
-                        share no ring node                                  */
-    int n_color;
     double c[2];     /* the rays' common origin, on the area centroid      */
-    double *dC;      /* 2 nb: derivative of the edge polygon's centroid
-                        along each ray (scratch of the Jacobian)           */
-    double *db;      /* 2 nb scratch: edge displacements                   */
+    int *ring_ptr;   /* nn + 1: ring(j) = ring[ring_ptr[j] .. ring_ptr[j+1]) */
+    int *ring;       /* the nodes whose rows a move of node j changes      */
+    int *color;      /* nn: colour of node j; nodes of one colour have
+                        disjoint rings                                     */
+    int n_color;
+    double *db;      /* 2 nb scratch (ff_mesh_velocity)                    */
 } ff_rays;
 
 typedef struct {
@@ -81,14 +83,15 @@ typedef struct {
     ff_lu lu_J;
     ff_csc Lap;              /* reference Laplacian on interior nodes      */
     ff_chol lap_chol;
-    ff_rays rays;            /* edge nodes on rays (coupled step)          */
+    ff_rays rays;            /* coupled step: rays and colouring           */
     double *work;            /* scratch of ff_mesh_velocity, 3 nn          */
-    double *v_it, *g_it, *dz;/* 3 nn + nb + 2: iterate, G(iterate), update */
+    double *v_it, *g_it, *dz;/* FF_ZB nn + 4: iterate, G(iterate), update  */
     double *v_step;          /* 2 nn: the step's velocity                  */
     double *R_rho;           /* nn: density residual                       */
-    double *Fz;              /* 3 nn + nb + 2: coupled residual            */
-    double *z_ok;            /* 3 nn + nb + 2: last admissible iterate     */
-    double *Fp;              /* 3 nn + nb + 2: perturbed residual          */
+    double *Fz;              /* FF_ZB nn + 4: coupled residual             */
+    double *z_ok;            /* FF_ZB nn + 4: last admissible iterate      */
+    double *Fp, *Fz3;        /* 3 nn each: field rows at the iterate, and
+                                perturbed (Jacobian)                        */
     double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
     double *R, *load;        /* 2 nn each: residual, edge load             */
     double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
@@ -144,21 +147,28 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
                          const double *load_new, double *R, int with_matrix,
                          ff_err *err);
 
-/* Residual F (3 nn + nb + 2) of the coupled backward-Euler step at
- * z = (v_x, v_y, rho^{n+1} per node; ray displacement s_k per edge node;
- * translation sigma) (ff_step.c): velocity and density rows, the
- * kinematic rows G_k, the origin rows;
- * leaves x_new, u, the nodal pressure and the edge load of z in sim. */
+/* The coupled step (ff_coupled.c; layout of z and the rows there):
+ * residual F (FF_ZB nn + 4) at z, leaving x_new, u, the field rows (in
+ * sim->Fp), the nodal pressure and the edge load of z in sim. */
 int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
                         ff_err *err);
+/* The whole Jacobian at the z of the last ff_coupled_residual into sim->J. */
+int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err);
+/* Positions x_new = x + sigma + y and mesh velocity u of z; FF_ENUM if a
+ * triangle inverts. */
+int ff_coupled_place(ff_sim *sim, double dt, const double *z, double *x_new,
+                     double *u, ff_err *err);
+/* Momentum and density rows (3 nn, interleaved) at v, rho on positions x
+ * with mesh velocity u and activity profile centre and extent YcLy. */
+int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
+                      const double *rho, const double *x, const double *u,
+                      const double YcLy[2], double *F, ff_err *err);
+/* Pattern of sim->J; rays, rings and colours (once per mesh). */
+int ff_coupled_pattern(ff_sim *sim, ff_err *err);
+int ff_coupled_init(ff_sim *sim, ff_err *err);
+void ff_coupled_free(ff_rays *ry);
 
-/* The whole Jacobian of the coupled step into sim->J at the z of the last
- * ff_coupled_residual, whose residual is F (ff_step.c). */
-int ff_coupled_jacobian(ff_sim *sim, double dt, const double *F, ff_err *err);
-
-/* Jacobian of the coupled step at fixed node positions, and the kinematic
- * rows, into sim->J (ff_assemble.c); its pattern (ff_coupled_pattern)
- * also holds the ray-displacement columns that ff_step.c fills. */
+/* Fixed-geometry part of the coupled Jacobian into sim->J (ff_assemble.c). */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err);
@@ -169,7 +179,6 @@ void ff_edge_load(const ff_sim *sim, const double *x, double *load);
 /* Same with the centre Yc and extent Ly of the activity profile given. */
 void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
                      double *load);
-int ff_coupled_pattern(ff_sim *sim, ff_err *err);
 
 /* Density matrix M(x_new) - dt C(x_old, v - u) into sim->D and right-hand
  * side M(x_old) rho_old into b. */
@@ -182,24 +191,8 @@ int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
                      ff_err *err);
 /* Factorise the reference Laplacian used by ff_mesh_velocity. */
 int ff_motion_init(ff_sim *sim, ff_err *err);
-/* Rays of the edge nodes, rings and colours (ff_motion.c). */
-int ff_rays_init(ff_sim *sim, ff_err *err);
-void ff_rays_free(ff_rays *ry);
-/* Positions x_new and mesh velocity u = (x_new - x)/dt of the ray
- * displacements s (nb) and the translation sigma; FF_ENUM if a triangle
- * inverts. */
-int ff_rays_place(ff_sim *sim, double dt, const double *s,
-                  const double sigma[2], double *x_new, double *u, ff_err *err);
-/* Origin residual Gc = C(x_new) - (c + sigma), C the area centroid. */
-void ff_rays_origin(const ff_sim *sim, const double *x_new,
-                    const double sigma[2], double Gc[2]);
-/* dC (2 nb): derivative of the centroid C(x_new) along each edge ray. */
-void ff_rays_origin_grad(ff_sim *sim, const double *x_new, double *dC);
 /* Harmonic extension dx (2 nn) of edge displacements db (2 nb). */
 int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err);
-/* Kinematic residuals G_k (nb) of velocity v on the new positions x_new. */
-void ff_rays_kinematic(const ff_sim *sim, double dt, const double *v,
-                       const double *x_new, double *G);
 /* Outward unit vertex normals of the edge loop (2 nb). */
 void ff_vertex_normals(const ff_mesh *m, double *nrm);
 

@@ -1,10 +1,11 @@
 /* The coupled step's Jacobian against central differences of its residual,
  * column by column, on the CI mesh (h 0.12, h_edge 0.04), alpha = 1, in a
- * developed flow (after 20 steps from rest), at dt = 16 and dt = 1e3, for
- * uniform, stick-slip and self-propelled friction.  Columns: a sample of
- * velocity and density columns of interior and edge nodes, and of the ray
- * displacements s_k.  Reported: the largest relative column error
- * |J e_j - dF/dz_j| / |dF/dz_j| (max norms) per kind of column. */
+ * developed flow (20 steps of dt 0.1 from rest), at dt = 16 and dt = 1e3,
+ * for uniform, stick-slip and self-propelled friction (v0 on every cell,
+ * element gradient).  Columns: a sample of velocity, density and position
+ * columns of interior and edge nodes, and the four global unknowns
+ * (sigma, Yc, Ly).  The largest relative column error
+ * |J e_j - dF/dz_j| / |dF/dz_j| (max norms) per kind must be below 1e-6. */
 #include "tutil.h"
 
 static const char *ini =
@@ -21,42 +22,49 @@ static void column(const ff_csc *J, int j, double *c)
 }
 
 static double check(const char *law, const char *const *over, double dt,
-                    double out[3])
+                    double out[4])
 {
     ff_scene s;
     tu_scene(&s, ini, over);
     ff_sim sim;
     tu_init(&sim, &s);
     tu_run(&sim, 0.1, 2.0);
-    int nn = sim.mesh.nn, nb = sim.mesh.nb, n = 3 * nn + nb + 2;
+    int nn = sim.mesh.nn, nb = sim.mesh.nb, n = FF_ZB * nn + 4;
     double *z = malloc(sizeof *z * n), *zp = malloc(sizeof *z * n);
     double *F = malloc(sizeof *z * n), *Fp = malloc(sizeof *z * n),
            *Fm = malloc(sizeof *z * n), *c = malloc(sizeof *z * n);
     ff_err err = {0, ""};
     /* a state near the step's solution: the last velocity, density and a
      * small ray displacement dt (v - V e_y) . n-like pattern */
+    /* a state near the step's solution: the last velocity and density, a
+     * small smooth displacement, the translation dt V */
     for (int i = 0; i < nn; i++) {
-        z[3 * i] = sim.v[2 * i];
-        z[3 * i + 1] = sim.v[2 * i + 1];
-        z[3 * i + 2] = sim.rho[i];
+        z[FF_ZB * i] = sim.v[2 * i];
+        z[FF_ZB * i + 1] = sim.v[2 * i + 1];
+        z[FF_ZB * i + 2] = sim.rho[i];
+        z[FF_ZB * i + 3] = 1e-3 * sin(3.0 * sim.mesh.x[2 * i + 1]);
+        z[FF_ZB * i + 4] = 1e-3 * cos(2.0 * sim.mesh.x[2 * i]);
     }
-    for (int k = 0; k < nb; k++) z[3 * nn + k] = 1e-3 * sin(3.0 * k);
-    z[3 * nn + nb] = 0;
-    z[3 * nn + nb + 1] = dt * sim.Vf;
+    double ctr[2], ymin, ymax;
+    ff_mesh_area(&sim.mesh, ctr);
+    z[FF_ZB * nn] = 0;
+    z[FF_ZB * nn + 1] = dt * sim.Vf;
+    z[FF_ZB * nn + 2] = ctr[1] + dt * sim.Vf;
+    z[FF_ZB * nn + 3] = ff_mesh_extent_y(&sim.mesh, &ymin, &ymax);
     if (ff_coupled_residual(&sim, dt, z, F, &err)) fail_msg("%s", err.msg);
-    if (ff_coupled_jacobian(&sim, dt, F, &err)) fail_msg("%s", err.msg);
+    if (ff_coupled_jacobian(&sim, dt, z, &err)) fail_msg("%s", err.msg);
     ff_csc J = sim.J; /* the residual calls below do not touch J */
-    double worst[3] = {0, 0, 0};
-    int picks[] = {0, 1, 2};
-    for (int kind = 0; kind < 3; kind++) {
-        for (int q = 0; q < 12; q++) {
-            int j;
-            if (kind == 0) j = 3 * ((q * 97 + 11) % nn) + q % 2;     /* v   */
-            else if (kind == 1) j = 3 * ((q * 89 + 5) % nn) + 2;     /* rho */
-            else j = q < 10 ? 3 * nn + (q * nb) / 10 : 3 * nn + nb + q - 10; /* s, sigma */
-            if (q < 3 && kind < 2) j = 3 * sim.mesh.bnd[(q * nb) / 3] + (kind ? 2 : q % 2);
+    double worst[4] = {0, 0, 0, 0};
+    for (int kind = 0; kind < 4; kind++) {
+        for (int q = 0; q < (kind == 3 ? 4 : 12); q++) {
+            int node = q < 3 ? sim.mesh.bnd[(q * nb) / 3] : (q * 97 + 11) % nn, j;
+            if (kind == 0) j = FF_ZB * node + q % 2;           /* v        */
+            else if (kind == 1) j = FF_ZB * node + 2;          /* rho      */
+            else if (kind == 2) j = FF_ZB * node + 3 + q % 2;  /* position */
+            else j = FF_ZB * nn + q;                           /* globals  */
             double h = 1e-6 * fmax(1e-3, fabs(z[j]));
             if (kind == 2) h = 1e-7;
+            if (kind == 3) h = 1e-7 * fmax(1.0, fabs(z[j]));
             memcpy(zp, z, sizeof *z * n);
             zp[j] += h;
             if (ff_coupled_residual(&sim, dt, zp, Fp, &err)) fail_msg("%s", err.msg);
@@ -76,14 +84,14 @@ static double check(const char *law, const char *const *over, double dt,
             if (e > worst[kind]) worst[kind] = e;
         }
     }
-    (void)picks;
     printf("  %-10s dt %6g: max relative column error: v %.2e  rho %.2e  "
-           "s %.2e\n", law, dt, worst[0], worst[1], worst[2]);
-    for (int k = 0; k < 3; k++) out[k] = worst[k];
+           "position %.2e  globals %.2e\n", law, dt, worst[0], worst[1],
+           worst[2], worst[3]);
+    for (int k = 0; k < 4; k++) out[k] = worst[k];
     free(z); free(zp); free(F); free(Fp); free(Fm); free(c);
     ff_sim_free(&sim);
     ff_scene_free(&s);
-    return fmax(worst[0], fmax(worst[1], worst[2]));
+    return fmax(fmax(worst[0], worst[1]), fmax(worst[2], worst[3]));
 }
 
 static void test_jacobian(void **state)
@@ -94,12 +102,12 @@ static void test_jacobian(void **state)
     const char *pr[] = {"model.friction=propelled", "friction.beta=1",
                         "friction.recover=0", "friction.band=1e-6",
                         "friction.transition=1e-6", NULL};
-    double e[3];
+    double e[4];
     double dts[] = {16, 1e3};
     for (int k = 0; k < 2; k++) {
-        check("uniform", uni, dts[k], e);
-        check("stickslip", ss, dts[k], e);
-        check("propelled", pr, dts[k], e);
+        assert_true(check("uniform", uni, dts[k], e) < 1e-6);
+        assert_true(check("stickslip", ss, dts[k], e) < 1e-6);
+        assert_true(check("propelled", pr, dts[k], e) < 1e-6);
     }
 }
 

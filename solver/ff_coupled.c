@@ -1,0 +1,490 @@
+/* ff_coupled: the equations of one coupled backward-Euler step and their
+ * Jacobian, with the node positions among the unknowns.
+ *
+ * Unknowns (FF_ZB = 5 per node, then 4 global):
+ *   z[5i .. 5i+4]  = v_x, v_y, rho^{n+1}, y_x, y_y   at node i,
+ *   z[5nn .. +3]   = sigma_x, sigma_y, Yc, Ly,
+ * with the new positions and the mesh velocity
+ *   x_i^{n+1} = x_i^n + sigma + y_i,      u_i = (sigma + y_i) / dt.
+ * Rows, per node i: the two momentum rows and the density row (ff_assemble.c:
+ * the velocity residual on x^{n+1} with the activity profile of Yc, Ly, the
+ * ALE density step), then
+ *   interior node:  (L y)_i = 0, both components, L the reference mesh's
+ *                   Laplacian (the harmonic extension of the edge motion);
+ *   edge node k:    G_k = (x_k^{n+1} - x_k^n - dt v_k) . N_k(x^{n+1}) / |N_k^n|
+ *                   (kinematic condition on the NEW edge, N_k the chord
+ *                   normal rot(x_{k+1} - x_{k-1})), and
+ *                   d_k^perp . y_k = 0 (the node stays on its ray, fixed
+ *                   direction d_k from the origin c);
+ * and the global rows
+ *   C(x^{n+1}) - (c + sigma) = 0   (2: the rays' origin on the area
+ *                                   centroid C, so the mesh of a shape is
+ *                                   unique and a steady state, y = 0,
+ *                                   sigma = dt V e_y, does not depend on the
+ *                                   path to it),
+ *   Yc - C_y(x^{n+1}) = 0,  Ly - (max - min of the edge y) = 0.
+ *
+ * Jacobian: the momentum and density rows in (v, rho) are assembled
+ * exactly (ff_assemble_coupled); their columns in the positions y are
+ * one-sided differences with the nodes coloured so that no two nodes of a
+ * colour share a row (distance-2 colouring of the node graph; with the
+ * recovered density gradient the stencil is one ring wider): one residual
+ * per colour and component; the columns of sigma, Yc and Ly likewise
+ * (one residual each); the kinematic, ray, Laplace, origin and profile rows
+ * exactly (the centroid's derivative by central differences of the
+ * polygon).  What is not exact: the patterned law's distance to the edge
+ * responds to an edge node's motion beyond the node's rings (left out). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ff_sim.h"
+
+/* Area centroid of the edge polygon of positions x. */
+static void polygon_centroid(const ff_mesh *m, const double *x, double C[2])
+{
+    double A = 0, cx = 0, cy = 0;
+    for (int k = 0; k < m->nb; k++) {
+        const double *a = x + 2 * m->bnd[k], *b = x + 2 * m->bnd[(k + 1) % m->nb];
+        double cr = a[0] * b[1] - b[0] * a[1];
+        A += cr;
+        cx += (a[0] + b[0]) * cr;
+        cy += (a[1] + b[1]) * cr;
+    }
+    C[0] = cx / (3 * A);
+    C[1] = cy / (3 * A);
+}
+
+/* Edge positions of the lowest and highest edge node (first of ties). */
+static void extent_nodes(const ff_mesh *m, const double *x, int *kmin, int *kmax)
+{
+    *kmin = *kmax = 0;
+    for (int k = 1; k < m->nb; k++) {
+        double y = x[2 * m->bnd[k] + 1];
+        if (y < x[2 * m->bnd[*kmin] + 1]) *kmin = k;
+        if (y > x[2 * m->bnd[*kmax] + 1]) *kmax = k;
+    }
+}
+
+int ff_coupled_place(ff_sim *sim, double dt, const double *z, double *x_new,
+                     double *u, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    int nn = m->nn;
+    const double *sig = z + FF_ZB * nn;
+    for (int i = 0; i < nn; i++)
+        for (int c = 0; c < 2; c++) {
+            double d = sig[c] + z[FF_ZB * i + 3 + c];
+            u[2 * i + c] = d / dt;
+            x_new[2 * i + c] = m->x[2 * i + c] + d;
+        }
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        const double *a = x_new + 2 * tn[0], *b = x_new + 2 * tn[1],
+                     *c = x_new + 2 * tn[2];
+        double a2 = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+        if (!(a2 > 0))
+            return ff_err_set(err, FF_ENUM, "triangle %d inverted by the mesh "
+                              "motion", t);
+    }
+    return FF_OK;
+}
+
+int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
+                      const double *rho, const double *x, const double *u,
+                      const double YcLy[2], double *F, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    int nn = m->nn;
+    double *R = sim->R, *Rr = sim->R_rho, *b = sim->b_rho;
+    ff_edge_load_at(sim, x, YcLy[0], YcLy[1], sim->load);
+    for (int i = 0; i < nn; i++) sim->g_node[i] = ff_eos_g(&sim->eos, rho[i]);
+    FF_TRY(ff_assemble_velocity(sim, x, rho, dt, v, sim->g_node, sim->load, R,
+                                0, err));
+    ff_assemble_density(sim, dt, m->x, x, v, u, sim->rho, b);
+    ff_csc_mult(&sim->D, rho, Rr);
+    for (int i = 0; i < nn; i++) {
+        F[3 * i] = R[2 * i];
+        F[3 * i + 1] = R[2 * i + 1];
+        F[3 * i + 2] = Rr[i] - b[i];
+    }
+    return FF_OK;
+}
+
+/* The motion rows of F (entries 5i+3, 5i+4 and the four global rows). */
+static void motion_rows(ff_sim *sim, double dt, const double *z,
+                        const double *x_new, double *F)
+{
+    const ff_mesh *m = &sim->mesh, *r = &sim->ref;
+    int nn = m->nn, nb = m->nb;
+    const double *sig = z + FF_ZB * nn, *d = sim->rays.ray;
+    for (int i = 0; i < nn; i++) F[FF_ZB * i + 3] = F[FF_ZB * i + 4] = 0.0;
+    /* (L y)_i on interior rows: int grad phi_i . grad y on the reference */
+    for (int t = 0; t < r->nt; t++) {
+        const int *tn = r->tri + 3 * t;
+        double g[3][2];
+        double A = ff_p1_gradients(r->x + 2 * tn[0], r->x + 2 * tn[1],
+                                   r->x + 2 * tn[2], g);
+        for (int a = 0; a < 3; a++) {
+            if (r->bpos[tn[a]] >= 0) continue;
+            for (int b = 0; b < 3; b++) {
+                double k = A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]);
+                F[FF_ZB * tn[a] + 3] += k * z[FF_ZB * tn[b] + 3];
+                F[FF_ZB * tn[a] + 4] += k * z[FF_ZB * tn[b] + 4];
+            }
+        }
+    }
+    for (int k = 0; k < nb; k++) {
+        int i = m->bnd[k], ip = m->bnd[(k + 1) % nb], im = m->bnd[(k + nb - 1) % nb];
+        const double *v = z + FF_ZB * i;
+        double N[2] = {x_new[2 * ip + 1] - x_new[2 * im + 1],
+                       -(x_new[2 * ip] - x_new[2 * im])};
+        double No = hypot(m->x[2 * ip] - m->x[2 * im], m->x[2 * ip + 1] - m->x[2 * im + 1]);
+        double w[2] = {x_new[2 * i] - m->x[2 * i] - dt * v[0],
+                       x_new[2 * i + 1] - m->x[2 * i + 1] - dt * v[1]};
+        F[FF_ZB * i + 3] = (w[0] * N[0] + w[1] * N[1]) / No;
+        F[FF_ZB * i + 4] = -d[2 * k + 1] * v[3] + d[2 * k] * v[4];
+    }
+    double C[2];
+    int kmin, kmax;
+    polygon_centroid(m, x_new, C);
+    extent_nodes(m, x_new, &kmin, &kmax);
+    double *Fg = F + FF_ZB * nn;
+    Fg[0] = C[0] - sim->rays.c[0] - sig[0];
+    Fg[1] = C[1] - sim->rays.c[1] - sig[1];
+    Fg[2] = sig[2] - C[1];
+    Fg[3] = sig[3] - (x_new[2 * m->bnd[kmax] + 1] - x_new[2 * m->bnd[kmin] + 1]);
+}
+
+int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
+                        ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    int nn = m->nn;
+    double *v = sim->v_step, *rho = sim->rho_new, *F3 = sim->Fp;
+    for (int i = 0; i < nn; i++) {
+        v[2 * i] = z[FF_ZB * i];
+        v[2 * i + 1] = z[FF_ZB * i + 1];
+        rho[i] = z[FF_ZB * i + 2];
+        if (!(rho[i] > 0))
+            return ff_err_set(err, FF_ENUM, "density %g at node %d not "
+                              "positive", rho[i], i);
+    }
+    FF_TRY(ff_coupled_place(sim, dt, z, sim->x_new, sim->u, err));
+    FF_TRY(ff_coupled_fields(sim, dt, v, rho, sim->x_new, sim->u,
+                             z + FF_ZB * nn + 2, F3, err));
+    for (int i = 0; i < nn; i++)
+        for (int c = 0; c < 3; c++) F[FF_ZB * i + c] = F3[3 * i + c];
+    motion_rows(sim, dt, z, sim->x_new, F);
+    return FF_OK;
+}
+
+/* ---- pattern ------------------------------------------------------------ */
+
+int ff_coupled_pattern(ff_sim *sim, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    const ff_rays *ry = &sim->rays;
+    int nn = m->nn, nb = m->nb, n = FF_ZB * nn + 4, G = FF_ZB * nn;
+    long np = (long)m->nt * 9 * FF_ZB * FF_ZB + (long)ry->ring_ptr[nn] * 6 +
+              40L * nb + 12L * nn;
+    int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
+    if (!row || !col) {
+        free(row); free(col);
+        return ff_err_set(err, FF_ENOMEM, "ff_coupled_pattern: out of memory");
+    }
+    long q = 0;
+#define PUT(r_, c_) (row[q] = (r_), col[q++] = (c_))
+    /* node graph, every unknown of a node on every row of a neighbour */
+    for (int t = 0; t < m->nt; t++)
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                for (int c = 0; c < FF_ZB; c++)
+                    for (int e = 0; e < FF_ZB; e++)
+                        PUT(FF_ZB * m->tri[3 * t + a] + c, FF_ZB * m->tri[3 * t + b] + e);
+    /* position columns: the field rows of the node's rings */
+    for (int j = 0; j < nn; j++)
+        for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++)
+            for (int c = 0; c < 3; c++) {
+                PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 3);
+                PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 4);
+            }
+    for (int k = 0; k < nb; k++) {
+        int i = m->bnd[k];
+        for (int o = -1; o <= 1; o++) {       /* G_k on y_{k-1}, y_k, y_{k+1} */
+            int j = m->bnd[(k + nb + o) % nb];
+            PUT(FF_ZB * i + 3, FF_ZB * j + 3);
+            PUT(FF_ZB * i + 3, FF_ZB * j + 4);
+        }
+        for (int c = 0; c < 2; c++) {
+            PUT(FF_ZB * i + 3, G + c);          /* G_k on sigma */
+            PUT(G + c, FF_ZB * i + 3);          /* origin rows on y_k */
+            PUT(G + c, FF_ZB * i + 4);
+            PUT(FF_ZB * i + c, G + 1);          /* momentum rows on sigma_y, */
+            PUT(FF_ZB * i + c, G + 2);          /* Yc and Ly (edge load)     */
+            PUT(FF_ZB * i + c, G + 3);
+        }
+        PUT(G + 2, FF_ZB * i + 3);              /* Yc row on y_k */
+        PUT(G + 2, FF_ZB * i + 4);
+        PUT(G + 3, FF_ZB * i + 4);              /* Ly row on y_k (extremes) */
+    }
+    for (int i = 0; i < nn; i++)
+        for (int c = 0; c < 2; c++) PUT(FF_ZB * i + 2, G + c); /* density on sigma */
+    PUT(G + 2, G + 1);
+    PUT(G + 2, G + 2);
+    PUT(G + 3, G + 3);
+#undef PUT
+    int rc = ff_csc_pairs(&sim->J, n, q, row, col, err);
+    free(row);
+    free(col);
+    return rc;
+}
+
+/* ---- Jacobian ----------------------------------------------------------- */
+
+static void set(ff_csc *J, int r, int c, double v)
+{
+    long e = ff_csc_find(J, r, c);
+    if (e >= 0) J->x[e] = v;
+}
+
+static void add(ff_csc *J, int r, int c, double v)
+{
+    long e = ff_csc_find(J, r, c);
+    if (e >= 0) J->x[e] += v;
+}
+
+/* columns of the positions, sigma, Yc and Ly in the field rows: one-sided
+ * differences of the field residual F3 (3 nn) at the current iterate */
+static int field_columns(ff_sim *sim, double dt, const double *z,
+                         const double *F3, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    const ff_rays *ry = &sim->rays;
+    ff_csc *J = &sim->J;
+    int nn = m->nn, nb = m->nb, G = FF_ZB * nn;
+    double eps = 1e-8 * sim->R_star, *Fq = sim->Fz3;
+    const double *YcLy = z + G + 2;
+    for (int col = 0; col < ry->n_color; col++)
+        for (int c = 0; c < 2; c++) {
+            memcpy(sim->xp, sim->x_new, 2 * (size_t)nn * sizeof(double));
+            memcpy(sim->up, sim->u, 2 * (size_t)nn * sizeof(double));
+            for (int j = 0; j < nn; j++)
+                if (ry->color[j] == col) {
+                    sim->xp[2 * j + c] += eps;
+                    sim->up[2 * j + c] += eps / dt;
+                }
+            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->xp,
+                                     sim->up, YcLy, Fq, err));
+            for (int j = 0; j < nn; j++) {
+                if (ry->color[j] != col) continue;
+                for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++) {
+                    int i = ry->ring[p];
+                    for (int e = 0; e < 3; e++)
+                        set(J, FF_ZB * i + e, FF_ZB * j + 3 + c,
+                            (Fq[3 * i + e] - F3[3 * i + e]) / eps);
+                }
+            }
+        }
+    /* sigma: a rigid translation of x^{n+1} (u moves with it) */
+    for (int c = 0; c < 2; c++) {
+        for (int i = 0; i < nn; i++)
+            for (int e = 0; e < 2; e++) {
+                sim->xp[2 * i + e] = sim->x_new[2 * i + e] + (c == e ? eps : 0.0);
+                sim->up[2 * i + e] = sim->u[2 * i + e] + (c == e ? eps / dt : 0.0);
+            }
+        FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->xp,
+                                 sim->up, YcLy, Fq, err));
+        for (int i = 0; i < nn; i++) {
+            set(J, FF_ZB * i + 2, G + c, (Fq[3 * i + 2] - F3[3 * i + 2]) / eps);
+            if (m->bpos[i] >= 0)
+                for (int e = 0; e < 2; e++)
+                    set(J, FF_ZB * i + e, G + c, (Fq[3 * i + e] - F3[3 * i + e]) / eps);
+        }
+    }
+    /* Yc and Ly: only the edge load responds */
+    for (int c = 0; c < 2; c++) {
+        double p[2] = {YcLy[0], YcLy[1]};
+        double h = 1e-7 * fmax(1.0, fabs(p[c]));
+        p[c] += h;
+        FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
+                                 sim->u, p, Fq, err));
+        for (int k = 0; k < nb; k++) {
+            int i = m->bnd[k];
+            for (int e = 0; e < 2; e++)
+                set(J, FF_ZB * i + e, G + 2 + c, (Fq[3 * i + e] - F3[3 * i + e]) / h);
+        }
+    }
+    return FF_OK;
+}
+
+/* the motion rows, exactly */
+static void motion_jacobian(ff_sim *sim, double dt, const double *z,
+                            const double *x_new)
+{
+    const ff_mesh *m = &sim->mesh, *r = &sim->ref;
+    ff_csc *J = &sim->J;
+    int nn = m->nn, nb = m->nb, G = FF_ZB * nn;
+    const double *d = sim->rays.ray;
+    for (int t = 0; t < r->nt; t++) {
+        const int *tn = r->tri + 3 * t;
+        double g[3][2];
+        double A = ff_p1_gradients(r->x + 2 * tn[0], r->x + 2 * tn[1],
+                                   r->x + 2 * tn[2], g);
+        for (int a = 0; a < 3; a++) {
+            if (r->bpos[tn[a]] >= 0) continue;
+            for (int b = 0; b < 3; b++) {
+                double k = A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]);
+                add(J, FF_ZB * tn[a] + 3, FF_ZB * tn[b] + 3, k);
+                add(J, FF_ZB * tn[a] + 4, FF_ZB * tn[b] + 4, k);
+            }
+        }
+    }
+    for (int k = 0; k < nb; k++) {
+        int i = m->bnd[k], ip = m->bnd[(k + 1) % nb], im = m->bnd[(k + nb - 1) % nb];
+        const double *v = z + FF_ZB * i;
+        double N[2] = {x_new[2 * ip + 1] - x_new[2 * im + 1],
+                       -(x_new[2 * ip] - x_new[2 * im])};
+        double No = hypot(m->x[2 * ip] - m->x[2 * im], m->x[2 * ip + 1] - m->x[2 * im + 1]);
+        double w[2] = {x_new[2 * i] - m->x[2 * i] - dt * v[0],
+                       x_new[2 * i + 1] - m->x[2 * i + 1] - dt * v[1]};
+        int row = FF_ZB * i + 3;
+        for (int c = 0; c < 2; c++) {
+            add(J, row, FF_ZB * i + c, -dt * N[c] / No);
+            add(J, row, FF_ZB * i + 3 + c, N[c] / No);
+            add(J, row, G + c, N[c] / No);
+        }
+        /* N = rot(x_{k+1} - x_{k-1}), rot(a) = (a_y, -a_x) */
+        add(J, row, FF_ZB * ip + 3, -w[1] / No);
+        add(J, row, FF_ZB * ip + 4, w[0] / No);
+        add(J, row, FF_ZB * im + 3, w[1] / No);
+        add(J, row, FF_ZB * im + 4, -w[0] / No);
+        add(J, FF_ZB * i + 4, FF_ZB * i + 3, -d[2 * k + 1]);
+        add(J, FF_ZB * i + 4, FF_ZB * i + 4, d[2 * k]);
+    }
+    /* origin and Yc rows: the polygon centroid's derivative, central
+     * differences; Ly row: its extreme nodes */
+    double *x = sim->xp, Cp[2], Cm[2];
+    memcpy(x, x_new, 2 * (size_t)nn * sizeof *x);
+    for (int k = 0; k < nb; k++) {
+        int i = m->bnd[k];
+        for (int c = 0; c < 2; c++) {
+            double h = 1e-6 * sim->R_star, x0 = x[2 * i + c];
+            x[2 * i + c] = x0 + h;
+            polygon_centroid(m, x, Cp);
+            x[2 * i + c] = x0 - h;
+            polygon_centroid(m, x, Cm);
+            x[2 * i + c] = x0;
+            double dCx = (Cp[0] - Cm[0]) / (2 * h), dCy = (Cp[1] - Cm[1]) / (2 * h);
+            add(J, G, FF_ZB * i + 3 + c, dCx);
+            add(J, G + 1, FF_ZB * i + 3 + c, dCy);
+            add(J, G + 2, FF_ZB * i + 3 + c, -dCy);
+        }
+    }
+    add(J, G + 2, G + 1, -1.0); /* C_y moves with sigma_y */
+    add(J, G + 2, G + 2, 1.0);
+    int kmin, kmax;
+    extent_nodes(m, x_new, &kmin, &kmax);
+    add(J, G + 3, FF_ZB * m->bnd[kmax] + 4, -1.0);
+    add(J, G + 3, FF_ZB * m->bnd[kmin] + 4, 1.0);
+    add(J, G + 3, G + 3, 1.0);
+}
+
+int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err)
+{
+    FF_TRY(ff_assemble_coupled(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
+                               sim->u, err));
+    /* the field residual at z (ff_coupled_residual left it in sim->Fp) */
+    FF_TRY(field_columns(sim, dt, z, sim->Fp, err));
+    motion_jacobian(sim, dt, z, sim->x_new);
+    return FF_OK;
+}
+
+/* ---- colouring ------------------------------------------------------- */
+
+int ff_coupled_init(ff_sim *sim, ff_err *err)
+{
+    const ff_mesh *m = &sim->ref;
+    ff_rays *ry = &sim->rays;
+    int nb = m->nb, nn = m->nn;
+    int wide = sim->friction.uses_gradient && sim->friction.recover;
+    ry->ray = malloc(sizeof *ry->ray * 2 * (size_t)nb);
+    ry->color = malloc(sizeof *ry->color * (size_t)nn);
+    if (!ry->ray || !ry->color)
+        return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
+    polygon_centroid(m, m->x, ry->c);
+    for (int k = 0; k < nb; k++) {
+        const double *x = m->x + 2 * m->bnd[k];
+        double e[2] = {x[0] - ry->c[0], x[1] - ry->c[1]}, L = hypot(e[0], e[1]);
+        ry->ray[2 * k] = e[0] / L;
+        ry->ray[2 * k + 1] = e[1] / L;
+    }
+    /* node graph (sorted adjacency with self) */
+    ff_csc A;
+    FF_TRY(ff_csc_mesh(&A, m, 1, 0, err));
+    /* ring(j): the rows a move of node j reaches: its neighbours (one ring
+     * more for the recovered gradient) */
+    int *mark = calloc((size_t)nn, sizeof *mark), *list = malloc(sizeof *list * (size_t)nn);
+    ry->ring_ptr = calloc((size_t)nn + 1, sizeof *ry->ring_ptr);
+    long cap = (long)A.p[nn] * (wide ? 8 : 1) + nn, used = 0;
+    ry->ring = malloc(sizeof *ry->ring * (size_t)cap);
+    if (!mark || !list || !ry->ring_ptr || !ry->ring) {
+        free(mark); free(list); ff_csc_free(&A);
+        return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
+    }
+    for (int j = 0; j < nn; j++) {
+        int cnt = 0;
+        for (int p = A.p[j]; p < A.p[j + 1]; p++) {
+            int i = A.i[p];
+            if (mark[i] != j + 1) { mark[i] = j + 1; list[cnt++] = i; }
+            if (!wide) continue;
+            for (int q = A.p[i]; q < A.p[i + 1]; q++) {
+                int l = A.i[q];
+                if (mark[l] != j + 1) { mark[l] = j + 1; list[cnt++] = l; }
+            }
+        }
+        if (used + cnt > cap) {
+            cap = 2 * (used + cnt);
+            int *g = realloc(ry->ring, sizeof *g * (size_t)cap);
+            if (!g) { free(mark); free(list); ff_csc_free(&A);
+                      return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory"); }
+            ry->ring = g;
+        }
+        memcpy(ry->ring + used, list, sizeof *list * (size_t)cnt);
+        used += cnt;
+        ry->ring_ptr[j + 1] = (int)used;
+    }
+    /* greedy colouring: j and j' clash when their rings share a node */
+    int maxc = 256;
+    unsigned char *owner = calloc((size_t)nn * (size_t)maxc, 1);
+    if (!owner) { free(mark); free(list); ff_csc_free(&A);
+                  return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory"); }
+    ry->n_color = 0;
+    int rc = FF_OK;
+    for (int j = 0; j < nn && !rc; j++) {
+        int col = 0;
+        for (; col < maxc; col++) {
+            int clash = 0;
+            for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1] && !clash; p++)
+                clash = owner[(size_t)ry->ring[p] * maxc + col];
+            if (!clash) break;
+        }
+        if (col == maxc) {
+            rc = ff_err_set(err, FF_ENUM, "ff_coupled_init: more than %d colours", maxc);
+            break;
+        }
+        ry->color[j] = col;
+        if (col + 1 > ry->n_color) ry->n_color = col + 1;
+        for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++)
+            owner[(size_t)ry->ring[p] * maxc + col] = 1;
+    }
+    free(owner); free(mark); free(list);
+    ff_csc_free(&A);
+    return rc;
+}
+
+void ff_coupled_free(ff_rays *ry)
+{
+    free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color);
+    memset(ry, 0, sizeof *ry);
+}
