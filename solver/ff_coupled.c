@@ -29,8 +29,9 @@
  * one-sided differences with the nodes coloured so that no two nodes of a
  * colour share a row (distance-2 colouring of the node graph; with the
  * recovered density gradient the stencil is one ring wider): one residual
- * per colour and component; the columns of sigma, Yc and Ly likewise
- * (one residual each); the kinematic, ray, Laplace, origin and profile rows
+ * per colour and component; Yc and Ly by central differences (two
+ * residuals each); sigma analytically (the equations are translation
+ * invariant but for the held Yc and the mesh velocity sigma/dt); the kinematic, ray, Laplace, origin and profile rows
  * exactly (the centroid's derivative by central differences of the
  * polygon).  What is not exact: the patterned law's distance to the edge
  * responds to an edge node's motion beyond the node's rings (left out). */
@@ -228,8 +229,9 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
         PUT(G + 2, FF_ZB * i + 4);
         PUT(G + 3, FF_ZB * i + 4);              /* Ly row on y_k (extremes) */
     }
-    for (int i = 0; i < nn; i++)
-        for (int c = 0; c < 2; c++) PUT(FF_ZB * i + 2, G + c); /* density on sigma */
+    for (int i = 0; i < nn; i++)                /* field rows on sigma */
+        for (int c = 0; c < 2; c++)
+            for (int e = 0; e < 3; e++) PUT(FF_ZB * i + e, G + c);
     PUT(G + 2, G + 1);
     PUT(G + 2, G + 2);
     PUT(G + 3, G + 3);
@@ -271,8 +273,12 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
             memcpy(sim->up, sim->u, 2 * (size_t)nn * sizeof(double));
             for (int j = 0; j < nn; j++)
                 if (ry->color[j] == col) {
-                    sim->xp[2 * j + c] += eps;
-                    sim->up[2 * j + c] += eps / dt;
+                    /* the step as represented (coordinates far from the
+                     * origin round it), kept for the quotient */
+                    double xj = sim->x_new[2 * j + c];
+                    sim->xp[2 * j + c] = xj + eps;
+                    sim->hx[j] = sim->xp[2 * j + c] - xj;
+                    sim->up[2 * j + c] += sim->hx[j] / dt;
                 }
             FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->xp,
                                      sim->up, YcLy, Fq, err));
@@ -282,38 +288,44 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
                     int i = ry->ring[p];
                     for (int e = 0; e < 3; e++)
                         set(J, FF_ZB * i + e, FF_ZB * j + 3 + c,
-                            (Fq[3 * i + e] - F3[3 * i + e]) / eps);
+                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->hx[j]);
                 }
             }
         }
-    /* sigma: a rigid translation of x^{n+1} (u moves with it) */
+    /* Yc and Ly: only the edge load responds (linear in Yc; central) */
     for (int c = 0; c < 2; c++) {
-        for (int i = 0; i < nn; i++)
-            for (int e = 0; e < 2; e++) {
-                sim->xp[2 * i + e] = sim->x_new[2 * i + e] + (c == e ? eps : 0.0);
-                sim->up[2 * i + e] = sim->u[2 * i + e] + (c == e ? eps / dt : 0.0);
-            }
-        FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->xp,
-                                 sim->up, YcLy, Fq, err));
-        for (int i = 0; i < nn; i++) {
-            set(J, FF_ZB * i + 2, G + c, (Fq[3 * i + 2] - F3[3 * i + 2]) / eps);
-            if (m->bpos[i] >= 0)
-                for (int e = 0; e < 2; e++)
-                    set(J, FF_ZB * i + e, G + c, (Fq[3 * i + e] - F3[3 * i + e]) / eps);
+        double *Fc[2] = {sim->Fd, sim->Fz3}, h = 1e-6 * fmax(1.0, fabs(YcLy[c]));
+        for (int sgn = 0; sgn < 2; sgn++) {
+            double p[2] = {YcLy[0], YcLy[1]};
+            p[c] += sgn ? -h : h;
+            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
+                                     sim->u, p, Fc[sgn], err));
         }
-    }
-    /* Yc and Ly: only the edge load responds */
-    for (int c = 0; c < 2; c++) {
-        double p[2] = {YcLy[0], YcLy[1]};
-        double h = 1e-7 * fmax(1.0, fabs(p[c]));
-        p[c] += h;
-        FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
-                                 sim->u, p, Fq, err));
         for (int k = 0; k < nb; k++) {
             int i = m->bnd[k];
-            for (int e = 0; e < 2; e++)
-                set(J, FF_ZB * i + e, G + 2 + c, (Fq[3 * i + e] - F3[3 * i + e]) / h);
+            for (int e = 0; e < 2; e++) {
+                double dF = (Fc[0][3 * i + e] - Fc[1][3 * i + e]) / (2 * h);
+                set(J, FF_ZB * i + e, G + 2 + c, dF);
+                /* a translation along y with Yc held is Yc moved back */
+                if (c == 0) set(J, FF_ZB * i + e, G + 1, -dF);
+            }
         }
+    }
+    /* sigma in the density rows: the translation is a uniform mesh
+     * velocity sigma/dt (geometry is translation invariant), so
+     * d R_rho,a / d sigma_c = int_{x^{n+1/2}} rho d_c phi_a */
+    const double *x_old = m->x;
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double xm[3][2], gm[3][2];
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 2; c++)
+                xm[a][c] = 0.5 * (x_old[2 * tn[a] + c] + sim->x_new[2 * tn[a] + c]);
+        double Am = ff_p1_gradients(xm[0], xm[1], xm[2], gm);
+        double irho = Am * (sim->rho_new[tn[0]] + sim->rho_new[tn[1]] +
+                            sim->rho_new[tn[2]]) / 3.0;
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 2; c++) add(J, FF_ZB * tn[a] + 2, G + c, gm[a][c] * irho);
     }
     return FF_OK;
 }

@@ -90,9 +90,10 @@ typedef struct {
     double *R_rho;           /* nn: density residual                       */
     double *Fz;              /* FF_ZB nn + 4: coupled residual             */
     double *z_ok;            /* FF_ZB nn + 4: last admissible iterate      */
-    double *Fp, *Fz3;        /* 3 nn each: field rows at the iterate, and
+    double *Fp, *Fz3, *Fd;   /* 3 nn each: field rows at the iterate, and
                                 perturbed (Jacobian)                        */
     double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
+    double *hx;              /* nn: difference steps as represented        */
     double *R, *load;        /* 2 nn each: residual, edge load             */
     double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
     double *u;               /* 2 nn mesh velocity                         */

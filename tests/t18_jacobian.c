@@ -64,7 +64,10 @@ static double check(const char *law, const char *const *over, double dt,
             else j = FF_ZB * nn + q;                           /* globals  */
             double h = 1e-6 * fmax(1e-3, fabs(z[j]));
             if (kind == 2) h = 1e-7;
-            if (kind == 3) h = 1e-7 * fmax(1.0, fabs(z[j]));
+            /* the translation moves coordinates of size |sigma_y| ~ dt |V|:
+             * the step is relative to that scale, or roundoff of the
+             * shifted coordinates swamps the difference */
+            if (kind == 3) h = 1e-7 * fmax(1.0, fmax(fabs(z[j]), fabs(z[FF_ZB * nn + 1])));
             memcpy(zp, z, sizeof *z * n);
             zp[j] += h;
             if (ff_coupled_residual(&sim, dt, zp, Fp, &err)) fail_msg("%s", err.msg);
