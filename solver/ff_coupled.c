@@ -495,6 +495,11 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
     return rc;
 }
 
+void ff_coupled_recentre(ff_sim *sim)
+{
+    polygon_centroid(&sim->mesh, sim->mesh.x, sim->rays.c);
+}
+
 void ff_coupled_free(ff_rays *ry)
 {
     free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color);

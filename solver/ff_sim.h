@@ -167,6 +167,9 @@ int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
 /* Pattern of sim->J; rays, rings and colours (once per mesh). */
 int ff_coupled_pattern(ff_sim *sim, ff_err *err);
 int ff_coupled_init(ff_sim *sim, ff_err *err);
+/* Put the rays' origin on the centroid of the current mesh (after the
+ * positions were set from outside, e.g. a saved state). */
+void ff_coupled_recentre(ff_sim *sim);
 void ff_coupled_free(ff_rays *ry);
 
 /* Fixed-geometry part of the coupled Jacobian into sim->J (ff_assemble.c). */

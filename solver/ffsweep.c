@@ -157,6 +157,7 @@ static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
             memcpy(sim.mesh.x, best.x, 2 * nn * sizeof(double));
             memcpy(sim.v, best.v, 2 * nn * sizeof(double));
             memcpy(sim.rho, best.rho, nn * sizeof(double));
+            ff_coupled_recentre(&sim);
             ff_diag_compute(&sim, sim.rho, 0.0);
             rc = write_snapshot(h, cv->name, snap++, best.i, w->values[best.i],
                                 1, 1, &sim, err);
