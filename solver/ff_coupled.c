@@ -41,19 +41,23 @@
 
 #include "ff_sim.h"
 
-/* Area centroid of the edge polygon of positions x. */
+/* Area centroid of the edge polygon of positions x, the shoelace sums
+ * taken relative to the first edge node (the mesh travels far from the
+ * origin: absolute coordinates in the cross products would cancel). */
 static void polygon_centroid(const ff_mesh *m, const double *x, double C[2])
 {
+    const double *o = x + 2 * m->bnd[0];
     double A = 0, cx = 0, cy = 0;
     for (int k = 0; k < m->nb; k++) {
-        const double *a = x + 2 * m->bnd[k], *b = x + 2 * m->bnd[(k + 1) % m->nb];
+        const double *pa = x + 2 * m->bnd[k], *pb = x + 2 * m->bnd[(k + 1) % m->nb];
+        double a[2] = {pa[0] - o[0], pa[1] - o[1]}, b[2] = {pb[0] - o[0], pb[1] - o[1]};
         double cr = a[0] * b[1] - b[0] * a[1];
         A += cr;
         cx += (a[0] + b[0]) * cr;
         cy += (a[1] + b[1]) * cr;
     }
-    C[0] = cx / (3 * A);
-    C[1] = cy / (3 * A);
+    C[0] = o[0] + cx / (3 * A);
+    C[1] = o[1] + cy / (3 * A);
 }
 
 /* Edge positions of the lowest and highest edge node (first of ties). */

@@ -128,6 +128,12 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err);
  * error of the last try is returned if that is not enough. */
 int ff_sim_advance(ff_sim *sim, double dt, int depth, ff_err *err);
 
+/* Translate the mesh (and everything positional) so that its area
+ * centroid is at the origin: long pseudo-time paths travel dt V per step,
+ * and coordinates far from the origin lose the digits the step's
+ * tolerance needs.  The equations are translation invariant. */
+void ff_sim_recentre(ff_sim *sim);
+
 void ff_sim_free(ff_sim *sim);
 
 /* ---- pieces, exposed for the tests ------------------------------------ */

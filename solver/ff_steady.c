@@ -53,6 +53,7 @@ int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err)
         }
         rep->steps++;
         rep->iters += sim->diag.iters;
+        ff_sim_recentre(sim);
         double r[3];
         residuals(sim, r);
         rep->res_rho = r[0];

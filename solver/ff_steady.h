@@ -24,6 +24,9 @@ typedef struct {
 } ff_steady_report;
 
 /* Continue sim to a steady state with the scene's [steady] settings.
+ * The pseudo-time path works in the comoving frame: after every step the
+ * mesh is translated back to put its centroid at the origin (ff_sim_recentre),
+ * so positions in a steady run are relative to the cluster, not the lab.
  * Returns FF_OK also when it does not converge (rep->converged = 0 and
  * rep->reason say why); an error code only for failures of the machinery. */
 int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err);

@@ -250,3 +250,19 @@ int ff_sim_advance(ff_sim *sim, double dt, int depth, ff_err *err)
     FF_TRY(ff_sim_advance(sim, 0.5 * dt, depth - 1, err));
     return ff_sim_advance(sim, 0.5 * dt, depth - 1, err);
 }
+
+void ff_sim_recentre(ff_sim *sim)
+{
+    ff_mesh *m = &sim->mesh;
+    double ctr[2];
+    ff_mesh_area(m, ctr);
+    for (int i = 0; i < m->nn; i++)
+        for (int c = 0; c < 2; c++) {
+            m->x[2 * i + c] -= ctr[c];
+            sim->x_old[2 * i + c] -= ctr[c];
+        }
+    sim->rays.c[0] -= ctr[0];
+    sim->rays.c[1] -= ctr[1];
+    sim->diag.Xc -= ctr[0];
+    sim->diag.Yc -= ctr[1];
+}
