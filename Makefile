@@ -9,6 +9,7 @@
 #                   series (.vtu + .pvd), mp4 and PNG still under
 #                   build/movies/NAME/ (parallel: make -j2 movies)
 #   make stability  the stiff and extreme cases: build/stability.md
+#   make robustness the steady driver on the hard points (sweeps)
 #   make deps       only the package check / install
 #
 # Everything generated goes under build/.
@@ -35,7 +36,7 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
-        convergence bench movies movie-stills
+        convergence bench movies movie-stills robustness
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -69,6 +70,9 @@ $(eval $(call panel,ci_fig2c_ncc))
 $(eval $(call panel,ci_fig3a))
 $(eval $(call panel,ci_fig3b))
 $(eval $(call panel,ci_eos))
+$(eval $(call panel,robust_stickslip)) # issue 10: the steady driver's
+$(eval $(call panel,robust_propelled)) # hard points, counted by
+$(eval $(call panel,robust_uniform))   # make robustness
 
 # figure(NAME): build/NAME.h5 -> build/figures/NAME.pdf + .png
 define figure
@@ -166,6 +170,12 @@ $(BUILD)/stability.md: $(foreach r,$(STAB_ROWS),$(BUILD)/stability/$(r).row)
 	sh figures/stability_table.sh $^ > $@.tmp && mv $@.tmp $@
 stability: deps $(BUILD)/stability.md
 	@cat $(BUILD)/stability.md
+
+# Robustness of the steady driver: the hard points of issue 10 as sweeps
+# (fine + coarse mesh, continuation); prints the converged count per curve.
+ROBUST := robust_uniform robust_stickslip robust_propelled
+robustness: deps $(foreach r,$(ROBUST),$(BUILD)/$(r).h5) $(BUILD)/ffplot
+	@for r in $(ROBUST); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
 
 # Work-precision diagram, and the benchmark (see README).
 $(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a
