@@ -33,8 +33,10 @@
  * residuals each); sigma analytically (the equations are translation
  * invariant but for the held Yc and the mesh velocity sigma/dt); the kinematic, ray, Laplace, origin and profile rows
  * exactly (the centroid's derivative by central differences of the
- * polygon).  What is not exact: the patterned law's distance to the edge
- * responds to an edge node's motion beyond the node's rings (left out). */
+ * polygon); with the recovered density gradient also the density columns
+ * by differences over the same colours.  What is not exact: the patterned
+ * law's distance to the edge responds to an edge node's motion beyond the
+ * node's rings (left out). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -191,7 +193,7 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
     const ff_mesh *m = &sim->mesh;
     const ff_rays *ry = &sim->rays;
     int nn = m->nn, nb = m->nb, n = FF_ZB * nn + 4, G = FF_ZB * nn;
-    long np = (long)m->nt * 9 * FF_ZB * FF_ZB + (long)ry->ring_ptr[nn] * 6 +
+    long np = (long)m->nt * 9 * FF_ZB * FF_ZB + (long)ry->ring_ptr[nn] * 9 +
               40L * nb + 12L * nn;
     int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
     if (!row || !col) {
@@ -207,12 +209,15 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
                 for (int c = 0; c < FF_ZB; c++)
                     for (int e = 0; e < FF_ZB; e++)
                         PUT(FF_ZB * m->tri[3 * t + a] + c, FF_ZB * m->tri[3 * t + b] + e);
-    /* position columns: the field rows of the node's rings */
+    /* position columns (and, with the recovered gradient, density
+     * columns): the field rows of the node's rings */
+    int wide = sim->friction.uses_gradient && sim->friction.recover;
     for (int j = 0; j < nn; j++)
         for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++)
             for (int c = 0; c < 3; c++) {
                 PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 3);
                 PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 4);
+                if (wide) PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 2);
             }
     for (int k = 0; k < nb; k++) {
         int i = m->bnd[k];
@@ -292,6 +297,31 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
                     int i = ry->ring[p];
                     for (int e = 0; e < 3; e++)
                         set(J, FF_ZB * i + e, FF_ZB * j + 3 + c,
+                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->hx[j]);
+                }
+            }
+        }
+    /* density columns of the self-propelled law with the recovered
+     * gradient: v0 at a point depends on rho two rings away, beyond the
+     * element stencil ff_assemble_coupled differentiates; the whole
+     * column (pressure, friction and density rows) by differences */
+    if (sim->friction.uses_gradient && sim->friction.recover)
+        for (int col = 0; col < ry->n_color; col++) {
+            memcpy(sim->rho_p, sim->rho_new, (size_t)nn * sizeof(double));
+            for (int j = 0; j < nn; j++)
+                if (ry->color[j] == col) {
+                    double rj = sim->rho_new[j];
+                    sim->rho_p[j] = rj + 1e-7 * rj;
+                    sim->hx[j] = sim->rho_p[j] - rj;
+                }
+            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_p, sim->x_new,
+                                     sim->u, YcLy, Fq, err));
+            for (int j = 0; j < nn; j++) {
+                if (ry->color[j] != col) continue;
+                for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++) {
+                    int i = ry->ring[p];
+                    for (int e = 0; e < 3; e++)
+                        set(J, FF_ZB * i + e, FF_ZB * j + 2,
                             (Fq[3 * i + e] - F3[3 * i + e]) / sim->hx[j]);
                 }
             }

@@ -91,6 +91,7 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     sim->Fz3 = calloc(3 * nn, sizeof(double));
     sim->Fd = calloc(3 * nn, sizeof(double));
     sim->hx = calloc(nn, sizeof(double));
+    sim->rho_p = calloc(nn, sizeof(double));
     sim->xp = calloc(2 * nn, sizeof(double));
     sim->up = calloc(2 * nn, sizeof(double));
     sim->v_step = calloc(2 * nn, sizeof(double));
@@ -115,7 +116,7 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
         !sim->rho_old || !sim->x_new || !sim->rho_new || !sim->v_it ||
         !sim->g_it || !sim->R || !sim->g_node || !sim->b_rho || !sim->dz ||
         !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok || !sim->dist || !sim->grho ||
-        !sim->Fp || !sim->Fz3 || !sim->Fd || !sim->hx || !sim->xp || !sim->up)
+        !sim->Fp || !sim->Fz3 || !sim->Fd || !sim->hx || !sim->rho_p || !sim->xp || !sim->up)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
     for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
@@ -159,7 +160,7 @@ void ff_sim_free(ff_sim *sim)
     free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->grho); free(sim->v_it); free(sim->g_it);
     free(sim->R); free(sim->g_node); free(sim->b_rho); free(sim->dz);
     free(sim->v_step); free(sim->R_rho); free(sim->Fz); free(sim->z_ok);
-    free(sim->Fp); free(sim->Fz3); free(sim->Fd); free(sim->hx); free(sim->xp); free(sim->up);
+    free(sim->Fp); free(sim->Fz3); free(sim->Fd); free(sim->hx); free(sim->rho_p); free(sim->xp); free(sim->up);
     free(sim->rays.db);
     ff_coupled_free(&sim->rays);
     ff_csc_free(&sim->K);

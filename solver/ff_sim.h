@@ -94,6 +94,7 @@ typedef struct {
                                 perturbed (Jacobian)                        */
     double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
     double *hx;              /* nn: difference steps as represented        */
+    double *rho_p;           /* nn: perturbed density (Jacobian)           */
     double *R, *load;        /* 2 nn each: residual, edge load             */
     double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
     double *u;               /* 2 nn mesh velocity                         */

@@ -1,11 +1,13 @@
 /* The coupled step's Jacobian against central differences of its residual,
  * column by column, on the CI mesh (h 0.12, h_edge 0.04), alpha = 1, in a
  * developed flow (20 steps of dt 0.1 from rest), at dt = 16 and dt = 1e3,
- * for uniform, stick-slip and self-propelled friction (v0 on every cell,
- * element gradient).  Columns: a sample of velocity, density and position
+ * for uniform, stick-slip and self-propelled friction (v0 on every cell
+ * with the element gradient; v0 in the band with the recovered gradient).  Columns: a sample of velocity, density and position
  * columns of interior and edge nodes, and the four global unknowns
  * (sigma, Yc, Ly).  The largest relative column error
- * |J e_j - dF/dz_j| / |dF/dz_j| (max norms) per kind must be below 1e-6. */
+ * |J e_j - dF/dz_j| / |dF/dz_j| (max norms) per kind must be below 1e-6,
+ * except the position columns of the band law (measured 2.2e-4: the
+ * distance to the edge is left out of the matrix, see below). */
 #include "tutil.h"
 
 static const char *ini =
@@ -105,12 +107,20 @@ static void test_jacobian(void **state)
     const char *pr[] = {"model.friction=propelled", "friction.beta=1",
                         "friction.recover=0", "friction.band=1e-6",
                         "friction.transition=1e-6", NULL};
+    const char *prr[] = {"model.friction=propelled", "friction.beta=1",
+                         "friction.recover=1", NULL};
     double e[4];
     double dts[] = {16, 1e3};
     for (int k = 0; k < 2; k++) {
         assert_true(check("uniform", uni, dts[k], e) < 1e-6);
         assert_true(check("stickslip", ss, dts[k], e) < 1e-6);
         assert_true(check("propelled", pr, dts[k], e) < 1e-6);
+        /* v0 in the band: chi(d) needs the distance d to the edge, which a
+         * move of an edge node changes beyond the node's rings; the matrix
+         * leaves that out, so only the position columns are inexact */
+        check("prop.band", prr, dts[k], e);
+        assert_true(e[0] < 1e-6 && e[1] < 1e-6 && e[3] < 1e-6);
+        assert_true(e[2] < 1e-3);
     }
 }
 
