@@ -118,6 +118,30 @@ int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
     return FF_OK;
 }
 
+/* The kinematic row of edge node k (position i, neighbours ip, im):
+ * G_k = w . N / |N^n|, w = x_i^{n+1} - x_i^n - dt v_i, N the chord normal
+ * rot(x_ip - x_im) at the new positions, |N^n| its length at the old ones
+ * (a fixed scale, so that the row is linear in w). */
+typedef struct {
+    int i, ip, im;
+    double N[2], No, w[2];
+} ff_kin;
+
+static void kinematic(const ff_mesh *m, const double *x_new, const double *z,
+                      double dt, int k, ff_kin *q)
+{
+    int nb = m->nb;
+    q->i = m->bnd[k];
+    q->ip = m->bnd[(k + 1) % nb];
+    q->im = m->bnd[(k + nb - 1) % nb];
+    const double *v = z + FF_ZB * q->i;
+    q->N[0] = x_new[2 * q->ip + 1] - x_new[2 * q->im + 1];
+    q->N[1] = -(x_new[2 * q->ip] - x_new[2 * q->im]);
+    q->No = hypot(m->x[2 * q->ip] - m->x[2 * q->im], m->x[2 * q->ip + 1] - m->x[2 * q->im + 1]);
+    q->w[0] = x_new[2 * q->i] - m->x[2 * q->i] - dt * v[0];
+    q->w[1] = x_new[2 * q->i + 1] - m->x[2 * q->i + 1] - dt * v[1];
+}
+
 /* The motion rows of F (entries 5i+3, 5i+4 and the four global rows). */
 static void motion_rows(ff_sim *sim, double dt, const double *z,
                         const double *x_new, double *F)
@@ -129,28 +153,18 @@ static void motion_rows(ff_sim *sim, double dt, const double *z,
     /* (L y)_i on interior rows: int grad phi_i . grad y on the reference */
     for (int t = 0; t < r->nt; t++) {
         const int *tn = r->tri + 3 * t;
-        double g[3][2];
-        double A = ff_p1_gradients(r->x + 2 * tn[0], r->x + 2 * tn[1],
-                                   r->x + 2 * tn[2], g);
-        for (int a = 0; a < 3; a++) {
-            if (r->bpos[tn[a]] >= 0) continue;
+        const double *kl = sim->rays.klap + 9 * t;
+        for (int a = 0; a < 3; a++)
             for (int b = 0; b < 3; b++) {
-                double k = A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]);
-                F[FF_ZB * tn[a] + 3] += k * z[FF_ZB * tn[b] + 3];
-                F[FF_ZB * tn[a] + 4] += k * z[FF_ZB * tn[b] + 4];
+                F[FF_ZB * tn[a] + 3] += kl[3 * a + b] * z[FF_ZB * tn[b] + 3];
+                F[FF_ZB * tn[a] + 4] += kl[3 * a + b] * z[FF_ZB * tn[b] + 4];
             }
-        }
     }
     for (int k = 0; k < nb; k++) {
-        int i = m->bnd[k], ip = m->bnd[(k + 1) % nb], im = m->bnd[(k + nb - 1) % nb];
-        const double *v = z + FF_ZB * i;
-        double N[2] = {x_new[2 * ip + 1] - x_new[2 * im + 1],
-                       -(x_new[2 * ip] - x_new[2 * im])};
-        double No = hypot(m->x[2 * ip] - m->x[2 * im], m->x[2 * ip + 1] - m->x[2 * im + 1]);
-        double w[2] = {x_new[2 * i] - m->x[2 * i] - dt * v[0],
-                       x_new[2 * i + 1] - m->x[2 * i + 1] - dt * v[1]};
-        F[FF_ZB * i + 3] = (w[0] * N[0] + w[1] * N[1]) / No;
-        F[FF_ZB * i + 4] = -d[2 * k + 1] * v[3] + d[2 * k] * v[4];
+        ff_kin q;
+        kinematic(m, x_new, z, dt, k, &q);
+        F[FF_ZB * q.i + 3] = (q.w[0] * q.N[0] + q.w[1] * q.N[1]) / q.No;
+        F[FF_ZB * q.i + 4] = -d[2 * k + 1] * z[FF_ZB * q.i + 3] + d[2 * k] * z[FF_ZB * q.i + 4];
     }
     double C[2];
     int kmin, kmax;
@@ -374,37 +388,29 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
     const double *d = sim->rays.ray;
     for (int t = 0; t < r->nt; t++) {
         const int *tn = r->tri + 3 * t;
-        double g[3][2];
-        double A = ff_p1_gradients(r->x + 2 * tn[0], r->x + 2 * tn[1],
-                                   r->x + 2 * tn[2], g);
+        const double *kl = sim->rays.klap + 9 * t;
         for (int a = 0; a < 3; a++) {
             if (r->bpos[tn[a]] >= 0) continue;
             for (int b = 0; b < 3; b++) {
-                double k = A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]);
-                add(J, FF_ZB * tn[a] + 3, FF_ZB * tn[b] + 3, k);
-                add(J, FF_ZB * tn[a] + 4, FF_ZB * tn[b] + 4, k);
+                add(J, FF_ZB * tn[a] + 3, FF_ZB * tn[b] + 3, kl[3 * a + b]);
+                add(J, FF_ZB * tn[a] + 4, FF_ZB * tn[b] + 4, kl[3 * a + b]);
             }
         }
     }
     for (int k = 0; k < nb; k++) {
-        int i = m->bnd[k], ip = m->bnd[(k + 1) % nb], im = m->bnd[(k + nb - 1) % nb];
-        const double *v = z + FF_ZB * i;
-        double N[2] = {x_new[2 * ip + 1] - x_new[2 * im + 1],
-                       -(x_new[2 * ip] - x_new[2 * im])};
-        double No = hypot(m->x[2 * ip] - m->x[2 * im], m->x[2 * ip + 1] - m->x[2 * im + 1]);
-        double w[2] = {x_new[2 * i] - m->x[2 * i] - dt * v[0],
-                       x_new[2 * i + 1] - m->x[2 * i + 1] - dt * v[1]};
-        int row = FF_ZB * i + 3;
+        ff_kin q;
+        kinematic(m, x_new, z, dt, k, &q);
+        int i = q.i, row = FF_ZB * i + 3;
         for (int c = 0; c < 2; c++) {
-            add(J, row, FF_ZB * i + c, -dt * N[c] / No);
-            add(J, row, FF_ZB * i + 3 + c, N[c] / No);
-            add(J, row, G + c, N[c] / No);
+            add(J, row, FF_ZB * i + c, -dt * q.N[c] / q.No);
+            add(J, row, FF_ZB * i + 3 + c, q.N[c] / q.No);
+            add(J, row, G + c, q.N[c] / q.No);
         }
         /* N = rot(x_{k+1} - x_{k-1}), rot(a) = (a_y, -a_x) */
-        add(J, row, FF_ZB * ip + 3, -w[1] / No);
-        add(J, row, FF_ZB * ip + 4, w[0] / No);
-        add(J, row, FF_ZB * im + 3, w[1] / No);
-        add(J, row, FF_ZB * im + 4, -w[0] / No);
+        add(J, row, FF_ZB * q.ip + 3, -q.w[1] / q.No);
+        add(J, row, FF_ZB * q.ip + 4, q.w[0] / q.No);
+        add(J, row, FF_ZB * q.im + 3, q.w[1] / q.No);
+        add(J, row, FF_ZB * q.im + 4, -q.w[0] / q.No);
         add(J, FF_ZB * i + 4, FF_ZB * i + 3, -d[2 * k + 1]);
         add(J, FF_ZB * i + 4, FF_ZB * i + 4, d[2 * k]);
     }
@@ -456,9 +462,21 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
     int wide = sim->friction.uses_gradient && sim->friction.recover;
     ry->ray = malloc(sizeof *ry->ray * 2 * (size_t)nb);
     ry->color = malloc(sizeof *ry->color * (size_t)nn);
-    if (!ry->ray || !ry->color)
+    ry->klap = malloc(sizeof *ry->klap * 9 * (size_t)m->nt);
+    if (!ry->ray || !ry->color || !ry->klap)
         return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
     polygon_centroid(m, m->x, ry->c);
+    /* P1 stiffness on the reference mesh (exact: constant gradients) */
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double g[3][2], *kl = ry->klap + 9 * t;
+        double A = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
+                                   m->x + 2 * tn[2], g);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                kl[3 * a + b] = m->bpos[tn[a]] >= 0 ? 0.0
+                    : A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]);
+    }
     for (int k = 0; k < nb; k++) {
         const double *x = m->x + 2 * m->bnd[k];
         double e[2] = {x[0] - ry->c[0], x[1] - ry->c[1]}, L = hypot(e[0], e[1]);
@@ -537,5 +555,6 @@ void ff_coupled_recentre(ff_sim *sim)
 void ff_coupled_free(ff_rays *ry)
 {
     free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color);
+    free(ry->klap);
     memset(ry, 0, sizeof *ry);
 }

@@ -56,6 +56,9 @@ typedef struct {
     int *color;      /* nn: colour of node j; nodes of one colour have
                         disjoint rings                                     */
     int n_color;
+    double *klap;    /* 9 nt: element stiffness int grad phi_a . grad phi_b
+                        on the reference mesh, row a zeroed where node a is
+                        on the edge (the harmonic-extension rows)          */
     double *db;      /* 2 nb scratch (ff_mesh_velocity)                    */
 } ff_rays;
 
