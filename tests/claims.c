@@ -55,15 +55,21 @@ int claims_run(const char *tsv, claims_eval eval)
         perror(tsv);
         return -1;
     }
-    char line[2048];
+    char line[8192];
     int fails = 0, lineno = 0;
     printf("%-22s %14s %12s  %s\n", "claim", "measured", "tolerance", "verdict");
     while (fgets(line, sizeof line, cf)) {
         lineno++;
         if (line[0] == '#' || line[0] == '\n') continue;
-        char *field[8] = {0};
+        if (!strchr(line, '\n') && !feof(cf)) {
+            fprintf(stderr, "%s:%d: line longer than %zu bytes\n", tsv, lineno,
+                    sizeof line - 2);
+            fclose(cf);
+            return -1;
+        }
+        char *field[9] = {0};
         int nf = 0;
-        for (char *p = strtok(line, "\t\n"); p && nf < 8; p = strtok(NULL, "\t\n"))
+        for (char *p = strtok(line, "\t\n"); p && nf < 9; p = strtok(NULL, "\t\n"))
             field[nf++] = p;
         if (nf < 7) {
             fprintf(stderr, "%s:%d: expected 7 tab-separated fields\n", tsv, lineno);
@@ -77,10 +83,16 @@ int claims_run(const char *tsv, claims_eval eval)
             fclose(cf);
             return -1;
         }
-        const char *verdict = !strncmp(field[6], "DISAGREES", 9) ? "DISAGREES"
-                              : pass && isfinite(m)            ? "PASS"
-                                                               : "FAIL";
-        if (!strcmp(verdict, "FAIL")) fails++;
+        /* CHECK: the claim must hold.  DISAGREES: the converged result
+         * contradicts it (evidence in the file); if the claim starts to hold
+         * the file is stale, which fails too. */
+        int disagrees = !strncmp(field[6], "DISAGREES", 9);
+        const char *verdict = !isfinite(m) ? "FAIL (no measurement)"
+                              : disagrees && pass ? "FAIL (holds now: DISAGREES is stale)"
+                              : disagrees         ? "DISAGREES"
+                              : pass              ? "PASS"
+                                                  : "FAIL";
+        if (!strncmp(verdict, "FAIL", 4)) fails++;
         printf("%-22s %14.4g %12.4g  %s\n", field[0], m, atof(field[4]), verdict);
     }
     fclose(cf);

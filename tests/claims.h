@@ -2,9 +2,11 @@
  * (paper/claims_*.tsv) lists the paper's trends, one per line, seven tab-
  * separated fields: id, where in the paper, the claim, the quantity we
  * measure, tolerance, why that tolerance, status (CHECK: must pass;
- * DISAGREES: contradicted by a converged result, evidence given; reported,
- * not failed).  The figure's program supplies one evaluator that knows every
- * id of its file. */
+ * DISAGREES: contradicted by a converged result, reported, not failed, but
+ * failed if the claim holds again, so that the file cannot go stale), and
+ * for DISAGREES an eighth field with the evidence.  The evaluator's pass
+ * means "the paper's statement holds at full strength"; the figure's
+ * program supplies one evaluator that knows every id of its file. */
 #ifndef CLAIMS_H
 #define CLAIMS_H
 

@@ -92,7 +92,7 @@ static double rear(const snapshot *s)
 }
 
 static snapshot lo, hi;
-static int n01, n04, a025, a1;
+static int a1;
 
 static int eval(const char *id, double tol, double *m, int *pass)
 {
@@ -112,9 +112,25 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *m = s;
         *pass = fabs(s + 0.8) <= tol;
     } else if (!strcmp(id, "E_nu_fourfold") || !strcmp(id, "E_alpha_fourfold")) {
-        int a = id[2] == 'n' ? n01 : a025, b = id[2] == 'n' ? n04 : a1;
+        /* every pair of curves of the panel four-fold apart in the one
+         * parameter and equal in the other, at every common zeta */
+        int by_nu = id[2] == 'n', pairs = 0;
         *m = 1e300;
-        for (int i = 0; i < cs[a].n; i++) *m = fmin(*m, cs[b].E[i] / cs[a].E[i]);
+        for (int a = 0; a < nc; a++)
+            for (int b = 0; b < nc; b++) {
+                double pa = by_nu ? cs[a].nu : cs[a].alpha, pb = by_nu ? cs[b].nu : cs[b].alpha;
+                double qa = by_nu ? cs[a].alpha : cs[a].nu, qb = by_nu ? cs[b].alpha : cs[b].nu;
+                if (!(fabs(pb - 4 * pa) < 1e-9 * pb && fabs(qa - qb) < 1e-9)) continue;
+                double lo_r = 1e300;
+                for (int i = 0; i < cs[a].n && i < cs[b].n; i++)
+                    if (cs[a].conv[i] && cs[b].conv[i])
+                        lo_r = fmin(lo_r, cs[b].E[i] / cs[a].E[i]);
+                printf("  %s: E(%s) / E(%s) >= %.4g over zeta\n", id, cs[b].name,
+                       cs[a].name, lo_r);
+                *m = fmin(*m, lo_r);
+                pairs++;
+            }
+        if (!pairs) *m = NAN;
         *pass = *m > tol;
     } else if (!strcmp(id, "E_range_ncc") || !strcmp(id, "V_range_ncc")) {
         int isV = id[0] == 'V';
@@ -164,9 +180,6 @@ int main(int argc, char **argv)
     }
     hid_t f = panel_open(argv[2]);
     nc = panel_curves(f, argv[2], cs);
-    n01 = need(panel_find(cs, nc, 0.1, 0.5), "nu 0.1 alpha 0.5");
-    n04 = need(panel_find(cs, nc, 0.4, 0.5), "nu 0.4 alpha 0.5");
-    a025 = need(panel_find(cs, nc, 0.2, 0.25), "nu 0.2 alpha 0.25");
     a1 = need(panel_find(cs, nc, 0.2, 1.0), "nu 0.2 alpha 1");
     panel_snapshot(f, argv[2], cs[a1].name, 0, &lo);
     panel_snapshot(f, argv[2], cs[a1].name, 1, &hi);

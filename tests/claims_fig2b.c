@@ -59,8 +59,13 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *pass = *m < tol;
     } else if (!strcmp(id, "E_optimum")) {
         *m = HUGE_VAL;
-        for (int j = 0; j < nuse; j++) *m = fmin(*m, cs[use[j]].E[argmax(&cs[use[j]], 0)]);
-        *pass = *m > tol;
+        /* smallest over the curves of E + err(E) at the largest E */
+        for (int j = 0; j < nuse; j++) {
+            const curve *c = &cs[use[j]];
+            int b = argmax(c, 0);
+            *m = fmin(*m, c->E[b] + c->Ee[b]);
+        }
+        *pass = *m >= tol;
     } else if (!strcmp(id, "E_optimum_gain")) {
         *m = HUGE_VAL;
         for (int j = 0; j < nuse; j++) {

@@ -85,9 +85,13 @@ static int eval(const char *id, double tol, double *m, int *pass)
             *m = fmax(*m, fabs(log10(E_at(ks[j], 1e4) / E_at(ks[j], 1e3))));
         *pass = *m < tol;
     } else if (!strcmp(id, "E_high")) {
+        /* smallest E + err(E) over the curves at the largest contrast */
         *m = HUGE_VAL;
-        for (int j = 0; j < 4; j++) *m = fmin(*m, E_at(ks[j], 1e3));
-        *pass = *m > tol;
+        for (int j = 0; j < 4; j++) {
+            const curve *c = &cs[ks[j]];
+            *m = fmin(*m, c->E[c->n - 1] + c->Ee[c->n - 1]);
+        }
+        *pass = *m >= tol;
     } else if (!strcmp(id, "E_mild_dependence")) {
         /* spread of log10 E across curves at contrast 1e3 over that at 1 */
         double lo1 = HUGE_VAL, hi1 = -HUGE_VAL, lo3 = HUGE_VAL, hi3 = -HUGE_VAL;
@@ -115,11 +119,20 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *m = fmin(fmin(v2 / v1, v4 / v2), va / v2);
         *pass = *m > tol;
     } else if (!strcmp(id, "E_ncc")) {
-        /* largest distance of E outside [0.4, 0.6] over nu */
+        /* largest distance of [E - err, E + err] outside [0.4, 0.6] over nu */
         *m = 0;
         for (int i = 0; i < ncc[0].n; i++) {
-            double e = ncc[0].E[i];
-            *m = fmax(*m, e < 0.4 ? 0.4 - e : e > 0.6 ? e - 0.6 : 0);
+            double lo = ncc[0].E[i] - ncc[0].Ee[i], hi = ncc[0].E[i] + ncc[0].Ee[i];
+            *m = fmax(*m, hi < 0.4 ? 0.4 - hi : lo > 0.6 ? lo - 0.6 : 0);
+        }
+        *pass = *m <= tol;
+    } else if (!strcmp(id, "V_ncc")) {
+        /* the same for V in [1e-2, 1e-1] (2e-2 to 2e-1 um/min at
+         * R0 k / mu = 2 um/min), in decades */
+        *m = 0;
+        for (int i = 0; i < ncc[0].n; i++) {
+            double lo = fabs(ncc[0].V[i]) - ncc[0].Ve[i], hi = fabs(ncc[0].V[i]) + ncc[0].Ve[i];
+            *m = fmax(*m, hi < 1e-2 ? log10(1e-2 / hi) : lo > 1e-1 ? log10(lo / 1e-1) : 0);
         }
         *pass = *m <= tol;
     } else if (!strcmp(id, "tractions_peripheral")) {

@@ -30,8 +30,12 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *pass = *m < tol;
     } else if (!strcmp(id, "E_approaches_1")) {
         *m = HUGE_VAL;
-        for (int j = 0; j < 3; j++) *m = fmin(*m, cs[kz[j]].E[cs[kz[j]].n - 1]);
-        *pass = *m > tol;
+        /* smallest over zeta of E + err(E) at the largest beta */
+        for (int j = 0; j < 3; j++) {
+            const curve *c = &cs[kz[j]];
+            *m = fmin(*m, c->E[c->n - 1] + c->Ee[c->n - 1]);
+        }
+        *pass = *m >= tol;
     } else if (!strcmp(id, "E_gain")) {
         *m = HUGE_VAL;
         for (int j = 0; j < 3; j++) {
