@@ -14,7 +14,7 @@
 #include <hdf5.h>
 
 #define MAXC 32
-#define MAXN 128
+#define MAXN 256
 
 typedef struct {
     char name[64], label[128];

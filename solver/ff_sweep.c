@@ -57,6 +57,7 @@ static int on_foreign(void *ctx, const char *section, const char *name,
                 return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.logspace: need "
                                   "'log10(first) log10(last) count'", file, line);
             w->n_values = (int)a[2];
+            w->log = 1;
             for (int i = 0; i < w->n_values; i++)
                 w->values[i] = pow(10.0, w->n_values == 1 ? a[0] :
                                    a[0] + (a[1] - a[0]) * i / (w->n_values - 1));
@@ -74,6 +75,36 @@ static int on_foreign(void *ctx, const char *section, const char *name,
                                   is_order ? "0" : "1 (or 0: no error estimate)");
             if (!strcmp(name, "order")) w->order = x;
             else w->coarsen = x;
+            return FF_OK;
+        }
+        if (!strcmp(name, "refine") || !strcmp(name, "refine_min") ||
+            !strcmp(name, "optimum_tol") || !strcmp(name, "max_added")) {
+            char *end;
+            double x = strtod(value, &end);
+            int is_count = !strcmp(name, "max_added");
+            if (*end || !isfinite(x) || x < 0 || (!strcmp(name, "optimum_tol") && x == 0) ||
+                (is_count && (x != floor(x) || x > FF_SWEEP_MAX_VALUES)))
+                return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.%s: '%s' must be "
+                                  "%s", file, line, name, value,
+                                  is_count ? "a whole number from 0 to 128"
+                                           : "a number >= 0 (optimum_tol > 0)");
+            if (!strcmp(name, "refine")) w->refine = x;
+            else if (!strcmp(name, "refine_min")) w->refine_min = x;
+            else if (!strcmp(name, "optimum_tol")) w->optimum_tol = x;
+            else w->max_added = (int)x;
+            return FF_OK;
+        }
+        if (!strcmp(name, "optimum")) {
+            char buf[128], *save, *tok;
+            snprintf(buf, sizeof buf, "%s", value);
+            w->optimum = 0;
+            for (tok = strtok_r(buf, " \t,", &save); tok; tok = strtok_r(NULL, " \t,", &save)) {
+                if (!strcmp(tok, "E")) w->optimum |= 1;
+                else if (!strcmp(tok, "V")) w->optimum |= 2;
+                else if (strcmp(tok, "none"))
+                    return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.optimum: '%s' "
+                                      "is not E, V or none", file, line, tok);
+            }
             return FF_OK;
         }
         return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.%s: unknown key", file,
@@ -129,6 +160,9 @@ int ff_sweep_load(ff_sweep *w, ff_scene *s, const char *path, ff_err *err)
     memset(w, 0, sizeof *w);
     w->coarsen = sqrt(2.0);
     w->order = 1.0;
+    w->refine_min = 0.02;
+    w->optimum_tol = 0.005;
+    w->max_added = 40;
     sweep_ctx c = {w, 0};
     FF_TRY(ff_scene_load_with(s, path, NULL, 0, on_foreign, &c, err));
     if (!w->param[0])

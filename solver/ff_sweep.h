@@ -4,7 +4,17 @@
  *                  logspace = log10(first) log10(last) count;
  *                  coarsen = mesh factor of the error-estimate solve
  *                  (> 1; 0: no coarse solve and no error estimate);
- *                  order = convergence order used to extrapolate it
+ *                  order = convergence order used to extrapolate it;
+ *                  refine = fraction of the curve's ranges of log10 E and
+ *                  of V above which a point is inserted between two
+ *                  neighbours (0: no refinement, the default);
+ *                  refine_min = smallest spacing refinement makes
+ *                  (decades for logspace, else parameter units);
+ *                  optimum = E and/or V: locate the interior maximum of E
+ *                  and/or of |V| by Brent's method (none: the default);
+ *                  optimum_tol = final bracket of that search (same units);
+ *                  max_added = points refinement, and each search, may add
+ *                  (ff_adapt.h for the algorithm)
  *   [curve NAME]   section.key = value overrides for one curve; label;
  *                  snapshots = values whose fields are written (at most
  *                  FF_SWEEP_MAX_SNAP), and/or the word best: the converged
@@ -38,6 +48,11 @@ typedef struct {
     int n_values;
     double coarsen;                    /* > 1, or 0: no estimate */
     double order;                      /* > 0                  */
+    int log;                           /* values from logspace */
+    double refine, refine_min;         /* ff_adapt_opts        */
+    int optimum;                       /* bit 0: E, bit 1: |V| */
+    double optimum_tol;
+    int max_added;
     ff_curve curves[FF_SWEEP_MAX_CURVES];
     int n_curves;
 } ff_sweep;

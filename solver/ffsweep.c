@@ -30,6 +30,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "ff_adapt.h"
 #include "ff_h5.h"
 #include "ff_sim.h"
 #include "ff_snap.h"
@@ -49,123 +50,200 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/* Snapshot K of a curve: the fields (ff_snap.h) plus the swept value, its
- * index i in the sweep, whether it converged and whether it is the curve's
- * point of largest E. */
-static int write_snapshot(ff_h5 *h, const char *curve, int k, int i,
-                          double value, int converged, int best, ff_sim *sim,
-                          ff_err *err)
+/* Snapshot K of a curve: the fields (ff_snap.h) plus the swept value,
+ * whether it converged and whether it is the curve's point of largest E
+ * (its index in the sorted curve is written when the curve is complete). */
+static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
+                          int converged, int best, ff_sim *sim, ff_err *err)
 {
     char g[160];
     snprintf(g, sizeof g, "%s/snap_%d", curve, k);
     FF_TRY(ff_snap_write(h, g, sim, err));
     FF_TRY(ff_h5_attr_real(h, g, "value", value, err));
-    FF_TRY(ff_h5_attr_int(h, g, "index", i, err));
     FF_TRY(ff_h5_attr_int(h, g, "converged", converged, err));
     return ff_h5_attr_real(h, g, "best", best, err);
 }
 
-/* The converged state of largest E met so far along a curve. */
+/* One pass along a curve (the panel's mesh, or the coarse one): the live
+ * simulation, the steady state of every point solved, so that a point can
+ * continue from any earlier one, and the points' results in solve order. */
 typedef struct {
-    int i;          /* its index in the sweep, -1: none yet */
-    double E;
-    double *x, *v, *rho;
-} best_state;
+    ff_scene *s;
+    const ff_sweep *w;
+    const ff_curve *cv;
+    ff_sim sim;
+    int live;          /* sim is initialised                              */
+    int last;          /* the point whose state sim holds, -1: none        */
+    size_t stride;     /* doubles per stored state: x, v, rho, Vf          */
+    double *state;     /* FF_ADAPT_MAX states                              */
+    double res[NCOL][FF_ADAPT_MAX];
+    ff_adapt_curve pts;
+    int snap_of[FF_ADAPT_MAX]; /* snapshot number of point k, -1: none     */
+    int n_snap;
+    char *reasons;
+    size_t rlen;
+    const char *tag;
+    ff_h5 *h;          /* snapshots are written when not NULL              */
+    double t0;
+    int tty, planned;
+} pass;
 
-static int best_keep(best_state *b, const ff_sim *sim, int i, ff_err *err)
+static void pass_store(pass *p, int k)
 {
+    ff_sim *sim = &p->sim;
     size_t nn = (size_t)sim->mesh.nn;
-    if (!b->x) {
-        b->x = malloc(5 * nn * sizeof(double));
-        if (!b->x) return ff_err_set(err, FF_ENOMEM, "best snapshot: out of memory");
-        b->v = b->x + 2 * nn;
-        b->rho = b->v + 2 * nn;
+    double *q = p->state + (size_t)k * p->stride;
+    memcpy(q, sim->mesh.x, 2 * nn * sizeof *q);
+    memcpy(q + 2 * nn, sim->v, 2 * nn * sizeof *q);
+    memcpy(q + 4 * nn, sim->rho, nn * sizeof *q);
+    q[5 * nn] = sim->Vf;
+}
+
+static void pass_restore(pass *p, int k)
+{
+    ff_sim *sim = &p->sim;
+    size_t nn = (size_t)sim->mesh.nn;
+    const double *q = p->state + (size_t)k * p->stride;
+    memcpy(sim->mesh.x, q, 2 * nn * sizeof *q);
+    memcpy(sim->v, q + 2 * nn, 2 * nn * sizeof *q);
+    memcpy(sim->rho, q + 4 * nn, nn * sizeof *q);
+    sim->Vf = q[5 * nn];
+    ff_coupled_recentre(sim);
+    ff_diag_compute(sim, sim->rho, 0.0);
+    p->last = k;
+}
+
+/* ff_adapt_solve: the steady state at swept value x, continued from point
+ * `from` (-1: from the rest state of a fresh simulation). */
+static int pass_solve(void *ctx, double x, int from, double *V, double *E,
+                      int *converged, ff_err *err)
+{
+    pass *p = ctx;
+    const ff_sweep *w = p->w;
+    int k = p->pts.n;
+    if (k >= FF_ADAPT_MAX)
+        return ff_err_set(err, FF_EINPUT, "curve %s: more than %d points",
+                          p->cv->name, FF_ADAPT_MAX);
+    char set[128];
+    snprintf(set, sizeof set, "%s=%.17g", w->param, x);
+    FF_TRY(ff_scene_set(p->s, set, err));
+    if (from < 0 && p->live) {
+        ff_sim_free(&p->sim);
+        p->live = 0;
     }
-    memcpy(b->x, sim->mesh.x, 2 * nn * sizeof(double));
-    memcpy(b->v, sim->v, 2 * nn * sizeof(double));
-    memcpy(b->rho, sim->rho, nn * sizeof(double));
-    b->i = i;
-    b->E = sim->diag.E;
+    if (!p->live) {
+        FF_TRY(ff_sim_init(&p->sim, p->s, err));
+        p->live = 1;
+        p->last = -1;
+        if (!p->state) {
+            p->stride = 5 * (size_t)p->sim.mesh.nn + 1;
+            p->state = malloc(FF_ADAPT_MAX * p->stride * sizeof *p->state);
+            if (!p->state) return ff_err_set(err, FF_ENOMEM, "ffsweep: out of memory");
+        }
+    } else {
+        FF_TRY(ff_sim_update_model(&p->sim, err));
+    }
+    if (from >= 0 && from != p->last) pass_restore(p, from);
+    ff_steady_report rep;
+    FF_TRY(ff_steady_solve(&p->sim, &rep, err));
+    ff_sim *sim = &p->sim;
+    double row[NCOL] = {sim->diag.V, sim->diag.E, rep.converged, rep.steps,
+                        rep.rejected, rep.iters, rep.factorizations, rep.wall,
+                        rep.res_rho, rep.res_shape, rep.res_V};
+    for (int c = 0; c < NCOL; c++) p->res[c][k] = row[c];
+    if (!rep.converged) {
+        size_t n = strlen(p->reasons);
+        snprintf(p->reasons + n, p->rlen - n, "%s %s = %g: %s\n", p->tag,
+                 w->param, x, rep.reason);
+    }
+    pass_store(p, k);
+    p->last = k;
+    const ff_curve *cv = p->cv;
+    int want = p->h && cv->snap_all;
+    for (int j = 0; p->h && j < cv->n_snap; j++)
+        want |= fabs(cv->snap[j] - x) <= 1e-9 * fabs(cv->snap[j]);
+    p->snap_of[k] = -1;
+    if (want) {
+        p->snap_of[k] = p->n_snap;
+        FF_TRY(write_snapshot(p->h, cv->name, p->n_snap++, x, rep.converged, 0,
+                              sim, err));
+    }
+    if (p->tty) {
+        double el = now() - p->t0;
+        fprintf(stderr, "\rffsweep %s %s: %d points (%d planned), %.0f s   ",
+                cv->name, p->tag, k + 1, p->planned, el);
+    }
+    *V = sim->diag.V;
+    *E = sim->diag.E;
+    *converged = rep.converged;
     return FF_OK;
 }
 
-/* Steady states along the curve; res[NCOL][n] filled; snapshots written
- * when h is not NULL. */
-static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
-                     double res[NCOL][FF_SWEEP_MAX_VALUES], char *reasons,
-                     size_t rlen, ff_h5 *h, const char *tag, ff_err *err)
+static void pass_free(pass *p)
 {
-    ff_sim sim;
-    int live = 0, snap = 0;
-    best_state best = {-1, -HUGE_VAL, NULL, NULL, NULL};
-    double t0 = now();
-    int tty = isatty(2);
-    for (int i = 0; i < w->n_values; i++) {
-        char set[128];
-        snprintf(set, sizeof set, "%s=%.17g", w->param, w->values[i]);
-        FF_TRY(ff_scene_set(s, set, err));
-        if (!live) {
-            FF_TRY(ff_sim_init(&sim, s, err));
-            live = 1;
-        } else {
-            FF_TRY(ff_sim_update_model(&sim, err));
-        }
-        ff_steady_report rep;
-        int rc = ff_steady_solve(&sim, &rep, err);
-        if (rc) {
-            ff_sim_free(&sim);
-            return rc;
-        }
-        double row[NCOL] = {sim.diag.V, sim.diag.E, rep.converged, rep.steps,
-                            rep.rejected, rep.iters, rep.factorizations, rep.wall,
-                            rep.res_rho, rep.res_shape, rep.res_V};
-        for (int c = 0; c < NCOL; c++) res[c][i] = row[c];
-        if (!rep.converged) {
-            size_t n = strlen(reasons);
-            snprintf(reasons + n, rlen - n, "%s %s = %g: %s\n", tag, w->param,
-                     w->values[i], rep.reason);
-        }
-        int want = h && cv->snap_all;
-        for (int k = 0; h && k < cv->n_snap; k++)
-            want |= fabs(cv->snap[k] - w->values[i]) <= 1e-9 * fabs(cv->snap[k]);
-        if (want)
-            FF_TRY(write_snapshot(h, cv->name, snap++, i, w->values[i],
-                                  rep.converged, 0, &sim, err));
-        if (h && cv->snap_best && rep.converged && sim.diag.E > best.E)
-            FF_TRY(best_keep(&best, &sim, i, err));
-        if (tty) {
-            double el = now() - t0;
-            fprintf(stderr, "\rffsweep %s %s: %d/%d points, %.0f s elapsed, "
-                    "~%.0f s left   ", cv->name, tag, i + 1, w->n_values, el,
-                    el / (i + 1) * (w->n_values - i - 1));
-        }
-        if (!rep.converged) { /* restart the next point from rest */
-            ff_sim_free(&sim);
-            live = 0;
-        }
+    if (p->live) ff_sim_free(&p->sim);
+    p->live = 0;
+    free(p->state);
+    p->state = NULL;
+}
+
+/* Solve the values x[0..n-1] in order, each continued from the previous
+ * one when that converged, else from rest; origins as given. */
+static int pass_list(pass *p, const double *x, const int *origin, int n,
+                     ff_err *err)
+{
+    for (int i = 0; i < n; i++) {
+        int from = p->pts.n > 0 && p->pts.conv[p->pts.n - 1] ? p->pts.n - 1 : -1;
+        double V, E;
+        int conv;
+        int k = p->pts.n;
+        FF_TRY(pass_solve(p, x[i], from, &V, &E, &conv, err));
+        p->pts.x[k] = x[i];
+        p->pts.V[k] = V;
+        p->pts.E[k] = E;
+        p->pts.conv[k] = conv;
+        p->pts.origin[k] = origin ? origin[i] : FF_ADAPT_GRID;
+        p->pts.n++;
     }
-    if (tty) fprintf(stderr, "\n");
-    int rc = FF_OK;
-    if (best.i >= 0) { /* the state of largest E back into a live sim */
-        char set[128];
-        snprintf(set, sizeof set, "%s=%.17g", w->param, w->values[best.i]);
-        rc = ff_scene_set(s, set, err);
-        if (!rc) rc = live ? ff_sim_update_model(&sim, err) : ff_sim_init(&sim, s, err);
-        live = live || !rc;
-        if (!rc) {
-            size_t nn = (size_t)sim.mesh.nn;
-            memcpy(sim.mesh.x, best.x, 2 * nn * sizeof(double));
-            memcpy(sim.v, best.v, 2 * nn * sizeof(double));
-            memcpy(sim.rho, best.rho, nn * sizeof(double));
-            ff_coupled_recentre(&sim);
-            ff_diag_compute(&sim, sim.rho, 0.0);
-            rc = write_snapshot(h, cv->name, snap++, best.i, w->values[best.i],
-                                1, 1, &sim, err);
-        }
+    return FF_OK;
+}
+
+/* The converged point of largest E as snapshot `best`. */
+static int pass_best(pass *p, ff_err *err)
+{
+    int b = -1;
+    for (int k = 0; k < p->pts.n; k++)
+        if (p->pts.conv[k] && (b < 0 || p->pts.E[k] > p->pts.E[b])) b = k;
+    if (b < 0) return FF_OK;
+    char set[128];
+    snprintf(set, sizeof set, "%s=%.17g", p->w->param, p->pts.x[b]);
+    FF_TRY(ff_scene_set(p->s, set, err));
+    FF_TRY(ff_sim_update_model(&p->sim, err));
+    pass_restore(p, b);
+    p->snap_of[b] = p->n_snap; /* the index attribute below */
+    FF_TRY(write_snapshot(p->h, p->cv->name, p->n_snap++, p->pts.x[b], 1, 1,
+                          &p->sim, err));
+    return FF_OK;
+}
+
+/* The fine pass: the grid, then refinement and the searches for maxima
+ * the sweep asks for (ff_adapt.h); mx[0], mx[1]: maxima of E and |V|. */
+static int run_fine(pass *p, ff_adapt_max mx[2], ff_err *err)
+{
+    const ff_sweep *w = p->w;
+    p->planned = w->n_values;
+    FF_TRY(pass_list(p, w->values, NULL, w->n_values, err));
+    ff_adapt_opts o = {w->log, w->refine, w->refine_min, w->optimum_tol,
+                       w->max_added};
+    int added = 0;
+    FF_TRY(ff_adapt_refine(&p->pts, &o, pass_solve, p, &added, err));
+    for (int which = 0; which < 2; which++) {
+        mx[which].found = 0;
+        if (!(w->optimum & (1 << which))) continue;
+        o.max_solves = w->max_added;
+        FF_TRY(ff_adapt_maximum(&p->pts, which, &o, pass_solve, p, &mx[which], err));
     }
-    free(best.x);
-    if (live) ff_sim_free(&sim);
-    return rc;
+    return FF_OK;
 }
 
 static int usage(void)
@@ -201,47 +279,99 @@ int main(int argc, char **argv)
     for (int o = 0; !rc && o < n_over; o++) rc = ff_scene_set(&s, over[o], &err);
     if (!rc && s.mode != FF_MODE_STEADY) rc = ff_scene_set(&s, "time.mode=steady", &err);
     ff_h5 *h = NULL;
-    static double fine[NCOL][FF_SWEEP_MAX_VALUES], coarse[NCOL][FF_SWEEP_MAX_VALUES];
+    static pass fine, coarse;
     static char reasons[16384];
+    ff_adapt_max mx[2] = {{0}, {0}};
+    fine = (pass){.s = &s, .w = &w, .cv = cv, .reasons = reasons,
+                  .rlen = sizeof reasons, .tag = "fine", .t0 = now(), .tty = isatty(2)};
     if (!rc) rc = ff_h5_open(&h, out, &err);
     if (!rc) rc = ff_h5_write_scene(h, &s, &err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, &err);
-    if (!rc) rc = run_curve(&s, &w, cv, fine, reasons, sizeof reasons, h, "fine", &err);
+    fine.h = h;
+    if (!rc) rc = run_fine(&fine, mx, &err);
+    if (!rc && cv->snap_best) rc = pass_best(&fine, &err);
+    if (fine.tty) fprintf(stderr, "\n");
+    pass_free(&fine);
+    /* the points in increasing value; the coarse pass solves them in that
+     * order by continuation */
+    int n = fine.pts.n, perm[FF_ADAPT_MAX], rank[FF_ADAPT_MAX];
+    static double x[FF_ADAPT_MAX], org[FF_ADAPT_MAX];
+    int orgi[FF_ADAPT_MAX];
+    ff_adapt_order(&fine.pts, perm);
+    for (int j = 0; j < n; j++) {
+        x[j] = fine.pts.x[perm[j]];
+        orgi[j] = fine.pts.origin[perm[j]];
+        org[j] = orgi[j];
+        rank[perm[j]] = j;
+    }
+    ff_scene sc = s;
     if (!rc && w.coarsen > 0) {
-        ff_scene sc = s;
         char buf[64];
+        coarse = (pass){.s = &sc, .w = &w, .cv = cv, .reasons = reasons,
+                        .rlen = sizeof reasons, .tag = "coarse", .t0 = now(),
+                        .tty = isatty(2), .planned = n};
         snprintf(buf, sizeof buf, "mesh.h=%.17g", s.h * w.coarsen);
         rc = ff_scene_set(&sc, buf, &err);
         snprintf(buf, sizeof buf, "mesh.h_edge=%.17g", s.h_edge * w.coarsen);
         if (!rc) rc = ff_scene_set(&sc, buf, &err);
-        if (!rc) rc = run_curve(&sc, &w, cv, coarse, reasons, sizeof reasons, NULL,
-                                "coarse", &err);
+        if (!rc) rc = pass_list(&coarse, x, orgi, n, &err);
+        if (coarse.tty) fprintf(stderr, "\n");
+        pass_free(&coarse);
     }
     if (!rc) {
-        int n = w.n_values;
         double f = pow(w.coarsen, w.order) - 1.0;
-        double Verr[FF_SWEEP_MAX_VALUES], Eerr[FF_SWEEP_MAX_VALUES];
-        for (int i = 0; i < n && w.coarsen > 0; i++) {
-            Verr[i] = fabs(fine[C_V][i] - coarse[C_V][i]) / f;
-            Eerr[i] = fabs(fine[C_E][i] - coarse[C_E][i]) / f;
-            fine[C_CONV][i] = fine[C_CONV][i] && coarse[C_CONV][i];
-        }
-        for (int i = 0; i < n && !(w.coarsen > 0); i++) { /* no estimate */
-            Verr[i] = Eerr[i] = 0;
-            coarse[C_V][i] = coarse[C_E][i] = NAN;
-            coarse[C_WALL][i] = coarse[C_FACT][i] = 0;
+        static double col[NCOL][FF_ADAPT_MAX], Vc[FF_ADAPT_MAX], Ec[FF_ADAPT_MAX];
+        static double wc[FF_ADAPT_MAX], fc[FF_ADAPT_MAX];
+        static double Verr[FF_ADAPT_MAX], Eerr[FF_ADAPT_MAX];
+        for (int j = 0; j < n; j++) {
+            for (int c = 0; c < NCOL; c++) col[c][j] = fine.res[c][perm[j]];
+            if (w.coarsen > 0) {
+                Vc[j] = coarse.res[C_V][j];
+                Ec[j] = coarse.res[C_E][j];
+                wc[j] = coarse.res[C_WALL][j];
+                fc[j] = coarse.res[C_FACT][j];
+                Verr[j] = fabs(col[C_V][j] - Vc[j]) / f;
+                Eerr[j] = fabs(col[C_E][j] - Ec[j]) / f;
+                col[C_CONV][j] = col[C_CONV][j] && coarse.res[C_CONV][j];
+            } else { /* no estimate */
+                Vc[j] = Ec[j] = NAN;
+                wc[j] = fc[j] = Verr[j] = Eerr[j] = 0;
+            }
         }
         const char *g = cv->name;
-        rc = ff_h5_write_array(h, g, "value", w.values, n, 1, &err);
+        rc = ff_h5_write_array(h, g, "value", x, n, 1, &err);
         for (int c = 0; !rc && c < NCOL; c++)
-            rc = ff_h5_write_array(h, g, col_names[c], fine[c], n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "V_coarse", coarse[C_V], n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "E_coarse", coarse[C_E], n, 1, &err);
+            rc = ff_h5_write_array(h, g, col_names[c], col[c], n, 1, &err);
+        if (!rc) rc = ff_h5_write_array(h, g, "origin", org, n, 1, &err);
+        if (!rc) rc = ff_h5_write_array(h, g, "V_coarse", Vc, n, 1, &err);
+        if (!rc) rc = ff_h5_write_array(h, g, "E_coarse", Ec, n, 1, &err);
         if (!rc) rc = ff_h5_write_array(h, g, "V_err", Verr, n, 1, &err);
         if (!rc) rc = ff_h5_write_array(h, g, "E_err", Eerr, n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "wall_coarse", coarse[C_WALL], n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "factorizations_coarse",
-                                        coarse[C_FACT], n, 1, &err);
+        if (!rc) rc = ff_h5_write_array(h, g, "wall_coarse", wc, n, 1, &err);
+        if (!rc) rc = ff_h5_write_array(h, g, "factorizations_coarse", fc, n, 1, &err);
+        /* snapshots: their place in the sorted curve */
+        for (int k = 0; !rc && k < n; k++) {
+            if (fine.snap_of[k] < 0) continue;
+            char sg[160];
+            snprintf(sg, sizeof sg, "%s/snap_%d", g, fine.snap_of[k]);
+            rc = ff_h5_attr_int(h, sg, "index", rank[k], &err);
+        }
+        /* the located maxima, with the estimate at their point */
+        for (int which = 0; !rc && which < 2; which++) {
+            if (!mx[which].found) continue;
+            char og[160];
+            snprintf(og, sizeof og, "%s/optimum_%s", g, which ? "V" : "E");
+            int j = rank[mx[which].index];
+            const char *an[] = {"value", "value_lo", "value_hi", "V", "E", "V_err",
+                                "E_err"};
+            double av[] = {mx[which].x, mx[which].x_lo, mx[which].x_hi, col[C_V][j],
+                           col[C_E][j], Verr[j], Eerr[j]};
+            for (int a = 0; !rc && a < 7; a++) rc = ff_h5_attr_real(h, og, an[a], av[a], &err);
+            if (!rc) rc = ff_h5_attr_int(h, og, "index", j, &err);
+            if (!rc) rc = ff_h5_attr_int(h, og, "evaluations", mx[which].evaluations, &err);
+            if (!rc) rc = ff_h5_attr_int(h, og, "bracketed", mx[which].converged, &err);
+            if (!rc) rc = ff_h5_attr_int(h, og, "converged", (int)col[C_CONV][j], &err);
+        }
         if (!rc) rc = ff_h5_attr_str(h, g, "label", cv->label, &err);
         /* the curve's model numbers (before the sweep set its parameter) */
         if (!rc) rc = ff_h5_attr_real(h, g, "nu", s.nu, &err);
