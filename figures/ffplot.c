@@ -124,24 +124,39 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
         int col, st;
         curve_style(c, k, &col, &st);
         PLFLT x[MAXN], y[MAXN], lo[MAXN], hi[MAXN];
-        int m = 0;
         double sc = which ? vscale(pk, c) : 1;
-        for (int i = 0; i < c->n; i++) {
-            double val = sc * (which ? c->V[i] : c->E[i]), e = sc * (which ? c->Ve[i] : c->Ee[i]);
-            if (!c->conv[i] || (!which && !(val > 0))) continue;
-            x[m] = X(c->x[i]);
-            y[m] = which ? val : log10(val);
-            lo[m] = which ? val - e : log10(fmax(val - e, 1e-300 + 0.01 * val));
-            hi[m] = which ? val + e : log10(val + e);
-            m++;
+        /* runs of consecutive converged points, each drawn as one line:
+         * an unconverged point breaks the curve */
+        for (int i = 0; i < c->n;) {
+            int m = 0;
+            for (; i < c->n; i++) {
+                double val = sc * (which ? c->V[i] : c->E[i]), e = sc * (which ? c->Ve[i] : c->Ee[i]);
+                if (!c->conv[i] || (!which && !(val > 0))) { i++; break; }
+                x[m] = X(c->x[i]);
+                y[m] = which ? val : log10(val);
+                lo[m] = which ? val - e : log10(fmax(val - e, 1e-300 + 0.01 * val));
+                hi[m] = which ? val + e : log10(val + e);
+                m++;
+            }
+            plcol0(col);
+            pllsty(st);
+            plwidth(2.0);
+            if (m > 1) plline(m, x, y);
+            pllsty(1);
+            plwidth(1.0);
+            if (m > 0) plerry(m, x, lo, hi);
         }
-        plcol0(col);
-        pllsty(st);
-        plwidth(2.0);
-        plline(m, x, y);
-        pllsty(1);
-        plwidth(1.0);
-        plerry(m, x, lo, hi);
+        if (c->opt[which].found && c->opt[which].converged) {
+            /* the located maximum: a dot in a circle, in the curve's colour */
+            PLFLT px = X(c->opt[which].x);
+            PLFLT py = which ? sc * c->opt[which].V : log10(c->opt[which].E);
+            plcol0(col);
+            plssym(0, 0.8);
+            plpoin(1, &px, &py, 17);
+            plssym(0, 1.0);
+            plpoin(1, &px, &py, 4);
+            plssym(0, 1.0);
+        }
         for (int i = 0; i < c->n; i++)
             if (!c->conv[i]) { /* unconverged: red cross, not joined */
                 plcol0(3);

@@ -72,6 +72,22 @@ static void read_curve(hid_t f, const char *file, const char *name, curve *c)
         if (H5Lexists(f, p, H5P_DEFAULT) <= 0) break;
     }
     c->has_snap = c->n_snap > 0;
+    snprintf(p, sizeof p, "/%.63s/origin", name);
+    if (H5Lexists(f, p, H5P_DEFAULT) > 0) RD(origin, "origin");
+    for (int w = 0; w < 2; w++) {
+        snprintf(p, sizeof p, "/%.63s/optimum_%s", name, w ? "V" : "E");
+        if (H5Lexists(f, p, H5P_DEFAULT) <= 0) continue;
+        const char *an[7] = {"value", "value_lo", "value_hi", "V", "E", "V_err", "E_err"};
+        double *av[7] = {&c->opt[w].x, &c->opt[w].x_lo, &c->opt[w].x_hi, &c->opt[w].V,
+                         &c->opt[w].E, &c->opt[w].Ve, &c->opt[w].Ee};
+        const char *ai[3] = {"bracketed", "converged", "index"};
+        int *iv[3] = {&c->opt[w].bracketed, &c->opt[w].converged, &c->opt[w].index};
+        for (int k = 0; k < 7; k++)
+            if (H5LTget_attribute_double(f, p, an[k], av[k]) < 0) fail(file, p);
+        for (int k = 0; k < 3; k++)
+            if (H5LTget_attribute_int(f, p, ai[k], iv[k]) < 0) fail(file, p);
+        c->opt[w].found = 1;
+    }
     double *num[4] = {&c->nu, &c->alpha, &c->zeta, &c->F0};
     const char *an[4] = {"nu", "alpha", "zeta", "F0"};
     snprintf(p, sizeof p, "/%.63s", name);

@@ -24,6 +24,13 @@ typedef struct {
     int has_snap;
     int n_snap;  /* snapshots snap_0 .. snap_{n_snap-1} */
     double nu, alpha, zeta, F0; /* the curve's model numbers (NAN: absent) */
+    double origin[MAXN];  /* 0 grid, 1 inserted by refinement, 2 by a search */
+    /* the located maxima of E (opt[0]) and |V| (opt[1]) (ffsweep's
+     * optimum_E / optimum_V groups): found = 0 when absent */
+    struct {
+        int found, bracketed, converged, index;
+        double x, x_lo, x_hi, V, E, Ve, Ee;
+    } opt[2];
 } curve;
 
 typedef struct {

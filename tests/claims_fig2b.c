@@ -59,11 +59,21 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *pass = *m < tol;
     } else if (!strcmp(id, "E_optimum")) {
         *m = HUGE_VAL;
-        /* smallest over the curves of E + err(E) at the largest E */
+        /* smallest over the curves of E + err(E) at the largest E: the
+         * located maximum (ffsweep optimum = E) where the panel has one */
         for (int j = 0; j < nuse; j++) {
             const curve *c = &cs[use[j]];
             int b = argmax(c, 0);
-            *m = fmin(*m, c->E[b] + c->Ee[b]);
+            double e = c->E[b] + c->Ee[b];
+            if (c->opt[0].found && c->opt[0].converged)
+                e = fmax(e, c->opt[0].E + c->opt[0].Ee);
+            printf("  E_optimum: %s: E = %.4f +- %.4f at v* = %.4g%s\n", c->name,
+                   c->opt[0].found ? c->opt[0].E : c->E[b],
+                   c->opt[0].found ? c->opt[0].Ee : c->Ee[b],
+                   c->opt[0].found ? c->opt[0].x : c->x[b],
+                   c->opt[0].found ? (c->opt[0].bracketed ? " (located)" : " (search stopped)")
+                                   : " (grid point)");
+            *m = fmin(*m, e);
         }
         *pass = *m >= tol;
     } else if (!strcmp(id, "E_optimum_gain")) {
