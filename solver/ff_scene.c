@@ -447,3 +447,18 @@ void ff_scene_free(ff_scene *s)
     free(s->text);
     s->text = NULL;
 }
+
+int ff_scene_uses(const ff_scene *s, const char *key)
+{
+    static const char *const stick[] = {"friction.zeta_stick", "friction.zeta_slip",
+                                        "friction.vstar", "friction.corner"};
+    for (int k = 0; k < 4; k++)
+        if (!strcmp(key, stick[k])) return s->friction == FF_FRICTION_STICKSLIP;
+    if (!strcmp(key, "friction.contrast")) return s->friction == FF_FRICTION_PATTERNED;
+    if (!strcmp(key, "friction.band") || !strcmp(key, "friction.transition"))
+        return s->friction == FF_FRICTION_PATTERNED || s->friction == FF_FRICTION_PROPELLED;
+    if (!strcmp(key, "friction.beta") || !strcmp(key, "friction.recover"))
+        return s->friction == FF_FRICTION_PROPELLED;
+    if (!strcmp(key, "model.lambda")) return s->edge == FF_EDGE_MIXED;
+    return 1;
+}

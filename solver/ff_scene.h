@@ -128,4 +128,9 @@ void ff_scene_free(ff_scene *s);
  * (F0 = gamma0/R0), so a curve that overrides nu moves F0 with it. */
 double ff_scene_F0(const ff_scene *s);
 
+/* 0 when the scene's result cannot depend on key ("section.key"): a
+ * friction law's parameter under another law, lambda without a mixed
+ * edge; 1 otherwise (also for keys it does not know). */
+int ff_scene_uses(const ff_scene *s, const char *key);
+
 #endif

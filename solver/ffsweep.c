@@ -16,11 +16,20 @@
  *           datasets value,
  *           V, E, V_coarse, E_coarse, V_err, E_err, converged, steps,
  *           rejected, iterations, factorizations, wall, res_rho, res_shape,
- *           res_V (1-D, one entry per value)
+ *           res_V, origin (1-D, one entry per point, in increasing
+ *           value: the grid and, with [sweep] refine or optimum, the
+ *           points refinement (origin 1) and the searches for maxima
+ *           (origin 2) added, ff_adapt.h; a curve whose scene does not use
+ *           the swept key is solved once and written at the sweep's two
+ *           ends, origin 3)
+ *   /NAME/optimum_E, /NAME/optimum_V  the located maximum of E, of |V|:
+ *           attrs value, value_lo, value_hi (final bracket), V, E, V_err,
+ *           E_err, index (in the curve), evaluations, bracketed (the
+ *           bracket reached optimum_tol), converged
  *   /NAME/snap_K  fields of the fine solve at snapshot K (ff_snap.h): x,
  *           tri, bnd, v, rho, f_fr, eta_t (tangent friction coefficient),
  *           v0 (self-propulsion velocity, propelled law only); attrs
- *           value, index (in the sweep), converged, t, V, E, Yc,
+ *           value, index (in the curve), converged, t, V, E, Yc,
  *           rho_star, best (1 for the snapshot of largest E)
  *   /scene, /provenance as for ffsim. */
 #include <math.h>
@@ -288,13 +297,24 @@ int main(int argc, char **argv)
     if (!rc) rc = ff_h5_write_scene(h, &s, &err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, &err);
     fine.h = h;
+    /* a curve whose scene does not use the swept key (a reference law) is
+     * one steady state: solved once, written at both ends of the sweep */
+    static ff_sweep w1;
+    int constant = !rc && !ff_scene_uses(&s, w.param) && w.n_values > 1;
+    w1 = w;
+    if (constant) {
+        w1.n_values = 1;
+        w1.refine = 0;
+        w1.optimum = 0;
+        fine.w = &w1;
+    }
     if (!rc) rc = run_fine(&fine, mx, &err);
     if (!rc && cv->snap_best) rc = pass_best(&fine, &err);
     if (fine.tty) fprintf(stderr, "\n");
     pass_free(&fine);
     /* the points in increasing value; the coarse pass solves them in that
      * order by continuation */
-    int n = fine.pts.n, perm[FF_ADAPT_MAX], rank[FF_ADAPT_MAX];
+    int n = fine.pts.n, perm[FF_ADAPT_MAX], rank[FF_ADAPT_MAX + 1];
     static double x[FF_ADAPT_MAX], org[FF_ADAPT_MAX];
     int orgi[FF_ADAPT_MAX];
     ff_adapt_order(&fine.pts, perm);
@@ -337,6 +357,14 @@ int main(int argc, char **argv)
                 Vc[j] = Ec[j] = NAN;
                 wc[j] = fc[j] = Verr[j] = Eerr[j] = 0;
             }
+        }
+        if (constant) { /* the same state at the last value */
+            x[1] = w.values[w.n_values - 1];
+            for (int c = 0; c < NCOL; c++) col[c][1] = col[c][0];
+            Vc[1] = Vc[0]; Ec[1] = Ec[0]; wc[1] = fc[1] = 0;
+            Verr[1] = Verr[0]; Eerr[1] = Eerr[0];
+            org[0] = org[1] = 3;
+            n = 2;
         }
         const char *g = cv->name;
         rc = ff_h5_write_array(h, g, "value", x, n, 1, &err);
