@@ -36,7 +36,7 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
-        convergence bench movies movie-stills robustness
+        convergence bench movies movie-stills robustness readings
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -73,6 +73,8 @@ $(eval $(call panel,ci_eos))
 $(eval $(call panel,robust_stickslip)) # issue 10: the steady driver's
 $(eval $(call panel,robust_propelled)) # hard points, counted by
 $(eval $(call panel,robust_uniform))   # make robustness
+$(eval $(call panel,readings_ncc_band))  # issue 11: readings the paper
+$(eval $(call panel,readings_stickslip)) # leaves open (make readings)
 
 # figure(NAME): build/NAME.h5 -> build/figures/NAME.pdf + .png
 define figure
@@ -176,6 +178,13 @@ stability: deps $(BUILD)/stability.md
 ROBUST := robust_uniform robust_stickslip robust_propelled
 robustness: deps $(foreach r,$(ROBUST),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 	@for r in $(ROBUST); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
+
+# Readings the paper leaves open that could change a DISAGREES verdict
+# (paper/claims_*.tsv): the neural-crest point's band width, the stick-slip
+# corner; prints the panels' numbers.
+READINGS := readings_ncc_band readings_stickslip
+readings: deps $(foreach r,$(READINGS),$(BUILD)/$(r).h5) $(BUILD)/ffplot
+	@for r in $(READINGS); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
 
 # Work-precision diagram, and the benchmark (see README).
 $(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a
