@@ -36,7 +36,7 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
-        convergence bench movies movie-stills robustness readings
+        convergence bench movies movie-stills robustness readings tail-study
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -172,6 +172,18 @@ $(BUILD)/stability.md: $(foreach r,$(STAB_ROWS),$(BUILD)/stability/$(r).row)
 	sh figures/stability_table.sh $^ > $@.tmp && mv $@.tmp $@
 stability: deps $(BUILD)/stability.md
 	@cat $(BUILD)/stability.md
+
+# The rear tail of stick-slip at alpha = 1, v* = 3e-3 in physical time under
+# refinement of mesh and dt (params/tail_study.tsv, rows as for stability).
+TAIL_ROWS := $(shell sed -n '/^[^\#]/s/\t.*//p' params/tail_study.tsv)
+$(BUILD)/tail_study/%.row: params/tail_study.tsv params/stability.ini $(BUILD)/ffsim
+	@mkdir -p $(@D)
+	@sh figures/stability_row.sh $(BUILD)/ffsim params/tail_study.tsv $* $(@D) 7200 > $@.tmp && mv $@.tmp $@
+	@echo "tail study: $* done"
+$(BUILD)/tail_study.md: $(foreach r,$(TAIL_ROWS),$(BUILD)/tail_study/$(r).row)
+	sh figures/stability_table.sh $^ > $@.tmp && mv $@.tmp $@
+tail-study: deps $(BUILD)/tail_study.md
+	@cat $(BUILD)/tail_study.md
 
 # Robustness of the steady driver: the hard points of issue 10 as sweeps
 # (fine + coarse mesh, continuation); prints the converged count per curve.
