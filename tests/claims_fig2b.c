@@ -53,9 +53,12 @@ static int eval(const char *id, double tol, double *m, int *pass)
 {
     const curve *c2 = &cs[k02], *lo = &cs[klo], *hi = &cs[khi];
     if (!strcmp(id, "limit_low") || !strcmp(id, "limit_high")) {
+        /* the end of the stick-slip curve against the reference law at the
+         * same end (a reference curve holds its one state at both ends) */
         int i = id[6] == 'l' ? 0 : c2->n - 1;
         const curve *r = id[6] == 'l' ? lo : hi;
-        *m = fmax(rel(c2->E[i], r->E[i]), rel(c2->V[i], r->V[i]));
+        int j = id[6] == 'l' ? 0 : r->n - 1;
+        *m = fmax(rel(c2->E[i], r->E[j]), rel(c2->V[i], r->V[j]));
         *pass = *m < tol;
     } else if (!strcmp(id, "E_optimum")) {
         *m = HUGE_VAL;
