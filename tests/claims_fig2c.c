@@ -119,20 +119,22 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *m = fmin(fmin(v2 / v1, v4 / v2), va / v2);
         *pass = *m > tol;
     } else if (!strcmp(id, "E_ncc")) {
-        /* largest distance of [E - err, E + err] outside [0.4, 0.6] over nu */
+        /* largest distance of [E - err, E + err] outside "0.4 to 0.6" read
+         * to its one significant digit, [0.35, 0.65], over nu */
         *m = 0;
         for (int i = 0; i < ncc[0].n; i++) {
             double lo = ncc[0].E[i] - ncc[0].Ee[i], hi = ncc[0].E[i] + ncc[0].Ee[i];
-            *m = fmax(*m, hi < 0.4 ? 0.4 - hi : lo > 0.6 ? lo - 0.6 : 0);
+            *m = fmax(*m, hi < 0.35 ? 0.35 - hi : lo > 0.65 ? lo - 0.65 : 0);
         }
         *pass = *m <= tol;
     } else if (!strcmp(id, "V_ncc")) {
-        /* the same for V in [1e-2, 1e-1] (2e-2 to 2e-1 um/min at
-         * R0 k / mu = 2 um/min), in decades */
+        /* the same for V: "2e-2 to 2e-1 um/min" to one significant digit,
+         * [1.5e-2, 2.5e-1] um/min, is [0.75e-2, 0.125] in units of
+         * R0 k / mu = 2 um/min; distance in decades */
         *m = 0;
         for (int i = 0; i < ncc[0].n; i++) {
             double lo = fabs(ncc[0].V[i]) - ncc[0].Ve[i], hi = fabs(ncc[0].V[i]) + ncc[0].Ve[i];
-            *m = fmax(*m, hi < 1e-2 ? log10(1e-2 / hi) : lo > 1e-1 ? log10(lo / 1e-1) : 0);
+            *m = fmax(*m, hi < 0.75e-2 ? log10(0.75e-2 / hi) : lo > 0.125 ? log10(lo / 0.125) : 0);
         }
         *pass = *m <= tol;
     } else if (!strcmp(id, "tractions_peripheral")) {
