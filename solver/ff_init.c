@@ -63,9 +63,9 @@ int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err)
     return FF_OK;
 }
 
-int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
+/* ff_sim_init's work; on failure the caller frees what was built. */
+static int sim_build(ff_sim *sim, const ff_scene *s, ff_err *err)
 {
-    memset(sim, 0, sizeof *sim);
     sim->scene = s;
     sim->eos.p = s->eos_exp;
     FF_TRY(ff_friction_init(&sim->friction, s, err));
@@ -137,6 +137,14 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     FF_TRY(ff_accel_init(&sim->accel, (int)nz, s->anderson, err));
     ff_diag_compute(sim, sim->rho, 0.0);
     return FF_OK;
+}
+
+int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
+{
+    memset(sim, 0, sizeof *sim); /* every part freeable before it is built */
+    int rc = sim_build(sim, s, err);
+    if (rc) ff_sim_free(sim);
+    return rc;
 }
 
 int ff_sim_update_model(ff_sim *sim, ff_err *err)

@@ -2,6 +2,8 @@
  * and this module types, range-checks and records each value. */
 #include "ff_scene.h"
 
+#include <errno.h>
+#include <float.h>
 #include <ini.h>
 #include <math.h>
 #include <stddef.h>
@@ -157,12 +159,17 @@ static const key_def keys[] = {
 #define NKEYS ((int)(sizeof keys / sizeof keys[0]))
 _Static_assert(sizeof keys / sizeof keys[0] <= 96, "ff_scene.line[] too short");
 
+/* The state of one parse: the reader's line count and a failure met by
+ * either the reader (a refused line) or the handler (a refused pair). */
 typedef struct {
     ff_scene *s;
     ff_err *err;
     const char *file;
-    const int *line; /* current line, counted by the reader */
-    int failed;
+    FILE *f;
+    char *buf;       /* getline buffer */
+    size_t cap;
+    int line;        /* lines read = line of the pair being handled */
+    int failed;      /* line of the first refused line or pair, 0: none */
     ff_scene_foreign foreign;
     void *foreign_ctx;
 } parse_ctx;
@@ -199,6 +206,38 @@ static int find_key(const char *section, const char *name)
     return -1;
 }
 
+/* A decimal number: [+-] digits [. digits] [e|E [+-] digits], blanks around
+ * allowed.  strtod alone would also take hex ("0x10"), "inf", "nan" and
+ * silently round 1e-400 to 0 or keep the denormal 1e-320. */
+const char *ff_parse_real(const char *text, double *x)
+{
+    const char *p = text;
+    while (*p == ' ' || *p == '\t') p++;
+    const char *start = p;
+    if (*p == '+' || *p == '-') p++;
+    size_t digits = strspn(p, "0123456789");
+    p += digits;
+    if (*p == '.') {
+        size_t frac = strspn(p + 1, "0123456789");
+        digits += frac;
+        p += 1 + frac;
+    }
+    if (digits && (*p == 'e' || *p == 'E')) {
+        const char *q = p + 1;
+        if (*q == '+' || *q == '-') q++;
+        size_t ex = strspn(q, "0123456789");
+        if (ex) p = q + ex;
+    }
+    while (*p == ' ' || *p == '\t') p++;
+    if (!digits || *p) return "is not a finite number";
+    errno = 0;
+    *x = strtod(start, NULL); /* stops where the syntax above did */
+    if (errno == ERANGE || !isfinite(*x) || (*x != 0 && fabs(*x) < DBL_MIN))
+        return fabs(*x) >= 1 ? "overflows a double"
+                             : "underflows (nonzero, below 2.2e-308 in magnitude)";
+    return NULL;
+}
+
 /* Set key k from text; on error fill err with "file:line: key: reason". */
 static int assign(ff_scene *s, int k, const char *value, const char *file,
                   int line, ff_err *err)
@@ -227,12 +266,10 @@ static int assign(ff_scene *s, int k, const char *value, const char *file,
                           value, list);
     }
 
-    char *end = NULL;
-    double x = strtod(value, &end);
-    while (end && (*end == ' ' || *end == '\t')) end++;
-    if (end == value || !end || *end != '\0' || !isfinite(x))
-        return ff_err_set(err, FF_EINPUT, "%s: '%s' is not a finite number",
-                          where, value);
+    double x;
+    const char *why = ff_parse_real(value, &x);
+    if (why)
+        return ff_err_set(err, FF_EINPUT, "%s: '%s' %s", where, value, why);
     if (d->type == FF_KEY_INT && x != floor(x))
         return ff_err_set(err, FF_EINPUT, "%s: '%s' is not an integer", where,
                           value);
@@ -254,47 +291,66 @@ static int on_pair(void *user, const char *section, const char *name,
                    const char *value)
 {
     parse_ctx *c = user;
+    int rc;
     if (c->failed) return 0;
     if (c->foreign && !is_scene_section(section)) {
-        if (c->foreign(c->foreign_ctx, section, name, value, c->file, *c->line,
-                       c->err)) {
-            c->failed = 1;
-            return 0;
-        }
-        return 1;
+        rc = c->foreign(c->foreign_ctx, section, name, value, c->file, c->line,
+                        c->err);
+    } else {
+        int k = find_key(section, name);
+        if (k < 0)
+            rc = ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: unknown key",
+                            c->file, c->line, section, name);
+        else if (c->s->line[k])
+            rc = ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: given twice "
+                            "(first on line %d)", c->file, c->line, section,
+                            name, c->s->line[k]);
+        else
+            rc = assign(c->s, k, value, c->file, c->line, c->err);
     }
-    int k = find_key(section, name);
-    if (k < 0) {
-        ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: unknown key", c->file,
-                   *c->line, section, name);
-        c->failed = 1;
-        return 0;
-    }
-    if (c->s->line[k]) {
-        ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: given twice (first on "
-                   "line %d)", c->file, *c->line, section, name, c->s->line[k]);
-        c->failed = 1;
-        return 0;
-    }
-    if (assign(c->s, k, value, c->file, *c->line, c->err)) {
-        c->failed = 1;
-        return 0;
-    }
-    return 1;
+    if (rc) c->failed = c->line;
+    return !rc;
 }
 
-/* inih reader that counts lines, so the handler knows where it is. */
-typedef struct {
-    FILE *f;
-    int *line;
-} line_reader;
+/* Why line text[0..n) is refused, or NULL: inih would cut a line longer
+ * than its buffer (num bytes, "\r\n\0" included) and parse the rest as a
+ * new line, and a NUL byte would silently end it. */
+static int line_refused(parse_ctx *c, const char *text, size_t n, int num)
+{
+    size_t len = n;
+    if (len && text[len - 1] == '\n') len--;
+    if (len && text[len - 1] == '\r') len--;
+    for (size_t i = 0; i < len; i++) {
+        unsigned char b = (unsigned char)text[i];
+        if ((b < 0x20 && b != '\t') || b == 0x7f)
+            return ff_err_set(c->err, FF_EINPUT, "%s:%d: control byte 0x%02x "
+                              "at column %zu", c->file, c->line, b, i + 1);
+    }
+    if (len > (size_t)num - 3)
+        return ff_err_set(c->err, FF_EINPUT, "%s:%d: line longer than %d "
+                          "bytes", c->file, c->line, num - 3);
+    return FF_OK;
+}
 
+/* inih's reader: one whole line per call (so the count is a count of
+ * newlines), checked by line_refused, leading blanks dropped (an indented
+ * line is read as written, never as inih's continuation of the line
+ * before).  A refused line ends the parse. */
 static char *read_line(char *str, int num, void *stream)
 {
-    line_reader *r = stream;
-    char *p = fgets(str, num, r->f);
-    if (p) (*r->line)++;
-    return p;
+    parse_ctx *c = stream;
+    if (c->failed) return NULL;
+    ssize_t n = getline(&c->buf, &c->cap, c->f);
+    if (n < 0) return NULL;
+    c->line++;
+    if (line_refused(c, c->buf, (size_t)n, num)) {
+        c->failed = c->line;
+        return NULL;
+    }
+    const char *p = c->buf;
+    while (*p == ' ' || *p == '\t') p++;
+    snprintf(str, (size_t)num, "%s", p);
+    return str;
 }
 
 static char *slurp(const char *path)
@@ -327,7 +383,8 @@ static void set_defaults(ff_scene *s)
     }
 }
 
-/* Cross-key rules and derived defaults, checked after everything is read. */
+/* "FILE:LINE: section.key", "command line: section.key" or, for a key
+ * left at its default, "FILE:0: section.key" (the key named in a message). */
 static const char *where(const ff_scene *s, const char *section,
                          const char *name, char *buf, size_t n)
 {
@@ -338,30 +395,60 @@ static const char *where(const ff_scene *s, const char *section,
     return buf;
 }
 
+/* Where the other key of a cross-key rule came from, for the message:
+ * "line L", "the command line" or "the default". */
+static const char *origin(const ff_scene *s, const char *section,
+                          const char *name, char *buf, size_t n)
+{
+    int ln = s->line[find_key(section, name)];
+    if (ln > 0) snprintf(buf, n, "line %d", ln);
+    else snprintf(buf, n, "%s", ln < 0 ? "the command line" : "the default");
+    return buf;
+}
+
+/* Cross-key rules and derived defaults, after everything is read.  Derived
+ * values are recomputed from the keys given, so this may run again after
+ * more overrides (a sweep checks every point this way). */
 static int finish(ff_scene *s, ff_err *err)
 {
-    char w[600];
+    char w[600], o[64];
+    for (int k = 0; k < NKEYS; k++)
+        if (keys[k].required && !s->line[k])
+            return ff_err_set(err, FF_EINPUT, "%s:0: %s.%s: required key "
+                              "missing (%s)", s->path, keys[k].section,
+                              keys[k].name, keys[k].doc);
     if (s->edge != FF_EDGE_TRACTION && fabs(s->alpha) > 1)
         return ff_err_set(err, FF_EINPUT, "%s: |alpha| = %g > 1 makes the "
-                          "line tension negative on part of the edge",
+                          "line tension negative on part of the edge "
+                          "(model.edge = %s from %s)",
                           where(s, "model", "alpha", w, sizeof w),
-                          fabs(s->alpha));
-    if (s->edge == FF_EDGE_TENSION) s->lambda = 0;
-    if (s->edge == FF_EDGE_TRACTION) s->lambda = 1;
+                          fabs(s->alpha), edge_names[s->edge],
+                          origin(s, "model", "edge", o, sizeof o));
     if (s->edge != FF_EDGE_MIXED && s->line[find_key("model", "lambda")])
         return ff_err_set(err, FF_EINPUT, "%s: only meaningful with "
-                          "model.edge = mixed",
-                          where(s, "model", "lambda", w, sizeof w));
+                          "model.edge = mixed (model.edge = %s from %s)",
+                          where(s, "model", "lambda", w, sizeof w),
+                          edge_names[s->edge],
+                          origin(s, "model", "edge", o, sizeof o));
+    if (s->edge == FF_EDGE_TENSION) s->lambda = 0;
+    if (s->edge == FF_EDGE_TRACTION) s->lambda = 1;
     if (s->edge == FF_EDGE_TENSION && s->line[find_key("model", "F0")])
         return ff_err_set(err, FF_EINPUT, "%s: a tension edge has no "
-                          "traction", where(s, "model", "F0", w, sizeof w));
-    if (s->h_edge == -1 && !s->line[find_key("mesh", "h_edge")])
-        s->h_edge = s->h;
+                          "traction (model.edge = tension from %s)",
+                          where(s, "model", "F0", w, sizeof w),
+                          origin(s, "model", "edge", o, sizeof o));
+    if (!s->line[find_key("mesh", "h_edge")]) s->h_edge = s->h;
     if (!(s->h_edge > 0) || s->h_edge > s->h)
         return ff_err_set(err, FF_EINPUT, "%s: %g must lie in (0, mesh.h = "
-                          "%g]", where(s, "mesh", "h_edge", w, sizeof w),
-                          s->h_edge, s->h);
+                          "%g] (mesh.h from %s)",
+                          where(s, "mesh", "h_edge", w, sizeof w), s->h_edge,
+                          s->h, origin(s, "mesh", "h", o, sizeof o));
     return FF_OK;
+}
+
+int ff_scene_check(ff_scene *s, ff_err *err)
+{
+    return finish(s, err);
 }
 
 int ff_scene_load(ff_scene *s, const char *path, char **overrides,
@@ -378,28 +465,27 @@ int ff_scene_load_with(ff_scene *s, const char *path, char **overrides,
     set_defaults(s);
     snprintf(s->path, sizeof s->path, "%s", path);
 
-    FILE *f = fopen(path, "r");
-    if (!f) return ff_err_set(err, FF_EINPUT, "%s:0: cannot open", path);
-    int line = 0;
-    line_reader r = {f, &line};
-    /* inih reads a line, then calls the handler for it, so `line` is the
-     * line of the pair being handled. */
-    parse_ctx c = {s, err, path, &line, 0, foreign, foreign_ctx};
-    int rc = ini_parse_stream(read_line, &r, on_pair, &c);
-    fclose(f);
-    if (c.failed) return FF_EINPUT;
-    if (rc > 0)
+    parse_ctx c = {s, err, path, fopen(path, "r"), NULL, 0, 0, 0, foreign,
+                   foreign_ctx};
+    if (!c.f)
+        return ff_err_set(err, FF_EINPUT, "%s:0: cannot open: %s", path,
+                          strerror(errno));
+    /* inih reads a line, then calls the handler for it, so c.line is the
+     * line of the pair being handled; it goes on after a syntax error and
+     * returns the first one's line. */
+    int rc = ini_parse_stream(read_line, &c, on_pair, &c);
+    int read_error = ferror(c.f);
+    free(c.buf);
+    fclose(c.f);
+    if (rc > 0 && (!c.failed || rc < c.failed))
         return ff_err_set(err, FF_EINPUT, "%s:%d: syntax error", path, rc);
-    if (rc < 0) return ff_err_set(err, FF_EINPUT, "%s:0: cannot read", path);
+    if (c.failed) return FF_EINPUT;
+    if (rc < 0 || read_error)
+        return ff_err_set(err, FF_EINPUT, "%s:0: cannot read", path);
 
     for (int i = 0; i < n_overrides; i++)
         FF_TRY(ff_scene_set(s, overrides[i], err));
 
-    for (int k = 0; k < NKEYS; k++)
-        if (keys[k].required && !s->line[k])
-            return ff_err_set(err, FF_EINPUT, "%s:0: %s.%s: required key "
-                              "missing (%s)", path, keys[k].section,
-                              keys[k].name, keys[k].doc);
     FF_TRY(finish(s, err));
     s->text = slurp(path);
     if (!s->text) return ff_err_set(err, FF_ENOMEM, "%s: cannot keep text", path);
@@ -408,19 +494,47 @@ int ff_scene_load_with(ff_scene *s, const char *path, char **overrides,
 
 int ff_scene_set(ff_scene *s, const char *assignment, ff_err *err)
 {
-    char buf[256];
-    snprintf(buf, sizeof buf, "%s", assignment);
-    char *eq = strchr(buf, '='), *dot = strchr(buf, '.');
-    if (!eq || !dot || dot > eq)
-        return ff_err_set(err, FF_EINPUT, "command line: '%s': expected "
-                          "section.key=value", assignment);
-    *eq = '\0';
-    *dot = '\0';
-    int k = find_key(buf, dot + 1);
-    if (k < 0)
-        return ff_err_set(err, FF_EINPUT, "command line: %s.%s: unknown key",
-                          buf, dot + 1);
-    return assign(s, k, eq + 1, "command line", 0, err);
+    return ff_scene_set_at(s, assignment, "command line", 0, err);
+}
+
+int ff_scene_set_at(ff_scene *s, const char *assignment, const char *file,
+                    int line, ff_err *err)
+{
+    char *buf = strdup(assignment), *eq, *dot;
+    char where[600];
+    int rc;
+    if (line > 0) snprintf(where, sizeof where, "%s:%d", file, line);
+    else snprintf(where, sizeof where, "%s", file);
+    if (!buf) return ff_err_set(err, FF_ENOMEM, "%s: out of memory", where);
+    eq = strchr(buf, '=');
+    dot = strchr(buf, '.');
+    if (!eq || !dot || dot > eq) {
+        rc = ff_err_set(err, FF_EINPUT, "%s: '%.60s%s': expected "
+                        "section.key=value", where, assignment,
+                        strlen(assignment) > 60 ? "..." : "");
+    } else {
+        *eq = '\0';
+        *dot = '\0';
+        int k = find_key(buf, dot + 1);
+        if (k < 0)
+            rc = ff_err_set(err, FF_EINPUT, "%s: %.40s.%.60s: unknown key",
+                            where, buf, dot + 1);
+        else
+            rc = assign(s, k, eq + 1, file, line, err);
+    }
+    free(buf);
+    return rc;
+}
+
+int ff_scene_key_type(const char *key)
+{
+    const char *dot = strchr(key, '.');
+    for (int k = 0; dot && k < NKEYS; k++)
+        if (strlen(keys[k].section) == (size_t)(dot - key) &&
+            !strncmp(keys[k].section, key, (size_t)(dot - key)) &&
+            !strcmp(keys[k].name, dot + 1))
+            return (int)keys[k].type;
+    return -1;
 }
 
 int ff_scene_foreach(const ff_scene *s,

@@ -115,8 +115,31 @@ int ff_scene_load_with(ff_scene *s, const char *path, char **overrides,
                        int n_overrides, ff_scene_foreign foreign,
                        void *foreign_ctx, ff_err *err);
 
-/* Apply one "section.key=value" override after loading. */
+/* Apply one "section.key=value" override after loading, as given on the
+ * command line.  Checks the key's own range only: call ff_scene_check
+ * after the last override. */
 int ff_scene_set(ff_scene *s, const char *assignment, ff_err *err);
+
+/* ff_scene_set for an assignment read from line `line` of file `file`
+ * (the scene's own file, e.g. a sweep's [curve] override); line 0 means
+ * the command line and file is then printed as the origin. */
+int ff_scene_set_at(ff_scene *s, const char *assignment, const char *file,
+                    int line, ff_err *err);
+
+/* The checks ff_scene_load makes after reading: required keys, cross-key
+ * rules (|alpha| <= 1 unless traction, lambda only with a mixed edge, F0
+ * not with a tension edge, 0 < h_edge <= h) and derived defaults (h_edge,
+ * lambda).  Repeatable: run it after every set of overrides. */
+int ff_scene_check(ff_scene *s, ff_err *err);
+
+/* Parse a decimal number (sign, digits, point, exponent; blanks around).
+ * Returns NULL, or why not ("is not a finite number", "underflows ...",
+ * "overflows ...") to follow the quoted text in a message.  Hex, inf, nan
+ * and results that are not normal doubles (other than 0) are refused. */
+const char *ff_parse_real(const char *text, double *x);
+
+/* The type of key "section.key", or -1 when the table has no such key. */
+int ff_scene_key_type(const char *key);
 
 /* Call fn for every key of the table, in table order. */
 int ff_scene_foreach(const ff_scene *s,

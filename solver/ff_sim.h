@@ -113,7 +113,8 @@ typedef struct {
     int verbose;             /* >0: drivers trace their progress on stderr */
 } ff_sim;
 
-/* Build the model, mesh the rest disk with gmsh, set the initial state. */
+/* Build the model, mesh the rest disk with gmsh, set the initial state.
+ * On failure everything built so far is freed (sim is left zeroed). */
 int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err);
 
 /* Rebuild the friction law, edge activity and equation of state from the

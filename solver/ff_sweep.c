@@ -5,19 +5,30 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Parse a blank-separated list of finite numbers into a[] (at most n). */
+/* Parse a blank-separated list of decimal numbers (ff_parse_real) into a[]
+ * (at most n). */
 static int number_list(const char *text, double *a, int n, int *count)
 {
     char buf[2048];
-    snprintf(buf, sizeof buf, "%s", text);
+    if (snprintf(buf, sizeof buf, "%s", text) >= (int)sizeof buf) return -1;
     *count = 0;
     for (char *tok = strtok(buf, " \t,"); tok; tok = strtok(NULL, " \t,")) {
-        char *end;
-        double x = strtod(tok, &end);
-        if (*end || !isfinite(x) || *count >= n) return -1;
+        double x;
+        if (ff_parse_real(tok, &x) || *count >= n) return -1;
         a[(*count)++] = x;
     }
     return *count > 0 ? 0 : -1;
+}
+
+/* Copy value into dst[n]; FF_EINPUT naming file:line and what when it does
+ * not fit (nothing is ever cut silently). */
+static int copy_field(char *dst, size_t n, const char *value, const char *file,
+                      int line, const char *what, ff_err *err)
+{
+    if (snprintf(dst, n, "%s", value) >= (int)n)
+        return ff_err_set(err, FF_EINPUT, "%s:%d: %s: longer than %zu bytes",
+                          file, line, what, n - 1);
+    return FF_OK;
 }
 
 typedef struct {
@@ -32,10 +43,17 @@ static int on_foreign(void *ctx, const char *section, const char *name,
     ff_sweep *w = c->w;
     if (!strcmp(section, "sweep")) {
         if (!strcmp(name, "param")) {
-            snprintf(w->param, sizeof w->param, "%s", value);
-            if (!strchr(w->param, '.'))
+            if (w->param_line)
+                return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.param: given "
+                                  "twice (first on line %d)", file, line,
+                                  w->param_line);
+            FF_TRY(copy_field(w->param, sizeof w->param, value, file, line,
+                              "sweep.param", err));
+            if (ff_scene_key_type(w->param) < 0)
                 return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.param: '%s' is "
-                                  "not section.key", file, line, value);
+                                  "not a scene key (section.key)", file, line,
+                                  value);
+            w->param_line = line;
             return FF_OK;
         }
         if (!strcmp(name, "values") || !strcmp(name, "logspace")) {
@@ -48,6 +66,7 @@ static int on_foreign(void *ctx, const char *section, const char *name,
                 return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.%s: '%s' is "
                                   "not a list of numbers", file, line, name, value);
             c->have_values = 1;
+            w->values_line = line;
             if (!strcmp(name, "values")) {
                 memcpy(w->values, a, sizeof(double) * (size_t)n);
                 w->n_values = n;
@@ -63,17 +82,16 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             return FF_OK;
         }
         if (!strcmp(name, "coarsen") || !strcmp(name, "order")) {
-            char *end;
-            double x = strtod(value, &end);
+            double x = 0;
             int is_order = !strcmp(name, "order");
             /* coarsen = 0 exactly: no coarse solve, no error estimate */
-            if (*end || !isfinite(x) || !(x > (is_order ? 0.0 : 1.0) ||
-                                          (!is_order && x == 0.0)))
+            if (ff_parse_real(value, &x) || !(x > (is_order ? 0.0 : 1.0) ||
+                                              (!is_order && x == 0.0)))
                 return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.%s: '%s' must be "
                                   "a number > %s", file, line, name, value,
                                   is_order ? "0" : "1 (or 0: no error estimate)");
             if (!strcmp(name, "order")) w->order = x;
-            else w->coarsen = x;
+            else w->coarsen = x, w->coarsen_line = line;
             return FF_OK;
         }
         return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.%s: unknown key", file,
@@ -86,14 +104,15 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             if (w->n_curves >= FF_SWEEP_MAX_CURVES)
                 return ff_err_set(err, FF_EINPUT, "%s:%d: too many curves", file, line);
             k = w->n_curves++;
-            snprintf(w->curves[k].name, sizeof w->curves[k].name, "%s", cname);
-            snprintf(w->curves[k].label, sizeof w->curves[k].label, "%s", cname);
+            FF_TRY(copy_field(w->curves[k].name, sizeof w->curves[k].name,
+                              cname, file, line, "curve name", err));
+            FF_TRY(copy_field(w->curves[k].label, sizeof w->curves[k].label,
+                              cname, file, line, "curve name", err));
         }
         ff_curve *cv = &w->curves[k];
-        if (!strcmp(name, "label")) {
-            snprintf(cv->label, sizeof cv->label, "%s", value);
-            return FF_OK;
-        }
+        if (!strcmp(name, "label"))
+            return copy_field(cv->label, sizeof cv->label, value, file, line,
+                              "label", err);
         if (!strcmp(name, "snapshots")) {
             char buf[2048], *word;
             snprintf(buf, sizeof buf, "%s", value);
@@ -117,7 +136,12 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             return ff_err_set(err, FF_EINPUT, "%s:%d: %s.%s: expected "
                               "section.key = value, label or snapshots", file,
                               line, section, name);
-        snprintf(cv->over[cv->n_over++], sizeof cv->over[0], "%s=%s", name, value);
+        if (snprintf(cv->over[cv->n_over], sizeof cv->over[0], "%s=%s", name,
+                     value) >= (int)sizeof cv->over[0])
+            return ff_err_set(err, FF_EINPUT, "%s:%d: %s.%s: longer than %zu "
+                              "bytes", file, line, section, name,
+                              sizeof cv->over[0] - 1);
+        cv->over_line[cv->n_over++] = line;
         return FF_OK;
     }
     return ff_err_set(err, FF_EINPUT, "%s:%d: [%s]: unknown section", file, line,
@@ -138,21 +162,84 @@ int ff_sweep_load(ff_sweep *w, ff_scene *s, const char *path, ff_err *err)
                           "missing (values or logspace)", path);
     if (!w->n_curves)
         return ff_err_set(err, FF_EINPUT, "%s:0: no [curve NAME] section", path);
-    /* every override and the swept key must be valid scene keys */
-    ff_scene probe;
-    char buf[256];
-    for (int k = 0; k < w->n_curves; k++)
-        for (int o = 0; o < w->curves[k].n_over; o++) {
-            probe = *s;
-            probe.text = NULL;
-            if (ff_scene_set(&probe, w->curves[k].over[o], err))
-                return ff_err_prefix(err, path);
-        }
-    probe = *s;
-    probe.text = NULL;
-    snprintf(buf, sizeof buf, "%s=%.17g", w->param, w->values[0]);
-    if (ff_scene_set(&probe, buf, err)) return ff_err_prefix(err, path);
+    return ff_sweep_validate(w, s, NULL, 0, err);
+}
+
+/* Append " (what)" to the message in err; returns err->code. */
+static int err_note(ff_err *err, const char *what)
+{
+    size_t n = strlen(err->msg);
+    snprintf(err->msg + n, sizeof err->msg - n, " (%s)", what);
+    return err->code;
+}
+
+int ff_sweep_curve_scene(const ff_curve *cv, const ff_scene *base,
+                         char **over, int n_over, ff_scene *out, ff_err *err)
+{
+    *out = *base;
+    for (int o = 0; o < cv->n_over; o++)
+        FF_TRY(ff_scene_set_at(out, cv->over[o], base->path, cv->over_line[o],
+                               err));
+    for (int o = 0; o < n_over; o++) FF_TRY(ff_scene_set(out, over[o], err));
+    if (out->mode != FF_MODE_STEADY)
+        FF_TRY(ff_scene_set_at(out, "time.mode=steady", "ffsweep", 0, err));
     return FF_OK;
+}
+
+int ff_sweep_point(const ff_sweep *w, const ff_curve *cv, const ff_scene *base,
+                   char **over, int n_over, int i, double coarsen,
+                   ff_scene *out, ff_err *err)
+{
+    char set[128], note[256];
+    snprintf(note, sizeof note, "point %d of %d, %s = %g, of curve %s%s", i + 1,
+             w->n_values, w->param, w->values[i], cv->name,
+             coarsen > 0 ? ", coarse mesh" : "");
+    if (ff_sweep_curve_scene(cv, base, over, n_over, out, err))
+        return err_note(err, note);
+    snprintf(set, sizeof set, "%s=%.17g", w->param, w->values[i]);
+    if (ff_scene_set_at(out, set, base->path, w->values_line, err) ||
+        ff_scene_check(out, err))
+        return err_note(err, note);
+    if (!(coarsen > 0)) return FF_OK;
+    double h = out->h * coarsen, he = out->h_edge * coarsen;
+    if (!(h <= 1))
+        return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.coarsen: the coarse "
+                          "mesh.h = %g * %g = %g is outside (0, 1] (%s)",
+                          base->path, w->coarsen_line, out->h, coarsen, h,
+                          note);
+    snprintf(set, sizeof set, "mesh.h=%.17g", h);
+    if (ff_scene_set_at(out, set, "ffsweep", 0, err)) return err_note(err, note);
+    snprintf(set, sizeof set, "mesh.h_edge=%.17g", he);
+    if (ff_scene_set_at(out, set, "ffsweep", 0, err) || ff_scene_check(out, err))
+        return err_note(err, note);
+    return FF_OK;
+}
+
+int ff_sweep_validate(const ff_sweep *w, const ff_scene *base, char **over,
+                      int n_over, ff_err *err)
+{
+    ff_scene pt;
+    for (int k = 0; k < w->n_curves; k++)
+        for (int i = 0; i < w->n_values; i++) {
+            FF_TRY(ff_sweep_point(w, &w->curves[k], base, over, n_over, i, 0,
+                                  &pt, err));
+            if (w->coarsen > 0)
+                FF_TRY(ff_sweep_point(w, &w->curves[k], base, over, n_over, i,
+                                      w->coarsen, &pt, err));
+        }
+    return FF_OK;
+}
+
+int ff_sweep_cold(const ff_sweep *w)
+{
+    /* ff_sim_update_model carries a live state across a change of these:
+     * the real-valued model, friction, step and steady-driver keys */
+    static const char *const warm[] = {"model.", "friction.", "time.",
+                                       "steady."};
+    if (ff_scene_key_type(w->param) != FF_KEY_REAL) return 1;
+    for (size_t k = 0; k < sizeof warm / sizeof warm[0]; k++)
+        if (!strncmp(w->param, warm[k], strlen(warm[k]))) return 0;
+    return 1;
 }
 
 int ff_sweep_curve(const ff_sweep *w, const char *name)

@@ -10,7 +10,8 @@
  *                  FF_SWEEP_MAX_SNAP), and/or the word best: the converged
  *                  point of largest E, and/or the word all: every value
  * Each curve is one continuation: every point starts from the previous
- * steady state. */
+ * steady state, unless the swept key is structural (ff_sweep_cold): a
+ * mesh key, for one, remeshes and starts every point from rest. */
 #ifndef FF_SWEEP_H
 #define FF_SWEEP_H
 
@@ -24,7 +25,9 @@
 typedef struct {
     char name[64];
     char label[128];
-    char over[FF_SWEEP_MAX_OVER][128]; /* "section.key=value" */
+    char over[FF_SWEEP_MAX_OVER][256]; /* "section.key=value" (a whole
+                                          scene line always fits)     */
+    int over_line[FF_SWEEP_MAX_OVER];  /* its line in the panel file */
     int n_over;
     double snap[FF_SWEEP_MAX_SNAP];
     int n_snap;
@@ -34,9 +37,11 @@ typedef struct {
 
 typedef struct {
     char param[64];                    /* "section.key"        */
+    int param_line, values_line;       /* lines in the panel file */
     double values[FF_SWEEP_MAX_VALUES];
     int n_values;
     double coarsen;                    /* > 1, or 0: no estimate */
+    int coarsen_line;
     double order;                      /* > 0                  */
     ff_curve curves[FF_SWEEP_MAX_CURVES];
     int n_curves;
@@ -47,5 +52,33 @@ int ff_sweep_load(ff_sweep *w, ff_scene *s, const char *path, ff_err *err);
 
 /* Index of curve `name`, or -1. */
 int ff_sweep_curve(const ff_sweep *w, const char *name);
+
+/* The scene of curve cv without its swept key: the panel's scene, the
+ * curve's overrides, then the command line's (over[n_over]), in steady
+ * mode; each key range-checked, the cross-key rules only per point (the
+ * swept value may be what makes them hold).  out shares base's text: free
+ * only base. */
+int ff_sweep_curve_scene(const ff_curve *cv, const ff_scene *base,
+                         char **over, int n_over, ff_scene *out, ff_err *err);
+
+/* The scene of point i of a curve: the curve scene (above) with the swept
+ * key set to values[i], checked; with coarsen > 0 the mesh sizes h and
+ * h_edge of that point are multiplied by coarsen (the error-estimate
+ * solve).  Errors name the panel file, the line of the value at fault and
+ * the key, and say which point of which curve. */
+int ff_sweep_point(const ff_sweep *w, const ff_curve *cv, const ff_scene *base,
+                   char **over, int n_over, int i, double coarsen,
+                   ff_scene *out, ff_err *err);
+
+/* Every point of every curve, fine and coarse, through ff_sweep_point:
+ * the whole panel is checked before anything is computed. */
+int ff_sweep_validate(const ff_sweep *w, const ff_scene *base, char **over,
+                      int n_over, ff_err *err);
+
+/* 1 when the swept key changes what ff_sim_init builds (the mesh, the
+ * solver, the initial state, any choice or integer key): each point then
+ * starts cold from its own mesh and rest state instead of continuing from
+ * the previous point. */
+int ff_sweep_cold(const ff_sweep *w);
 
 #endif

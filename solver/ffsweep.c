@@ -69,13 +69,19 @@ static int write_snapshot(ff_h5 *h, const char *curve, int k, int i,
 typedef struct {
     int i;          /* its index in the sweep, -1: none yet */
     double E;
+    long nn;        /* nodes of its mesh */
     double *x, *v, *rho;
 } best_state;
 
 static int best_keep(best_state *b, const ff_sim *sim, int i, ff_err *err)
 {
     size_t nn = (size_t)sim->mesh.nn;
+    if (b->x && (long)nn != b->nn) { /* a cold sweep: another mesh */
+        free(b->x);
+        b->x = NULL;
+    }
     if (!b->x) {
+        b->nn = (long)nn;
         b->x = malloc(5 * nn * sizeof(double));
         if (!b->x) return ff_err_set(err, FF_ENOMEM, "best snapshot: out of memory");
         b->v = b->x + 2 * nn;
@@ -89,82 +95,117 @@ static int best_keep(best_state *b, const ff_sim *sim, int i, ff_err *err)
     return FF_OK;
 }
 
-/* Steady states along the curve; res[NCOL][n] filled; snapshots written
- * when h is not NULL. */
-static int run_curve(ff_scene *s, const ff_sweep *w, const ff_curve *cv,
-                     double res[NCOL][FF_SWEEP_MAX_VALUES], char *reasons,
-                     size_t rlen, ff_h5 *h, const char *tag, ff_err *err)
-{
+/* What one run along a curve needs: the sweep, the curve, the panel's
+ * scene and the command line's overrides, and the mesh factor (0: the
+ * panel's mesh, else sweep.coarsen). */
+typedef struct {
+    const ff_sweep *w;
+    const ff_curve *cv;
+    const ff_scene *base;
+    char **over;
+    int n_over;
+    double coarsen;
+    const char *tag; /* "fine" or "coarse", for messages */
+} curve_run;
+
+/* The live simulation of a curve: sim->scene points at cur, the scene of
+ * the point being solved. */
+typedef struct {
+    ff_scene cur;
     ff_sim sim;
-    int live = 0, snap = 0;
-    best_state best = {-1, -HUGE_VAL, NULL, NULL, NULL};
+    int live;
+} curve_state;
+
+/* Makes st the state for point i: a warm continuation from the previous
+ * steady state (ff_sim_update_model) or, when there is none or the swept
+ * key is structural (ff_sweep_cold), a cold start: new mesh, rest state. */
+static int point_start(const curve_run *r, curve_state *st, int i, ff_err *err)
+{
+    FF_TRY(ff_sweep_point(r->w, r->cv, r->base, r->over, r->n_over, i,
+                          r->coarsen, &st->cur, err));
+    if (st->live && ff_sweep_cold(r->w)) {
+        ff_sim_free(&st->sim);
+        st->live = 0;
+    }
+    if (st->live) return ff_sim_update_model(&st->sim, err);
+    FF_TRY(ff_sim_init(&st->sim, &st->cur, err)); /* frees itself on failure */
+    st->live = 1;
+    return FF_OK;
+}
+
+/* The kept state of largest E back into a live sim (started for its point,
+ * so on its mesh) and written as the curve's best snapshot. */
+static int write_best(const curve_run *r, curve_state *st, const best_state *b,
+                      int snap, ff_h5 *h, ff_err *err)
+{
+    FF_TRY(point_start(r, st, b->i, err));
+    ff_sim *sim = &st->sim;
+    size_t nn = (size_t)sim->mesh.nn;
+    if ((long)nn != b->nn)
+        return ff_err_set(err, FF_ENUM, "%s: best snapshot: the mesh of point "
+                          "%d has %ld nodes, the kept state %ld", r->cv->name,
+                          b->i + 1, (long)nn, b->nn);
+    memcpy(sim->mesh.x, b->x, 2 * nn * sizeof(double));
+    memcpy(sim->v, b->v, 2 * nn * sizeof(double));
+    memcpy(sim->rho, b->rho, nn * sizeof(double));
+    ff_coupled_recentre(sim);
+    ff_diag_compute(sim, sim->rho, 0.0);
+    return write_snapshot(h, r->cv->name, snap, b->i, r->w->values[b->i], 1, 1,
+                          sim, err);
+}
+
+/* Steady states along the curve; res[NCOL][n] filled; snapshots written
+ * when h is not NULL.  Every exit frees the simulation and the kept best
+ * state. */
+static int run_curve(const curve_run *r, double res[NCOL][FF_SWEEP_MAX_VALUES],
+                     char *reasons, size_t rlen, ff_h5 *h, ff_err *err)
+{
+    const ff_sweep *w = r->w;
+    const ff_curve *cv = r->cv;
+    curve_state st;
+    st.live = 0;
+    int snap = 0, rc = FF_OK;
+    best_state best = {-1, -HUGE_VAL, 0, NULL, NULL, NULL};
     double t0 = now();
     int tty = isatty(2);
-    for (int i = 0; i < w->n_values; i++) {
-        char set[128];
-        snprintf(set, sizeof set, "%s=%.17g", w->param, w->values[i]);
-        FF_TRY(ff_scene_set(s, set, err));
-        if (!live) {
-            FF_TRY(ff_sim_init(&sim, s, err));
-            live = 1;
-        } else {
-            FF_TRY(ff_sim_update_model(&sim, err));
-        }
+    for (int i = 0; !rc && i < w->n_values; i++) {
         ff_steady_report rep;
-        int rc = ff_steady_solve(&sim, &rep, err);
-        if (rc) {
-            ff_sim_free(&sim);
-            return rc;
-        }
-        double row[NCOL] = {sim.diag.V, sim.diag.E, rep.converged, rep.steps,
+        rc = point_start(r, &st, i, err);
+        if (!rc) rc = ff_steady_solve(&st.sim, &rep, err);
+        if (rc) break;
+        ff_sim *sim = &st.sim;
+        double row[NCOL] = {sim->diag.V, sim->diag.E, rep.converged, rep.steps,
                             rep.rejected, rep.iters, rep.factorizations, rep.wall,
                             rep.res_rho, rep.res_shape, rep.res_V};
         for (int c = 0; c < NCOL; c++) res[c][i] = row[c];
         if (!rep.converged) {
             size_t n = strlen(reasons);
-            snprintf(reasons + n, rlen - n, "%s %s = %g: %s\n", tag, w->param,
+            snprintf(reasons + n, rlen - n, "%.8s %.63s = %g: %.255s\n", r->tag, w->param,
                      w->values[i], rep.reason);
         }
         int want = h && cv->snap_all;
         for (int k = 0; h && k < cv->n_snap; k++)
             want |= fabs(cv->snap[k] - w->values[i]) <= 1e-9 * fabs(cv->snap[k]);
         if (want)
-            FF_TRY(write_snapshot(h, cv->name, snap++, i, w->values[i],
-                                  rep.converged, 0, &sim, err));
-        if (h && cv->snap_best && rep.converged && sim.diag.E > best.E)
-            FF_TRY(best_keep(&best, &sim, i, err));
+            rc = write_snapshot(h, cv->name, snap++, i, w->values[i],
+                                rep.converged, 0, sim, err);
+        if (!rc && h && cv->snap_best && rep.converged && sim->diag.E > best.E)
+            rc = best_keep(&best, sim, i, err);
         if (tty) {
             double el = now() - t0;
             fprintf(stderr, "\rffsweep %s %s: %d/%d points, %.0f s elapsed, "
-                    "~%.0f s left   ", cv->name, tag, i + 1, w->n_values, el,
+                    "~%.0f s left   ", cv->name, r->tag, i + 1, w->n_values, el,
                     el / (i + 1) * (w->n_values - i - 1));
         }
         if (!rep.converged) { /* restart the next point from rest */
-            ff_sim_free(&sim);
-            live = 0;
+            ff_sim_free(sim);
+            st.live = 0;
         }
     }
     if (tty) fprintf(stderr, "\n");
-    int rc = FF_OK;
-    if (best.i >= 0) { /* the state of largest E back into a live sim */
-        char set[128];
-        snprintf(set, sizeof set, "%s=%.17g", w->param, w->values[best.i]);
-        rc = ff_scene_set(s, set, err);
-        if (!rc) rc = live ? ff_sim_update_model(&sim, err) : ff_sim_init(&sim, s, err);
-        live = live || !rc;
-        if (!rc) {
-            size_t nn = (size_t)sim.mesh.nn;
-            memcpy(sim.mesh.x, best.x, 2 * nn * sizeof(double));
-            memcpy(sim.v, best.v, 2 * nn * sizeof(double));
-            memcpy(sim.rho, best.rho, nn * sizeof(double));
-            ff_coupled_recentre(&sim);
-            ff_diag_compute(&sim, sim.rho, 0.0);
-            rc = write_snapshot(h, cv->name, snap++, best.i, w->values[best.i],
-                                1, 1, &sim, err);
-        }
-    }
+    if (!rc && best.i >= 0) rc = write_best(r, &st, &best, snap++, h, err);
     free(best.x);
-    if (live) ff_sim_free(&sim);
+    if (st.live) ff_sim_free(&st.sim);
     return rc;
 }
 
@@ -190,32 +231,32 @@ int main(int argc, char **argv)
     }
     if (!panel || !curve || !out) return usage();
     static ff_sweep w;
-    ff_scene s;
+    ff_scene base, s, last;
     ff_err err = {0, ""};
-    int rc = ff_sweep_load(&w, &s, panel, &err);
+    int rc = ff_sweep_load(&w, &base, panel, &err);
     int k = rc ? -1 : ff_sweep_curve(&w, curve);
     if (!rc && k < 0)
-        rc = ff_err_set(&err, FF_EINPUT, "%s: no [curve %s]", panel, curve);
+        rc = ff_err_set(&err, FF_EINPUT, "%s:0: no [curve %s]", panel, curve);
     const ff_curve *cv = k >= 0 ? &w.curves[k] : NULL;
-    for (int o = 0; !rc && o < cv->n_over; o++) rc = ff_scene_set(&s, cv->over[o], &err);
-    for (int o = 0; !rc && o < n_over; o++) rc = ff_scene_set(&s, over[o], &err);
-    if (!rc && s.mode != FF_MODE_STEADY) rc = ff_scene_set(&s, "time.mode=steady", &err);
+    /* every point of every curve, with the command line's overrides,
+     * before anything is computed */
+    if (!rc) rc = ff_sweep_validate(&w, &base, over, n_over, &err);
+    if (!rc) rc = ff_sweep_curve_scene(cv, &base, over, n_over, &s, &err);
+    if (!rc) /* the curve's model numbers as at its last point */
+        rc = ff_sweep_point(&w, cv, &base, over, n_over, w.n_values - 1, 0,
+                            &last, &err);
     ff_h5 *h = NULL;
     static double fine[NCOL][FF_SWEEP_MAX_VALUES], coarse[NCOL][FF_SWEEP_MAX_VALUES];
     static char reasons[16384];
+    curve_run run = {&w, cv, &base, over, n_over, 0, "fine"};
     if (!rc) rc = ff_h5_open(&h, out, &err);
     if (!rc) rc = ff_h5_write_scene(h, &s, &err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, &err);
-    if (!rc) rc = run_curve(&s, &w, cv, fine, reasons, sizeof reasons, h, "fine", &err);
+    if (!rc) rc = run_curve(&run, fine, reasons, sizeof reasons, h, &err);
     if (!rc && w.coarsen > 0) {
-        ff_scene sc = s;
-        char buf[64];
-        snprintf(buf, sizeof buf, "mesh.h=%.17g", s.h * w.coarsen);
-        rc = ff_scene_set(&sc, buf, &err);
-        snprintf(buf, sizeof buf, "mesh.h_edge=%.17g", s.h_edge * w.coarsen);
-        if (!rc) rc = ff_scene_set(&sc, buf, &err);
-        if (!rc) rc = run_curve(&sc, &w, cv, coarse, reasons, sizeof reasons, NULL,
-                                "coarse", &err);
+        run.coarsen = w.coarsen;
+        run.tag = "coarse";
+        rc = run_curve(&run, coarse, reasons, sizeof reasons, NULL, &err);
     }
     if (!rc) {
         int n = w.n_values;
@@ -243,11 +284,11 @@ int main(int argc, char **argv)
         if (!rc) rc = ff_h5_write_array(h, g, "factorizations_coarse",
                                         coarse[C_FACT], n, 1, &err);
         if (!rc) rc = ff_h5_attr_str(h, g, "label", cv->label, &err);
-        /* the curve's model numbers (before the sweep set its parameter) */
-        if (!rc) rc = ff_h5_attr_real(h, g, "nu", s.nu, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "alpha", s.alpha, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "zeta", s.zeta, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "F0", ff_scene_F0(&s), &err);
+        /* the curve's model numbers (the swept one as at its last point) */
+        if (!rc) rc = ff_h5_attr_real(h, g, "nu", last.nu, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "alpha", last.alpha, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "zeta", last.zeta, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "F0", ff_scene_F0(&last), &err);
         if (!rc) rc = ff_h5_attr_str(h, g, "param", w.param, &err);
         if (!rc) rc = ff_h5_attr_real(h, g, "coarsen", w.coarsen, &err);
         if (!rc) rc = ff_h5_attr_real(h, g, "order", w.order, &err);
@@ -265,6 +306,6 @@ int main(int argc, char **argv)
     ff_h5_abort(h);
     if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
     else if (reasons[0]) fprintf(stderr, "ffsweep: %s: unconverged points:\n%s", out, reasons);
-    ff_scene_free(&s);
+    ff_scene_free(&base);
     return rc;
 }
