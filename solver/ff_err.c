@@ -29,3 +29,13 @@ int ff_err_prefix(ff_err *err, const char *where)
     memcpy(err->msg, tmp, sizeof tmp);
     return err->code;
 }
+
+int ff_exit_status(int code)
+{
+    switch (code) {
+    case FF_OK: return 0;
+    case FF_EINPUT: return 2;
+    case FF_ENUM: return 4;
+    default: return 3; /* FF_ELIB, FF_ENOMEM, FF_EIO */
+    }
+}

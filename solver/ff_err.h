@@ -20,6 +20,13 @@ typedef struct {
     char msg[1024]; /* reason, "where: what" */
 } ff_err;
 
+/* The exit status of a program for status code: one table for ffsim,
+ * ffsweep, ffmovie and ffplot (README "Exit status"):
+ *   0 ok, 2 bad input or command line (nothing written), 3 a library,
+ *   system or memory failure (FF_ELIB, FF_ENOMEM, FF_EIO), 4 numerical
+ *   failure; 128 + N when stopped by signal N (ff_tmp.h). */
+int ff_exit_status(int code);
+
 /* Record an error and return its code, printf-style. */
 int ff_err_set(ff_err *err, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

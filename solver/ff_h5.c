@@ -4,11 +4,15 @@
 #include "ff_h5.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+
+#include "ff_tmp.h"
 
 #include <cholmod.h>
 #include <gmshc.h>
@@ -41,32 +45,48 @@ struct ff_h5 {
 typedef struct {
     const char *inner; /* where HDF5 detected the error */
     const char *outer; /* what the API call reports     */
+    int sys_errno;     /* errno of a failed system call, 0: none */
 } h5_detail;
 
-/* Notes the innermost and outermost descriptions on the error stack. */
+/* Notes the innermost and outermost descriptions on the error stack, and
+ * the errno that HDF5's file driver prints into its description
+ * ("..., errno = 27, error message = ...") when a read or write fails. */
 static herr_t detail_cb(unsigned n, const H5E_error2_t *e, void *ctx)
 {
     h5_detail *d = ctx;
+    const char *at;
     (void)n;
     if (e->desc && e->desc[0]) {
         if (!d->inner) d->inner = e->desc;
         d->outer = e->desc;
+        if (!d->sys_errno && (at = strstr(e->desc, "errno = ")))
+            d->sys_errno = atoi(at + 8);
     }
     return 0;
 }
 
-/* Writes "FILE: OBJ: CALL failed: reason" (before the stack is cleared). */
+/* Writes "OUT: OBJ: CALL failed: reason" (before the stack is cleared), on
+ * one line: a failed system call as its strerror (e.g. "File too large"),
+ * else HDF5's descriptions with their line breaks turned into blanks. */
 static int fail(const ff_h5 *h, ff_err *err, const char *obj,
                 const char *call)
 {
-    h5_detail d = {NULL, NULL};
+    h5_detail d = {NULL, NULL, 0};
     int two;
     H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, detail_cb, &d);
     two = d.inner && strcmp(d.inner, d.outer);
-    return ff_err_set(err, FF_ELIB, "%s: %s%s%s failed%s%s%s%s%s", h->tmp,
-                      obj ? obj : "", obj ? ": " : "", call,
-                      d.outer ? ": " : "", d.outer ? d.outer : "",
-                      two ? " (" : "", two ? d.inner : "", two ? ")" : "");
+    if (d.sys_errno)
+        ff_err_set(err, FF_ELIB, "%s: %s%s%s failed: %s", h->path,
+                   obj ? obj : "", obj ? ": " : "", call,
+                   strerror(d.sys_errno));
+    else
+        ff_err_set(err, FF_ELIB, "%s: %s%s%s failed%s%.300s%s%.300s%s",
+                   h->path, obj ? obj : "", obj ? ": " : "", call,
+                   d.outer ? ": " : "", d.outer ? d.outer : "",
+                   two ? " (" : "", two ? d.inner : "", two ? ")" : "");
+    for (char *c = err ? err->msg : NULL; c && *c; c++)
+        if (*c == '\n' || *c == '\r') *c = ' ';
+    return FF_ELIB;
 }
 
 /* Writes "/group/name" into buf, with a single leading slash. */
@@ -265,20 +285,31 @@ static void discard(ff_h5 *h)
 {
     close_file(h, NULL);
     if (h->created) unlink(h->tmp);
+    ff_tmp_disarm();
     series_free(h);
     free(h->path);
     free(h->tmp);
     free(h);
 }
 
-/* Creates "<path>.tmp.<pid>" with HDF5 error printing off. */
+/* Creates "<path>.tmp.<pid>" with HDF5 error printing off.  The
+ * temporary is created here first (O_EXCL), so a bad path fails with the
+ * system's reason, as bad input, before any work. */
 int ff_h5_open(ff_h5 **hp, const char *path, ff_err *err)
 {
     ff_h5 *h;
-    int n, rc = 0;
+    struct stat st;
+    int n, fd, rc = 0;
     *hp = NULL;
     if (!path || !*path)
         return ff_err_set(err, FF_EINPUT, "ff_h5_open: empty file name");
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        return ff_err_set(err, FF_EINPUT, "%s: is a directory", path);
+    /* A file that cannot be closed (a failed write) stays open inside
+     * HDF5, whose exit handler then crashes closing it again: no exit
+     * handler (this must precede the first HDF5 call); every file that is
+     * closed is closed explicitly anyway. */
+    H5dont_atexit();
     if (!(h = calloc(1, sizeof *h)))
         return ff_err_set(err, FF_ENOMEM, "%s: out of memory", path);
     h->file = h->str = -1;
@@ -290,13 +321,29 @@ int ff_h5_open(ff_h5 **hp, const char *path, ff_err *err)
         return ff_err_set(err, FF_ENOMEM, "%s: out of memory", path);
     }
     snprintf(h->tmp, (size_t)n + 1, "%s.tmp.%ld", path, (long)getpid());
+    if ((rc = ff_tmp_arm(h->tmp, err))) {
+        discard(h);
+        return rc;
+    }
+    if ((fd = open(h->tmp, O_WRONLY | O_CREAT | O_EXCL, 0666)) < 0) {
+        rc = ff_err_set(err, FF_EINPUT, "%s: cannot create %s: %s", path,
+                        h->tmp, strerror(errno));
+        discard(h);
+        return rc;
+    }
+    h->created = 1;
+    if (close(fd) != 0) {
+        rc = ff_err_set(err, FF_EIO, "%s: %s: %s", path, h->tmp,
+                        strerror(errno));
+        discard(h);
+        return rc;
+    }
     if (H5Eset_auto2(H5E_DEFAULT, NULL, NULL) < 0)
         rc = fail(h, err, NULL, "H5Eset_auto2");
     else if ((h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, H5P_DEFAULT,
                                   H5P_DEFAULT)) < 0)
         rc = fail(h, err, NULL, "H5Fcreate");
     if (!rc) {
-        h->created = 1;
         if ((h->str = H5Tcopy(H5T_C_S1)) < 0)
             rc = fail(h, err, NULL, "H5Tcopy");
         else if (H5Tset_size(h->str, H5T_VARIABLE) < 0)

@@ -7,19 +7,23 @@
  * -S: one key=value line on stdout saying how the run ended (make
  * stability collects them).
  *
- * Exit status: 0 success, 2 bad input (nothing written), 3 library
- * failure, 4 numerical failure: no output file for a failed step or set-up;
- * a steady run that does not converge writes its last accepted (finite)
- * state with /steady converged = 0 and its reason, and exits 4. */
+ * Exit status (ff_exit_status): 0 success, 2 bad input (nothing written),
+ * 3 library or system failure, 4 numerical failure: no output file for a
+ * failed step or set-up; a steady run that does not converge writes its
+ * last accepted (finite) state with /steady converged = 0 and its reason,
+ * and exits 4; 128 + N when stopped by signal N (SIGINT, SIGTERM, SIGHUP:
+ * the temporary output is removed first). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "ff_h5.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
+#include "ff_tmp.h"
 
 /* a transient step that fails is split in two, at most this many times
  * (dt / 64) */
@@ -128,14 +132,17 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     ff_sim sim;
     ff_h5 *h = NULL;
     summary sm = {want_summary, 0, 0, 0, {0}};
-    int rc = ff_sim_init(&sim, s, err);
+    /* the output first: a path that cannot be written fails before the
+     * meshing */
+    int rc = ff_h5_open(&h, out, err);
+    if (!rc) rc = ff_sim_init(&sim, s, err);
     if (rc) {
         if (want_summary) printf("converged=0 reason=%s\n", err->msg);
+        ff_h5_abort(h);
         return rc;
     }
     sm.N0 = sim.diag.N;
     sim.verbose = verbose;
-    if (!rc) rc = ff_h5_open(&h, out, err);
     if (!rc) rc = ff_h5_write_scene(h, s, err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, err);
     if (!rc) rc = ff_h5_series_begin(h, "series", NCOL, columns, err);
@@ -192,7 +199,8 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
         rc = ff_h5_commit(h, err);
         h = NULL;
     }
-    if (!rc && !quiet)
+    /* an unconverged steady run reports that instead (exit 4) */
+    if (!rc && !quiet && !unconverged)
         fprintf(stderr, "ffsim: %s: %ld steps to t = %g, V = %.6e, E = %.6e, "
                 "%d nodes\n", out, sim.step, sim.t, sim.diag.V, sim.diag.E,
                 sim.mesh.nn);
@@ -206,27 +214,55 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     return rc;
 }
 
+/* The scene file and the output must differ: -o SCENE would replace the
+ * scene by the result. */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}
+
 int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL;
     char *over[64];
     int n_over = 0, quiet = 0, verbose = 0, want_summary = 0;
+    ff_err err = {0, ""};
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
-        else if (!strcmp(argv[i], "-s") && i + 1 < argc && n_over < 64)
+        if (!strcmp(argv[i], "-o") && i + 1 < argc) {
+            if (out) {
+                fprintf(stderr, "ffsim: command line: -o given twice\n");
+                return ff_exit_status(FF_EINPUT);
+            }
+            out = argv[++i];
+        } else if (!strcmp(argv[i], "-s") && i + 1 < argc) {
+            if (n_over == 64) {
+                fprintf(stderr, "ffsim: command line: more than 64 -s\n");
+                return ff_exit_status(FF_EINPUT);
+            }
             over[n_over++] = argv[++i];
+        }
         else if (!strcmp(argv[i], "-q")) quiet = 1;
         else if (!strcmp(argv[i], "-v")) verbose++;
         else if (!strcmp(argv[i], "-S")) want_summary = 1;
         else if (argv[i][0] != '-' && !scene_path) scene_path = argv[i];
-        else return usage();
+        else return ff_exit_status(usage());
     }
-    if (!scene_path || !out) return usage();
+    if (!scene_path || !out) return ff_exit_status(usage());
+    if (same_file(scene_path, out)) {
+        fprintf(stderr, "ffsim: command line: -o %s is the scene file\n", out);
+        return ff_exit_status(FF_EINPUT);
+    }
+    int rc = ff_tmp_catch_signals(&err);
+    if (rc) {
+        fprintf(stderr, "ffsim: %s\n", err.msg);
+        return ff_exit_status(rc);
+    }
     ff_scene s;
-    ff_err err = {0, ""};
-    int rc = ff_scene_load(&s, scene_path, over, n_over, &err);
+    rc = ff_scene_load(&s, scene_path, over, n_over, &err);
     if (!rc) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
-    return rc;
+    return ff_exit_status(rc);
 }

@@ -27,6 +27,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -35,6 +36,7 @@
 #include "ff_snap.h"
 #include "ff_steady.h"
 #include "ff_sweep.h"
+#include "ff_tmp.h"
 
 enum { C_V, C_E, C_CONV, C_STEPS, C_REJ, C_ITERS, C_FACT, C_WALL, C_RRHO,
        C_RSHAPE, C_RV, NCOL };
@@ -209,6 +211,14 @@ static int run_curve(const curve_run *r, double res[NCOL][FF_SWEEP_MAX_VALUES],
     return rc;
 }
 
+/* The panel file and the output must differ (-o PANEL would replace it). */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}
+
 static int usage(void)
 {
     fprintf(stderr, "usage: ffsweep PANEL.ini --curve NAME -o OUT.h5 "
@@ -222,18 +232,38 @@ int main(int argc, char **argv)
     char *over[32];
     int n_over = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--curve") && i + 1 < argc) curve = argv[++i];
-        else if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
-        else if (!strcmp(argv[i], "-s") && i + 1 < argc && n_over < 32)
+        const char **opt = !strcmp(argv[i], "--curve") ? &curve
+                           : !strcmp(argv[i], "-o")    ? &out : NULL;
+        if (opt && i + 1 < argc) {
+            if (*opt) {
+                fprintf(stderr, "ffsweep: command line: %s given twice\n",
+                        argv[i]);
+                return ff_exit_status(FF_EINPUT);
+            }
+            *opt = argv[++i];
+        } else if (!strcmp(argv[i], "-s") && i + 1 < argc) {
+            if (n_over == 32) {
+                fprintf(stderr, "ffsweep: command line: more than 32 -s\n");
+                return ff_exit_status(FF_EINPUT);
+            }
             over[n_over++] = argv[++i];
-        else if (argv[i][0] != '-' && !panel) panel = argv[i];
-        else return usage();
+        } else if (argv[i][0] != '-' && !panel) panel = argv[i];
+        else return ff_exit_status(usage());
     }
-    if (!panel || !curve || !out) return usage();
+    if (!panel || !curve || !out) return ff_exit_status(usage());
+    if (same_file(panel, out)) {
+        fprintf(stderr, "ffsweep: command line: -o %s is the panel file\n", out);
+        return ff_exit_status(FF_EINPUT);
+    }
     static ff_sweep w;
     ff_scene base, s, last;
     ff_err err = {0, ""};
-    int rc = ff_sweep_load(&w, &base, panel, &err);
+    int rc = ff_tmp_catch_signals(&err);
+    if (rc) {
+        fprintf(stderr, "ffsweep: %s\n", err.msg);
+        return ff_exit_status(rc);
+    }
+    rc = ff_sweep_load(&w, &base, panel, &err);
     int k = rc ? -1 : ff_sweep_curve(&w, curve);
     if (!rc && k < 0)
         rc = ff_err_set(&err, FF_EINPUT, "%s:0: no [curve %s]", panel, curve);
@@ -307,5 +337,5 @@ int main(int argc, char **argv)
     if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
     else if (reasons[0]) fprintf(stderr, "ffsweep: %s: unconverged points:\n%s", out, reasons);
     ff_scene_free(&base);
-    return rc;
+    return ff_exit_status(rc);
 }

@@ -255,12 +255,19 @@ static void test_bad_directory(void **state)
     (void)state;
     names("missing/run.h5", path, tmp);
     rc = ff_h5_open(&h, path, &err);
-    assert_true(rc == FF_ELIB || rc == FF_EIO);
+    /* a bad -o is bad input, found before any work, with the reason */
+    assert_int_equal(rc, FF_EINPUT);
     assert_int_equal(err.code, rc);
     assert_null(h);
     assert_non_null(strstr(err.msg, path));
+    assert_non_null(strstr(err.msg, "No such file or directory"));
     assert_false(exists(tmp));
     print_message("expected error: %s\n", err.msg);
+    /* a directory as the output path */
+    rc = ff_h5_open(&h, dir, &err);
+    assert_int_equal(rc, FF_EINPUT);
+    assert_null(h);
+    assert_non_null(strstr(err.msg, "is a directory"));
 }
 
 static int setup(void **state)
