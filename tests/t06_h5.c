@@ -169,9 +169,12 @@ static void test_write_commit(void **state)
                                     &err), 0);
     assert_int_equal(ff_h5_attr_int(h, "/", "format", 1, &err), 0);
 
-    /* a group below a dataset: an HDF5 failure naming file, object, call */
+    /* a group below a dataset: an HDF5 failure naming file (the output's
+     * name, not the temporary's), object, call, on one line */
     assert_int_equal(ff_h5_attr_int(h, "/mesh/x/sub", "n", 1, &err), FF_ELIB);
-    assert_non_null(strstr(err.msg, tmp));
+    assert_non_null(strstr(err.msg, path));
+    assert_null(strstr(err.msg, ".tmp."));
+    assert_null(strchr(err.msg, '\n'));
     assert_non_null(strstr(err.msg, "/mesh/x"));
     assert_non_null(strstr(err.msg, "failed"));
     print_message("expected error: %s\n", err.msg);
