@@ -17,9 +17,12 @@
 BUILD   := build
 .DEFAULT_GOAL := all
 CC      ?= gcc
+# CFLAGS is the user's (make CFLAGS='-O0 -g'); the language,
+# warnings and include paths the build needs are in FF_CFLAGS, always used.
 CFLAGS  ?= -O2 -g
-CFLAGS  += -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -pedantic \
+FF_CFLAGS := -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -pedantic \
            -Isolver -I/usr/include/suitesparse -I/usr/include/hdf5/serial
+ALL_CFLAGS = $(FF_CFLAGS) $(CFLAGS)
 GIT_COMMIT := $(shell git describe --always --dirty --long 2>/dev/null || echo unknown)
 LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
            -lhdf5 -lhdf5_hl -lgsl -lgslcblas -linih -lm
@@ -86,7 +89,7 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
 $(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h | $(BUILD)/obj
-	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
 	    $(LDLIBS) -lplplot -o $@
 # ---- movies --------------------------------------------------------------
 # MOVIES: what `make movies` makes (movie6 uses the self-propelled friction).
@@ -123,7 +126,7 @@ movie-stills:
 MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
              figures/ppm.c figures/sample.c figures/vtk.c
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
-	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
 
 all: $(BUILD)/ffsim $(BUILD)/ffsweep
 
@@ -131,24 +134,24 @@ deps:
 	@sh tests/deps.sh $(DEB_PKGS)
 
 $(BUILD)/obj/%.o: solver/%.c $(wildcard solver/*.h) | $(BUILD)/obj
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-$(BUILD)/obj/ff_h5.o: CFLAGS += -DFF_GIT_COMMIT='"$(GIT_COMMIT)"'
+$(BUILD)/obj/ff_h5.o: FF_CFLAGS += -DFF_GIT_COMMIT='"$(GIT_COMMIT)"'
 
 $(BUILD)/libff.a: $(LIB_OBJ)
 	ar rcs $@ $^
 
 $(BUILD)/ffsim: $(BUILD)/obj/ff_run.o $(BUILD)/libff.a
-	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
-	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
-	$(CC) $(CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
+	$(CC) $(ALL_CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
 
 # the movie test parses the VTK files with libxml2 and runs the programs
-$(BUILD)/tests/t30_movie: CFLAGS += -I/usr/include/libxml2
+$(BUILD)/tests/t30_movie: FF_CFLAGS += -I/usr/include/libxml2
 $(BUILD)/tests/t30_movie: LDLIBS += -lxml2
 
 $(BUILD)/obj $(BUILD)/tests:
@@ -179,7 +182,7 @@ robustness: deps $(foreach r,$(ROBUST),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 
 # Work-precision diagram, and the benchmark (see README).
 $(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a
-	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffconv.c figures/plot.c \
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffconv.c figures/plot.c \
 	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
 
 convergence: deps $(BUILD)/ffconv
@@ -202,7 +205,7 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 	$(BUILD)/claims_$* paper/claims_$*.tsv $(BUILD)/ci_$*.h5
 
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
-	$(CC) $(CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
+	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
 unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done

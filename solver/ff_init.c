@@ -76,6 +76,7 @@ static int sim_build(ff_sim *sim, const ff_scene *s, ff_err *err)
     int rest = s->init == FF_INIT_REST;
     double R = rest ? sim->R_star : 1.0;
     ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed, s->mirror};
+    FF_TRY(ff_scene_check_mesh_size(s, R, err)); /* before gmsh allocates */
     FF_TRY(ff_mesh_disk(&spec, &sim->mesh, err));
     FF_TRY(ff_mesh_copy(&sim->mesh, &sim->ref, err));
 

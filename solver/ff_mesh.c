@@ -4,6 +4,7 @@
 
 #include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -310,6 +311,55 @@ static int mirror_half(ff_mesh *m, double R, ff_err *err)
     return FF_OK;
 }
 
+/* A number in [-1, 1) from the node position (|x|, y) and the seed: the
+ * same for a node and its mirror image (splitmix64 of the rounded
+ * coordinates). */
+static double jiggle_random(double ax, double y, unsigned long seed, int k)
+{
+    uint64_t z = (uint64_t)llround(ax * 1e9) * 0x9E3779B97F4A7C15ULL ^
+                 (uint64_t)llround(y * 1e9 + 4e9) * 0xBF58476D1CE4E5B9ULL ^
+                 ((uint64_t)seed << 1 | (uint64_t)k);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return (double)(z >> 11) / 4503599627370496.0 - 1.0; /* / 2^52 */
+}
+
+/* mesh.seed > 0: move every interior node by a pseudo-random offset of at
+ * most 0.1 times its shortest edge (gmsh's own RandomSeed does not change
+ * the Frontal-Delaunay mesh), mirror-symmetric when the mesh is, so a
+ * result can be checked against another mesh of the same sizes.  Nodes on
+ * the axis x = 0 move along it only. */
+static int jiggle(ff_mesh *m, const ff_mesh_spec *s, ff_err *err)
+{
+    double *len = malloc((size_t)m->nn * sizeof *len);
+    if (!len) return ff_err_set(err, FF_ENOMEM, "ff_mesh_disk: out of memory");
+    for (int i = 0; i < m->nn; i++) len[i] = HUGE_VAL;
+    for (int t = 0; t < m->nt; t++)
+        for (int k = 0; k < 3; k++) {
+            int a = m->tri[3 * t + k], b = m->tri[3 * t + (k + 1) % 3];
+            double l = hypot(m->x[2 * a] - m->x[2 * b],
+                             m->x[2 * a + 1] - m->x[2 * b + 1]);
+            len[a] = fmin(len[a], l);
+            len[b] = fmin(len[b], l);
+        }
+    for (int i = 0; i < m->nn; i++) {
+        if (m->bpos[i] >= 0) continue;
+        double *x = m->x + 2 * i, ax = fabs(x[0]);
+        double sx = s->mirror ? (x[0] > 0) - (x[0] < 0) : 1;
+        double dx = jiggle_random(s->mirror ? ax : x[0], x[1], (unsigned long)s->seed, 0);
+        double dy = jiggle_random(s->mirror ? ax : x[0], x[1], (unsigned long)s->seed, 1);
+        x[0] += 0.1 * len[i] * dx * sx;
+        x[1] += 0.1 * len[i] * dy;
+    }
+    free(len);
+    for (int t = 0; t < m->nt; t++)
+        if (!(ff_mesh_tri_area(m, t) > 0))
+            return ff_err_set(err, FF_ENUM, "ff_mesh_disk: mesh.seed = %d "
+                              "inverts triangle %d", s->seed, t);
+    return FF_OK;
+}
+
 /* m from gmsh output: nodes of triangles renumbered 0.. in gmsh order, triangles CCW. */
 static int build_mesh(const ff_mesh_spec *s, const raw_mesh *r, ff_mesh *m, ff_err *err)
 {
@@ -372,12 +422,34 @@ static int build_mesh(const ff_mesh_spec *s, const raw_mesh *r, ff_mesh *m, ff_e
     }
     rc = build_loop(m, err);
     if (!rc) rc = snap_boundary(m, s->R, (int)arc_intervals(s), err);
+    if (!rc && s->seed > 0) rc = jiggle(m, s, err);
 done:
     free(idx);
     return rc;
 }
 
 /* Triangulated disk |x| <= R (see ff_mesh_spec). */
+/* Nodes of the triangulation: 2/sqrt(3) per h^2 of area (equilateral
+ * triangles of side h), integrated over rings at distance d from the edge
+ * with gmsh_disk's size h(d) (midpoint rule, separately over the layer and
+ * the bulk), plus the boundary's nodes.  An estimate, not a bound. */
+double ff_mesh_node_estimate(const ff_mesh_spec *s)
+{
+    const double pi = 3.14159265358979323846;
+    const int n = 200;
+    double R = s->R, L = refined(s) ? fmin(s->layer, R) : 0, sum = 0;
+    for (int part = 0; part < 2; part++) {
+        double a = part ? L : 0, b = part ? R : L, dd = (b - a) / n;
+        for (int k = 0; dd > 0 && k < n; k++) {
+            double d = a + (k + 0.5) * dd;
+            double h = refined(s) ? s->h_edge + (s->h - s->h_edge) *
+                                        fmin(1, d / s->layer) : s->h;
+            sum += 2 * pi * (R - d) * dd / (h * h);
+        }
+    }
+    return 2 / sqrt(3.0) * sum + 4 * arc_intervals(s);
+}
+
 int ff_mesh_disk(const ff_mesh_spec *spec, ff_mesh *m, ff_err *err)
 {
     raw_mesh r;

@@ -32,10 +32,15 @@ typedef struct {
     double h_edge; /* element size on the boundary               */
     double layer;  /* width of the size transition from the edge */
     int algorithm; /* gmsh Mesh.Algorithm (6 = Frontal-Delaunay) */
-    int seed;      /* gmsh Mesh.RandomSeed                       */
+    int seed;      /* 0: gmsh's mesh as is; > 0: interior nodes
+                      moved pseudo-randomly (see ff_mesh.c)      */
     int mirror;    /* mesh the half x >= 0 and reflect it: exact
                       mirror symmetry about x = 0               */
 } ff_mesh_spec;
+
+/* Expected number of nodes of ff_mesh_disk(spec) (within about 20%: the
+ * scene's mesh.max_nodes guards against a mesh too fine to build). */
+double ff_mesh_node_estimate(const ff_mesh_spec *spec);
 
 /* Mesh a disk through the gmsh C API, in process; fills m (caller frees
  * with ff_mesh_free).  gmsh is initialised and finalised inside. */

@@ -1,6 +1,7 @@
 /* ff_scene: scene files.  One table lists every key; inih tokenises the file
  * and this module types, range-checks and records each value. */
 #include "ff_scene.h"
+#include "ff_mesh.h"
 
 #include <errno.h>
 #include <float.h>
@@ -91,12 +92,18 @@ static const key_def keys[] = {
      "element size at the edge; default (-1) means h"},
     {"mesh", "layer", FF_KEY_REAL, OFF(layer), 0, 0, 0, 1, 0, 0, NULL,
      "width of the size transition from h_edge to h"},
-    {"mesh", "seed", FF_KEY_INT, OFF(mesh_seed), 0, 1, 0, 1e9, 0, 0, NULL,
-     "gmsh random seed"},
+    {"mesh", "seed", FF_KEY_INT, OFF(mesh_seed), 0, 0, 0, 1e9, 0, 0, NULL,
+     "0: gmsh's mesh as is; N > 0: every interior node moved by a "
+     "pseudo-random offset (seeded by N) of at most 0.1 of its shortest "
+     "edge, mirror-symmetric with mirror = 1: another mesh of the same "
+     "sizes, to check that a result does not depend on one mesh"},
     {"mesh", "mirror", FF_KEY_INT, OFF(mirror), 0, 1, 0, 1, 0, 0, NULL,
      "1: mesh the half x >= 0 and reflect it, so the mesh is exactly mirror-"
      "symmetric like every scene and V_x measures only roundoff or an "
      "instability; 0: mesh the whole disk"},
+    {"mesh", "max_nodes", FF_KEY_INT, OFF(max_nodes), 0, 200000, 1, 1e8, 0, 0,
+     NULL, "refuse a mesh expected to have more nodes than this (the "
+     "estimate is within about 10% of gmsh's count); raise it on purpose"},
     {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, INF, 1, 0, NULL,
      "time step (units of mu/k)"},
     {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, INF, 0, 0, NULL,
@@ -443,12 +450,28 @@ static int finish(ff_scene *s, ff_err *err)
                           "%g] (mesh.h from %s)",
                           where(s, "mesh", "h_edge", w, sizeof w), s->h_edge,
                           s->h, origin(s, "mesh", "h", o, sizeof o));
-    return FF_OK;
+    return ff_scene_check_mesh_size(s, 1.0, err);
 }
 
 int ff_scene_check(ff_scene *s, ff_err *err)
 {
     return finish(s, err);
+}
+
+int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err)
+{
+    char w[600], o[64];
+    ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed,
+                         s->mirror};
+    double n = ff_mesh_node_estimate(&spec);
+    if (!(n <= s->max_nodes))
+        return ff_err_set(err, FF_EINPUT, "%s: about %.3g nodes expected "
+                          "(h = %g, h_edge = %g, layer = %g, radius %g), more "
+                          "than mesh.max_nodes = %d (from %s): raise it to "
+                          "mesh this finely", where(s, "mesh", "h", w, sizeof w),
+                          n, s->h, s->h_edge, s->layer, R, s->max_nodes,
+                          origin(s, "mesh", "max_nodes", o, sizeof o));
+    return FF_OK;
 }
 
 int ff_scene_load(ff_scene *s, const char *path, char **overrides,

@@ -48,6 +48,7 @@ typedef struct {
     double layer;     /* width of the refined edge layer                   */
     int mesh_seed;    /* gmsh random seed                                  */
     int mirror;       /* 1: mesh mirror-symmetric about x = 0              */
+    int max_nodes;    /* refuse a mesh expected to have more nodes         */
     /* [time] */
     double dt;        /* time step                                         */
     double t_end;     /* end time                                          */
@@ -131,6 +132,12 @@ int ff_scene_set_at(ff_scene *s, const char *assignment, const char *file,
  * not with a tension edge, 0 < h_edge <= h) and derived defaults (h_edge,
  * lambda).  Repeatable: run it after every set of overrides. */
 int ff_scene_check(ff_scene *s, ff_err *err);
+
+/* FF_EINPUT, naming mesh.h, when the disk of radius R meshed with the
+ * scene's sizes is expected (ff_mesh_node_estimate) to have more than
+ * mesh.max_nodes nodes: gmsh's memory grows without bound and a failed
+ * allocation aborts the program.  ff_scene_check runs it with R = 1. */
+int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err);
 
 /* Parse a decimal number (sign, digits, point, exponent; blanks around).
  * Returns NULL, or why not ("is not a finite number", "underflows ...",
