@@ -26,11 +26,13 @@
  * Exit status: 0, 2 bad usage, 3 bad input (message names the file),
  * 6 output failure. */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "movie.h"
@@ -436,10 +438,38 @@ static void draw(const movie_kind *mk, const movie *m, int k, const snapshot *s)
 
 /* ---- commands ------------------------------------------------------- */
 
+/* Exit status of a failed write (README "Exit status"): 2 when the path
+ * itself is bad (missing or unwritable directory: bad command line), 3
+ * for a system failure (disk full, file too large, out of memory). */
 static int out_fail(const char *path)
 {
-    fprintf(stderr, "ffmovie: %s: %s\n", path, strerror(errno));
-    return 6;
+    int e = errno;
+    fprintf(stderr, "ffmovie: %s: %s\n", path, strerror(e));
+    return e == ENOENT || e == ENOTDIR || e == EACCES || e == EISDIR ||
+           e == EROFS || e == ENAMETOOLONG ? 2 : 3;
+}
+
+/* 0 when files can be created in the directory of path (dir_of = 1) or in
+ * path itself, else out_fail's status: found before anything is drawn (a
+ * missing directory would otherwise show as PLplot's errors). */
+static int out_dir_ok(const char *path, int dir_of)
+{
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", path);
+    if (dir_of) {
+        char *slash = strrchr(dir, '/');
+        if (!slash) snprintf(dir, sizeof dir, ".");
+        else if (slash == dir) slash[1] = '\0';
+        else *slash = '\0';
+    }
+    struct stat st;
+    if (stat(dir, &st) != 0) return out_fail(dir);
+    if (!S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return out_fail(dir);
+    }
+    if (access(dir, W_OK | X_OK) != 0) return out_fail(dir);
+    return 0;
 }
 
 /* The .vtu of frame s: point data density, velocity, cluster-frame
@@ -552,9 +582,18 @@ int main(int argc, char **argv)
     long k = 0;
     if (!strcmp(cmd, "frame")) {
         char *end;
+        errno = 0;
         k = strtol(argv[4], &end, 10);
         if (*end || end == argv[4]) return usage();
+        if (errno == ERANGE || k < 0 || k > INT_MAX) { /* (int)k would wrap */
+            fprintf(stderr, "ffmovie: frame '%s' out of range\n", argv[4]);
+            return 2;
+        }
     }
+    const char *out = !strcmp(cmd, "frame") ? argv[5]
+                    : strcmp(cmd, "count") ? argv[4] : NULL;
+    int bad = out ? out_dir_ok(out, !strcmp(cmd, "still")) : 0;
+    if (bad) return bad;
     movie m;
     movie_open(&m, file, mk->transient);
     if (!mk->transient && strcmp(m.param, mk->param)) {

@@ -17,7 +17,9 @@
 #include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <errno.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "panel.h"
 #include "plot.h"
@@ -392,6 +394,16 @@ int main(int argc, char **argv)
                         "  KIND: fig2a fig2b fig2c fig2c_band fig3a fig3b eos\n");
         return 2;
     }
+    /* the output's directory first: PLplot would report a missing one
+     * only as a page of its own errors */
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s", argv[3]);
+    char *slash = strrchr(dir, '/');
+    if (slash) *slash = '\0';
+    if (access(slash ? (dir[0] ? dir : "/") : ".", W_OK | X_OK) != 0) {
+        fprintf(stderr, "ffplot: %s: %s\n", slash ? dir : ".", strerror(errno));
+        return 2;
+    }
     hid_t f = panel_open(argv[2]);
     char pdf[512], png[512], tmp[540];
     snprintf(pdf, sizeof pdf, "%s.pdf", argv[3]);
@@ -400,7 +412,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < 2; k++) {
         snprintf(tmp, sizeof tmp, "%s.tmp", outs[k]);
         render(pk, f, argv[2], devs[k], tmp);
-        if (rename(tmp, outs[k])) { perror(outs[k]); return 6; }
+        if (rename(tmp, outs[k])) { perror(outs[k]); return 3; }
     }
     H5Fclose(f);
     return 0;

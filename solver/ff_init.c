@@ -57,7 +57,9 @@ int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err)
     gsl_root_fsolver_free(sol);
     gsl_set_error_handler(old);
     if (st != GSL_SUCCESS || !(R > 0))
-        return ff_err_set(err, FF_ENUM, "rest radius: brent failed (%s)",
+        return ff_err_set(err, FF_ENUM, "%s: rest radius for model.eos_exponent "
+                          "= %g, nu = %g, lambda = %g, F0 = %g: brent failed (%s)",
+                          s->path, s->eos_exp, s->nu, s->lambda, ff_scene_F0(s),
                           gsl_strerror(st));
     *R_star = R;
     return FF_OK;

@@ -444,6 +444,14 @@ static int finish(ff_scene *s, ff_err *err)
                           "traction (model.edge = tension from %s)",
                           where(s, "model", "F0", w, sizeof w),
                           origin(s, "model", "edge", o, sizeof o));
+    /* the rest state solves q(R) = a R^{2p} + b R^{2p-1} - 1 = 0 with
+     * b = (1 - lambda) nu (ff_init.c): for p < 1/2 and b > 0, q -> +inf
+     * as R -> 0 and the rest radius is not unique, or does not exist */
+    if (s->eos_exp < 0.5 && (1 - s->lambda) * s->nu > 0)
+        return ff_err_set(err, FF_EINPUT, "%s: %g < 0.5 with a line tension "
+                          "(nu = %g, lambda = %g): no unique rest state",
+                          where(s, "model", "eos_exponent", w, sizeof w),
+                          s->eos_exp, s->nu, s->lambda);
     if (!s->line[find_key("mesh", "h_edge")]) s->h_edge = s->h;
     if (!(s->h_edge > 0) || s->h_edge > s->h)
         return ff_err_set(err, FF_EINPUT, "%s: %g must lie in (0, mesh.h = "
