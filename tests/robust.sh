@@ -1,0 +1,240 @@
+#!/bin/sh
+# Bad input, interruptions and write failures (issue 12): one check per
+# item of the issue.  Each bad input must stop with exit status 2 and a
+# message "FILE:LINE: ..." before any work and leave no file; an
+# interrupted run exits 128 + N and removes its temporary; a failed write
+# exits 3 with one line.  Usage: sh tests/robust.sh [BUILD_DIR]
+bin=${1:-build}
+ffsim=$bin/ffsim ffsweep=$bin/ffsweep ffmovie=$bin/ffmovie
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0 passes=0
+
+good='[model]
+nu = 0.2
+alpha = 0.5
+zeta = 1
+[mesh]
+h = 0.25
+[time]
+dt = 0.5
+t_end = 2'
+
+steady='[model]
+nu = 0.2
+alpha = 0.5
+zeta = 1
+[mesh]
+h = 0.25
+[time]
+dt = 0.5
+t_end = 1
+mode = steady
+[steady]
+tol_rho = 1e-6
+tol_shape = 1e-6
+tol_V = 1e-6'
+
+pass() { echo "ok   $1"; passes=$((passes + 1)); }
+fail() { echo "FAIL $1"; fails=$((fails + 1)); }
+
+# check NAME STATUS PATTERN: the last command's status ($rc), its stderr
+# ($tmp/NAME.err) and no file $tmp/NAME.h5* left unless STATUS is 0
+check() {
+    name=$1 status=$2 pattern=$3
+    msg=$(cat "$tmp/$name.err")
+    if [ "$rc" -ne "$status" ]; then fail "$name: exit $rc, expected $status ($msg)"
+    elif [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/$name.err"; then fail "$name: '$msg' lacks '$pattern'"
+    elif [ "$status" -ne 0 ] && ls "$tmp/$name".h5* >/dev/null 2>&1; then fail "$name: output left behind"
+    else pass "$name: $msg"
+    fi
+}
+
+# sim NAME STATUS PATTERN SCENE-TEXT [ffsim args...]
+sim() {
+    name=$1 status=$2 pattern=$3 text=$4
+    shift 4
+    printf '%s\n' "$text" > "$tmp/$name.ini"
+    "$ffsim" "$tmp/$name.ini" -o "$tmp/$name.h5" -q "$@" 2> "$tmp/$name.err"
+    rc=$?
+    check "$name" "$status" "$pattern"
+}
+
+# sweep NAME STATUS PATTERN PANEL-TEXT [ffsweep args...] (curve a)
+sweep() {
+    name=$1 status=$2 pattern=$3 text=$4
+    shift 4
+    printf '%s\n' "$text" > "$tmp/$name.ini"
+    "$ffsweep" "$tmp/$name.ini" --curve a -o "$tmp/$name.h5" "$@" 2> "$tmp/$name.err"
+    rc=$?
+    check "$name" "$status" "$pattern"
+}
+
+# attr FILE PATH: the first value h5dump prints for dataset or attribute
+attr() { h5dump -d "$2" "$1" 2>/dev/null | sed -n 's/^ *(0): \([^,]*\).*/\1/p' | head -1; }
+x197=$(printf '%197s' '' | tr ' ' x)
+
+echo "-- 1: lines longer than inih's buffer"
+sim long_comment 2 "long_comment.ini:4: line longer than 197 bytes" \
+    "$(printf '%s\n' "$good" | sed "s/^zeta = 1/# ${x197}zeta = 7/")"
+sim long_value 2 "long_value.ini:2: line longer than 197 bytes" \
+    "$(printf '%s\n' "$good" | sed "s/^nu = 0.2/nu = 0.2$(printf '%200s' '' | tr ' ' 0)/")"
+sim long_ok 0 "" "$(printf '%s\n' "$good" | sed "s/^\[mesh\]/#$(printf '%196s' '' | tr ' ' y)\n[mesh]/")"
+
+echo "-- 2: interrupted runs remove their temporary"
+# perl resets the SIGINT a non-interactive shell ignores in background jobs
+interrupt() { # NAME SIGNAL STATUS PROGRAM ARGS...
+    name=$1 sig=$2 status=$3
+    shift 3
+    perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$@" -o "$tmp/$name.h5" 2> "$tmp/$name.err" &
+    pid=$!
+    n=0
+    while ! ls "$tmp/$name".h5.tmp.* >/dev/null 2>&1 && [ $n -lt 600 ]; do sleep 0.1; n=$((n + 1)); done
+    kill -"$sig" $pid
+    wait $pid
+    rc=$?
+    echo "stopped by $sig" >> "$tmp/$name.err"
+    check "$name" "$status" "stopped by"
+}
+printf '%s\n' "$good" | sed 's/^t_end = 2/t_end = 1e6/' > "$tmp/long.ini"
+interrupt sig_int INT 130 "$ffsim" "$tmp/long.ini" -q
+interrupt sig_term TERM 143 "$ffsim" "$tmp/long.ini" -q
+interrupt sig_hup HUP 129 "$ffsim" "$tmp/long.ini" -q
+printf '%s\n[sweep]\nparam = model.zeta\nvalues = 1 2 3 4 5 6 7 8\ncoarsen = 0\n[curve a]\nlabel = a\n' \
+    "$steady" > "$tmp/longsweep.ini"
+interrupt sig_sweep INT 130 "$ffsweep" "$tmp/longsweep.ini" --curve a
+
+echo "-- 3: a failed write: exit 3, one line, nothing left"
+printf '%s\n' "$steady" | sed 's/^h = 0.25/h = 0.12/' > "$tmp/big.ini"
+(trap '' XFSZ; ulimit -f 20; "$ffsim" "$tmp/big.ini" -o "$tmp/fsize.h5" -q) 2> "$tmp/fsize.err"
+rc=$?
+check fsize 3 "fsize.h5: .*failed: File too large"
+[ "$(wc -l < "$tmp/fsize.err")" -eq 1 ] && pass "fsize: one line" || fail "fsize: $(wc -l < "$tmp/fsize.err") lines"
+# ffsweep failing while writing snapshots (the error path of a live sweep)
+printf '%s\nsnapshots = all\n' "$(cat "$tmp/longsweep.ini" | sed 's/^h = 0.25/h = 0.12/')" > "$tmp/fsweep.ini"
+(trap '' XFSZ; ulimit -f 20; "$ffsweep" "$tmp/fsweep.ini" --curve a -o "$tmp/fsweep.h5") 2> "$tmp/fsweep.err"
+rc=$?
+check fsweep 3 "File too large"
+
+echo "-- 4: ffsweep checks every point and curve before computing"
+panel="$steady
+[sweep]
+param = model.zeta
+values = 1 2
+coarsen = 0
+[curve a]
+label = a"
+sweep sw_alpha 2 "sw_alpha.ini:21: model.alpha: |alpha| = 1.5 > 1" "$panel
+model.alpha = 1.5"
+sweep sw_hedge 2 "sw_hedge.ini:21: mesh.h_edge: 0.5 must lie in (0, mesh.h = 0.25]" "$panel
+mesh.h_edge = 0.5"
+sweep sw_lambda 2 "sw_lambda.ini:21: model.lambda: only meaningful with model.edge = mixed" "$panel
+model.lambda = 0.5"
+sweep sw_value 2 "sw_value.ini:17: model.zeta: -1 is outside (0, inf\] (point 2 of 2" \
+    "$(printf '%s\n' "$panel" | sed 's/^values = 1 2/values = 1 -1/')"
+sweep sw_other 2 "sw_other.ini:22: model.alpha: |alpha| = 3 > 1.*curve b" "$panel
+[curve b]
+model.alpha = 3"
+sweep sw_cmdline 2 "command line: model.alpha: |alpha| = 2 > 1" "$panel" -s model.alpha=2
+sweep sw_coarse 2 "sweep.coarsen: the coarse mesh.h" \
+    "$(printf '%s\n' "$panel" | sed 's/^coarsen = 0/coarsen = 5/')"
+sweep sw_param 2 "sw_param.ini:16: sweep.param: 'model.zetta' is not a scene key" \
+    "$(printf '%s\n' "$panel" | sed 's/^param = model.zeta/param = model.zetta/')"
+
+echo "-- 5: sweeping a mesh key remeshes every point"
+sweep sw_mesh 0 "" "$(printf '%s\n' "$panel" | sed 's/^param = model.zeta/param = mesh.h/; s/^values = 1 2/values = 0.3 0.15/')"
+sweep sw_mesh1 0 "" "$(printf '%s\n' "$panel" | sed 's/^h = 0.25/h = 0.15/; s/^values = 1 2/values = 1/')"
+v2=$(h5dump -d /a/V "$tmp/sw_mesh.h5" | sed -n 's/^ *(0): [^,]*, *\(.*\)/\1/p')
+v1=$(attr "$tmp/sw_mesh1.h5" /a/V)
+v0=$(attr "$tmp/sw_mesh.h5" /a/V)
+if [ -n "$v1" ] && [ "$v2" = "$v1" ] && [ "$v0" != "$v1" ]; then pass "mesh sweep: V(h = 0.15) = $v2 as alone, V(h = 0.3) = $v0"
+else fail "mesh sweep: V(h = 0.15) = '$v2' in the sweep, '$v1' alone, V(0.3) = '$v0'"; fi
+
+echo "-- 6: error paths free everything: see make sanitize (LSan over this script)"
+
+echo "-- 7: a mesh too fine is refused before meshing"
+(ulimit -t 60; exec "$ffsim" "$tmp/big.ini" -o "$tmp/fine.h5" -q -s mesh.h=1e-4) 2> "$tmp/fine.err"
+rc=$?
+check fine 2 "command line: mesh.h: about 3.6.e+08 nodes expected.*mesh.max_nodes = 200000"
+sim fine_ok 0 "" "$good" -s mesh.h=0.2 -s mesh.max_nodes=200
+
+echo "-- 8: exit statuses on the one table"
+mkdir "$tmp/adir"
+"$ffsim" "$tmp/big.ini" -o "$tmp/adir" -q 2> "$tmp/odir.err"; rc=$?
+check odir 2 "adir: is a directory"
+"$ffsim" "$tmp/big.ini" -o "$tmp/nodir/x.h5" -q 2> "$tmp/nodir.err"; rc=$?
+check nodir 2 "nodir/x.h5: cannot create .*: No such file or directory"
+"$ffsim" 2> "$tmp/usage.err"; rc=$?
+check usage 2 "usage: ffsim"
+if [ -f "$tmp/sw_mesh.h5" ]; then
+    h5=$tmp/sw_mesh.h5
+    "$ffmovie" still movie2 "$h5" "$tmp/nodir/x.png" 2> "$tmp/still.err"; rc=$?
+    check still 2 "ffmovie: .*nodir: No such file or directory"
+    [ "$(wc -l < "$tmp/still.err")" -eq 1 ] && pass "still: one line" || fail "still: $(wc -l < "$tmp/still.err") lines"
+fi
+
+echo "-- 9: no lenient parsing"
+sim s_long 2 "command line: model.nu: '0.2000.*x' is not a finite number" "$good" \
+    -s "model.nu=0.2$(printf '%300s' '' | tr ' ' 0)x"
+sim hex 2 "hex.ini:4: model.zeta: '0x10' is not a finite number" \
+    "$(printf '%s\n' "$good" | sed 's/^zeta = 1/zeta = 0x10/')"
+sim under 2 "under.ini:4: model.zeta: '1e-400' underflows" \
+    "$(printf '%s\n' "$good" | sed 's/^zeta = 1/zeta = 1e-400/')"
+sim denormal 2 "denormal.ini:4: model.zeta: '1e-320' underflows" \
+    "$(printf '%s\n' "$good" | sed 's/^zeta = 1/zeta = 1e-320/')"
+sim infinite 2 "infinite.ini:4: model.zeta: 'inf' is not a finite number" \
+    "$(printf '%s\n' "$good" | sed 's/^zeta = 1/zeta = inf/')"
+printf '%s\n' "$good" | sed 's/^zeta = 1/zeta = 1@junk/' | tr '@' '\000' > "$tmp/nul.ini"
+"$ffsim" "$tmp/nul.ini" -o "$tmp/nul.h5" -q 2> "$tmp/nul.err"; rc=$?
+check nul 2 "nul.ini:4: control byte 0x00 at column 9"
+sim ctrl 2 "ctrl.ini:2: control byte 0x01" "$(printf '%s\n' "$good" | sed 's/^nu = 0.2/nu = 0.\x012/')"
+sweep sw_longover 2 "sw_longover.ini:21: model.nu: '0.2000.*x' is not a finite number" "$panel
+model.nu = 0.2$(printf '%150s' '' | tr ' ' 0)x"
+if [ -f "$tmp/sw_mesh.h5" ]; then
+    "$ffmovie" frame movie2 "$tmp/sw_mesh.h5" 4294967297 "$tmp" 2> "$tmp/wrap.err"; rc=$?
+    check wrap 2 "frame '4294967297' out of range"
+fi
+
+echo "-- 10: messages that say what happened"
+sim indent 0 "" "$(printf '%s\n' "$good" | sed 's/^zeta = 1/  zeta = 1/')"
+sim plain 0 "" "$good"
+[ -f "$tmp/indent.h5" ] && [ "$(attr "$tmp/indent.h5" /series/V)" = "$(attr "$tmp/plain.h5" /series/V)" ] &&
+    [ "$(h5dump -a /final/V "$tmp/indent.h5" | grep '(0)')" = "$(h5dump -a /final/V "$tmp/plain.h5" | grep '(0)')" ] &&
+    pass "indent: the same run as unindented" || fail "indent: differs from the unindented run"
+sim cross 2 "cross.ini:7: mesh.h_edge: 0.1 must lie in (0, mesh.h = 0.05\] (mesh.h from the command line)" \
+    "$(printf '%s\n' "$good" | sed 's/^h = 0.25/h = 0.25\nh_edge = 0.1/')" -s mesh.h=0.05
+sim eos 2 "eos.ini:3: model.eos_exponent: 0.1 < 0.5" \
+    "$(printf '%s\n' "$good" | sed 's/^alpha = 0.5/eos_exponent = 0.1\nalpha = 0.5/')"
+printf '%s\n' "$steady" > "$tmp/unconv.ini"
+"$ffsim" "$tmp/unconv.ini" -o "$tmp/unconv.h5" -s steady.steps_max=1 2> "$tmp/unconv.err"; rc=$?
+if [ $rc -eq 4 ] && ! grep -q "steps to t" "$tmp/unconv.err" && grep -q "steady state not reached" "$tmp/unconv.err" &&
+   [ "$(wc -l < "$tmp/unconv.err")" -eq 1 ]; then pass "unconverged: exit 4, one line: $(cat "$tmp/unconv.err")"
+else fail "unconverged: exit $rc: $(cat "$tmp/unconv.err")"; fi
+
+echo "-- 11: mesh.seed gives another mesh of the same sizes"
+printf '%s\n' "$good" | sed 's/^h = 0.25/h = 0.12/; s/^t_end = 2/t_end = 0.5/' > "$tmp/seed.ini"
+for sd in 0 1 2; do
+    "$ffsim" "$tmp/seed.ini" -o "$tmp/seed$sd.h5" -q -s mesh.seed=$sd 2>/dev/null
+done
+"$ffsim" "$tmp/seed.ini" -o "$tmp/seedd.h5" -q 2>/dev/null
+nn() { h5dump -a /final/nn "$1" 2>/dev/null | sed -n 's/^ *(0): //p'; }
+if h5diff -q "$tmp/seed0.h5" "$tmp/seedd.h5" /final/x /final/x && ! h5diff -q "$tmp/seed1.h5" "$tmp/seed2.h5" /final/x /final/x &&
+   ! h5diff -q "$tmp/seed0.h5" "$tmp/seed1.h5" /final/x /final/x && [ -n "$(nn "$tmp/seed1.h5")" ] &&
+   [ "$(nn "$tmp/seed1.h5")" = "$(nn "$tmp/seed0.h5")" ]; then
+    pass "seed: 0 is gmsh's mesh, 1 and 2 move its $(nn "$tmp/seed1.h5") nodes differently"
+else fail "seed: meshes of seeds 0, 1, 2 and the default not as expected"; fi
+
+echo "-- 12: -o must be a new file, once"
+printf '%s\n' "$good" > "$tmp/self.ini"
+cp "$tmp/self.ini" "$tmp/self.bak"
+"$ffsim" "$tmp/self.ini" -o "$tmp/self.ini" -q 2> "$tmp/self.err"; rc=$?
+check self 2 "command line: -o .*self.ini is the scene file"
+cmp -s "$tmp/self.ini" "$tmp/self.bak" && pass "self: scene intact" || fail "self: scene changed"
+"$ffsim" "$tmp/self.ini" -o "$tmp/twice.h5" -o "$tmp/twice2.h5" -q 2> "$tmp/twice.err"; rc=$?
+check twice 2 "command line: -o given twice"
+[ -e "$tmp/twice2.h5" ] && fail "twice: wrote the second -o"
+"$ffsweep" "$tmp/longsweep.ini" --curve a -o "$tmp/longsweep.ini" 2> "$tmp/swself.err"; rc=$?
+check swself 2 "is the panel file"
+
+echo "robust: $passes passed, $fails failed"
+[ "$fails" -eq 0 ]
