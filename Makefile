@@ -10,6 +10,9 @@
 #                   build/movies/NAME/ (parallel: make -j2 movies)
 #   make stability  the stiff and extreme cases: build/stability.md
 #   make robustness the steady driver on the hard points (sweeps)
+#   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
+#   make fuzz       the scene-file fuzz test alone (also in make check)
+#   make clean-tmp  remove temporaries left by killed runs (*.tmp.PID)
 #   make deps       only the package check / install
 #
 # Everything generated goes under build/.
@@ -39,7 +42,8 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
-        convergence bench movies movie-stills robustness
+        convergence bench movies movie-stills robustness sanitize \
+        sanitize-quick san-programs san-tests fuzz clean-tmp
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -160,6 +164,7 @@ $(BUILD)/obj $(BUILD)/tests:
 # Unit and physics tests (cmocka), then the command-line checks.
 check: deps
 	@$(MAKE) --no-print-directory unit
+	@$(MAKE) --no-print-directory sanitize-quick
 	@$(MAKE) --no-print-directory -j2 claims
 
 # Stability on stiff and extreme cases: one rule per row of
@@ -207,9 +212,47 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN)
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN) $(BUILD)/tests/fuzz_scene
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
+	@sh tests/robust.sh $(BUILD)
+	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
+
+# ---- sanitizers ---------------------------------------------------------
+# make sanitize: the unit suite, the CLI and robustness checks and short
+# runs (every friction law, a sweep, a movie frame) built with ASan and
+# UBSan under build/san/; any report fails (tests/sanitize.sh; leaks inside
+# libraries are listed, with reasons, in tests/lsan.supp).  Slow (about 3x
+# the unit suite).  make sanitize-quick (part of make check): the CLI and
+# robustness checks only.
+SAN_CFLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+              -fno-sanitize-recover=all
+SAN_BUILD := $(BUILD)/san
+sanitize: deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs san-tests
+	@sh tests/sanitize.sh $(SAN_BUILD) full
+sanitize-quick: deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs
+	@sh tests/sanitize.sh $(SAN_BUILD) quick
+san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
+san-tests: $(TEST_BIN)
+
+# ---- scene-file fuzzing ----------------------------------------------------
+# Mutated copies of the committed params files (seeded, deterministic),
+# judged by an oracle that knows what each mutation does: a valid file
+# runs, an invalid one stops with exit 2 and FILE:LINE, leaving nothing.
+$(BUILD)/tests/fuzz_scene: tests/fuzz_scene.c | $(BUILD)/tests
+	$(CC) $(ALL_CFLAGS) $< -o $@
+fuzz: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/tests/fuzz_scene
+	$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
+FUZZ_SEED ?= 12
+FUZZ_CASES ?= 300
+
+# Temporaries of runs killed by SIGKILL (OUT.tmp.PID next to OUT; SIGINT,
+# SIGTERM and SIGHUP remove their own): make clean-tmp removes them under
+# build/ and keeps the results.
+clean-tmp:
+	find $(BUILD) -name '*.tmp.[0-9]*' -type f -print -delete 2>/dev/null || true
 
 clean:
 	rm -rf $(BUILD)

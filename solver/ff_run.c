@@ -1,11 +1,13 @@
 /* ffsim: simulate one scene in time and write its HDF5 result.
  *
  *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q] [-v] [-S]
+ *   ffsim SCENE.ini --check [-s section.key=value]...
  *
  * -q: no summary line on stderr; -v: trace the steady-state driver (and
  * each frame written by a transient run with output.snapshot_every > 0);
  * -S: one key=value line on stdout saying how the run ended (make
- * stability collects them).
+ * stability collects them); --check: read and check the scene, write and
+ * compute nothing.
  *
  * Exit status (ff_exit_status): 0 success, 2 bad input (nothing written),
  * 3 library or system failure, 4 numerical failure: no output file for a
@@ -50,7 +52,9 @@ static int usage(void)
 {
     fprintf(stderr, "usage: ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... "
                     "[-q] [-v] [-S]\n"
-                    "  -S  print one key=value summary line of the run on stdout\n");
+                    "       ffsim SCENE.ini --check [-s section.key=value]...\n"
+                    "  -S       print one key=value summary line of the run on stdout\n"
+                    "  --check  only check the scene (exit 0 or 2), compute nothing\n");
     return FF_EINPUT;
 }
 
@@ -227,7 +231,7 @@ int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL;
     char *over[64];
-    int n_over = 0, quiet = 0, verbose = 0, want_summary = 0;
+    int n_over = 0, quiet = 0, verbose = 0, want_summary = 0, check = 0;
     ff_err err = {0, ""};
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-o") && i + 1 < argc) {
@@ -246,11 +250,12 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "-q")) quiet = 1;
         else if (!strcmp(argv[i], "-v")) verbose++;
         else if (!strcmp(argv[i], "-S")) want_summary = 1;
+        else if (!strcmp(argv[i], "--check")) check = 1;
         else if (argv[i][0] != '-' && !scene_path) scene_path = argv[i];
         else return ff_exit_status(usage());
     }
-    if (!scene_path || !out) return ff_exit_status(usage());
-    if (same_file(scene_path, out)) {
+    if (!scene_path || (!out && !check)) return ff_exit_status(usage());
+    if (out && same_file(scene_path, out)) {
         fprintf(stderr, "ffsim: command line: -o %s is the scene file\n", out);
         return ff_exit_status(FF_EINPUT);
     }
@@ -261,7 +266,7 @@ int main(int argc, char **argv)
     }
     ff_scene s;
     rc = ff_scene_load(&s, scene_path, over, n_over, &err);
-    if (!rc) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
+    if (!rc && !check) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
     return ff_exit_status(rc);

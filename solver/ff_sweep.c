@@ -31,16 +31,45 @@ static int copy_field(char *dst, size_t n, const char *value, const char *file,
     return FF_OK;
 }
 
+/* Keys of [sweep] and [curve ...] seen so far, for "given twice". */
+#define SEEN_MAX (FF_SWEEP_MAX_CURVES * (FF_SWEEP_MAX_OVER + 2) + 8)
+typedef struct {
+    char key[200]; /* "section\nname" */
+    int line;
+} seen_key;
+
 typedef struct {
     ff_sweep *w;
     int have_values;
+    seen_key *seen; /* SEEN_MAX entries */
+    int n_seen;
 } sweep_ctx;
+
+/* FF_EINPUT if section.name was given before (a repeated [curve] key would
+ * silently replace or add to the first). */
+static int once(sweep_ctx *c, const char *section, const char *name,
+                const char *file, int line, ff_err *err)
+{
+    char key[200];
+    snprintf(key, sizeof key, "%s\n%s", section, name);
+    for (int k = 0; k < c->n_seen; k++)
+        if (!strcmp(c->seen[k].key, key))
+            return ff_err_set(err, FF_EINPUT, "%s:%d: %s.%s: given twice (first "
+                              "on line %d)", file, line, section, name,
+                              c->seen[k].line);
+    if (c->n_seen == SEEN_MAX)
+        return ff_err_set(err, FF_EINPUT, "%s:%d: too many keys", file, line);
+    snprintf(c->seen[c->n_seen].key, sizeof c->seen[0].key, "%s", key);
+    c->seen[c->n_seen++].line = line;
+    return FF_OK;
+}
 
 static int on_foreign(void *ctx, const char *section, const char *name,
                       const char *value, const char *file, int line, ff_err *err)
 {
     sweep_ctx *c = ctx;
     ff_sweep *w = c->w;
+    FF_TRY(once(c, section, name, file, line, err));
     if (!strcmp(section, "sweep")) {
         if (!strcmp(name, "param")) {
             if (w->param_line)
@@ -153,8 +182,11 @@ int ff_sweep_load(ff_sweep *w, ff_scene *s, const char *path, ff_err *err)
     memset(w, 0, sizeof *w);
     w->coarsen = sqrt(2.0);
     w->order = 1.0;
-    sweep_ctx c = {w, 0};
-    FF_TRY(ff_scene_load_with(s, path, NULL, 0, on_foreign, &c, err));
+    sweep_ctx c = {w, 0, calloc(SEEN_MAX, sizeof(seen_key)), 0};
+    if (!c.seen) return ff_err_set(err, FF_ENOMEM, "%s: out of memory", path);
+    int rc = ff_scene_load_with(s, path, NULL, 0, on_foreign, &c, err);
+    free(c.seen);
+    if (rc) return rc;
     if (!w->param[0])
         return ff_err_set(err, FF_EINPUT, "%s:0: sweep.param: required key missing", path);
     if (!w->n_values)

@@ -1,6 +1,12 @@
 /* ffsweep: one curve of a figure panel, steady states by continuation.
  *
  *   ffsweep PANEL.ini --curve NAME -o OUT.h5 [-s section.key=value]...
+ *   ffsweep PANEL.ini --curve NAME --check [-s section.key=value]...
+ *
+ * Every point of every curve of the panel is checked (ff_sweep_validate)
+ * before anything is computed; --check stops there.  Exit status as for
+ * ffsim (ff_exit_status); SIGINT, SIGTERM and SIGHUP remove the temporary
+ * output and exit 128 + N.
  *
  * Runs the curve twice, on the panel's mesh and on a mesh coarsened by
  * sweep.coarsen, and estimates the discretisation error of V and E at every
@@ -222,7 +228,11 @@ static int same_file(const char *a, const char *b)
 static int usage(void)
 {
     fprintf(stderr, "usage: ffsweep PANEL.ini --curve NAME -o OUT.h5 "
-                    "[-s section.key=value]...\n");
+                    "[-s section.key=value]...\n"
+                    "       ffsweep PANEL.ini --curve NAME --check "
+                    "[-s section.key=value]...\n"
+                    "  --check  only check the panel: every point of every "
+                    "curve (exit 0 or 2)\n");
     return FF_EINPUT;
 }
 
@@ -230,7 +240,7 @@ int main(int argc, char **argv)
 {
     const char *panel = NULL, *curve = NULL, *out = NULL;
     char *over[32];
-    int n_over = 0;
+    int n_over = 0, check = 0;
     for (int i = 1; i < argc; i++) {
         const char **opt = !strcmp(argv[i], "--curve") ? &curve
                            : !strcmp(argv[i], "-o")    ? &out : NULL;
@@ -247,11 +257,12 @@ int main(int argc, char **argv)
                 return ff_exit_status(FF_EINPUT);
             }
             over[n_over++] = argv[++i];
-        } else if (argv[i][0] != '-' && !panel) panel = argv[i];
+        } else if (!strcmp(argv[i], "--check")) check = 1;
+        else if (argv[i][0] != '-' && !panel) panel = argv[i];
         else return ff_exit_status(usage());
     }
-    if (!panel || !curve || !out) return ff_exit_status(usage());
-    if (same_file(panel, out)) {
+    if (!panel || !curve || (!out && !check)) return ff_exit_status(usage());
+    if (out && same_file(panel, out)) {
         fprintf(stderr, "ffsweep: command line: -o %s is the panel file\n", out);
         return ff_exit_status(FF_EINPUT);
     }
@@ -275,6 +286,11 @@ int main(int argc, char **argv)
     if (!rc) /* the curve's model numbers as at its last point */
         rc = ff_sweep_point(&w, cv, &base, over, n_over, w.n_values - 1, 0,
                             &last, &err);
+    if (check) { /* everything checked, nothing to compute */
+        ff_scene_free(&base);
+        if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
+        return ff_exit_status(rc);
+    }
     ff_h5 *h = NULL;
     static double fine[NCOL][FF_SWEEP_MAX_VALUES], coarse[NCOL][FF_SWEEP_MAX_VALUES];
     static char reasons[16384];
