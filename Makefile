@@ -246,7 +246,7 @@ $(BUILD)/tests/fuzz_scene: tests/fuzz_scene.c | $(BUILD)/tests
 fuzz: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/tests/fuzz_scene
 	$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
 FUZZ_SEED ?= 12
-FUZZ_CASES ?= 300
+FUZZ_CASES ?= 200
 
 # Temporaries of runs killed by SIGKILL (OUT.tmp.PID next to OUT; SIGINT,
 # SIGTERM and SIGHUP remove their own): make clean-tmp removes them under

@@ -170,6 +170,11 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             return ff_err_set(err, FF_EINPUT, "%s:%d: %s.%s: longer than %zu "
                               "bytes", file, line, section, name,
                               sizeof cv->over[0] - 1);
+        /* the key and its own range now, so errors come in file order;
+         * the cross-key rules per point (ff_sweep_validate) */
+        ff_scene probe; /* scratch: only the key's field is written */
+        memset(&probe, 0, sizeof probe);
+        FF_TRY(ff_scene_set_at(&probe, cv->over[cv->n_over], file, line, err));
         cv->over_line[cv->n_over++] = line;
         return FF_OK;
     }

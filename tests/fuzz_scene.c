@@ -1,0 +1,399 @@
+/* fuzz_scene: a deterministic mutation fuzzer over the committed scene and
+ * panel files, judged by an oracle that is independent of the parser.
+ *
+ *   fuzz_scene BUILD_DIR [SEED [CASES]]
+ *
+ * Each case takes one params file, applies one to three mutations to
+ * distinct lines (delete, duplicate, garble a value, garble a key or a
+ * section name, indent, over-long line, control byte, CRLF, insert a
+ * comment) and knows from the mutations alone what must happen:
+ *   - valid (only meaning-preserving mutations): ffsim runs
+ *     params/stability.ini to the end (exit 0, the output file and nothing
+ *     else); params/uniform.ini (minutes of run) passes ffsim --check and a
+ *     panel (an hour) ffsweep --check (exit 0);
+ *   - invalid: exit 2, one line on stderr naming FILE:LINE with LINE the
+ *     first line a mutation broke (0 when a required key was deleted and
+ *     nothing else broke), no output file and no temporary.
+ * The oracle knows the format, not the code: which keys are required,
+ * that a key may be given once, that numbers are decimal, that a line has
+ * at most 197 bytes and no control bytes, that indentation and CRLF do not
+ * matter.  Prints the counts and "N passed, M failed". */
+#define _POSIX_C_SOURCE 200809L
+
+#include <dirent.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#define MAXL 256     /* lines of a file */
+#define LINE_MAX_OK 197
+
+typedef enum { L_BLANK, L_COMMENT, L_SECTION, L_KEY } line_kind;
+
+typedef struct {
+    char text[1024];   /* without the newline */
+    line_kind kind;
+    char section[128]; /* the section it lies in (or names) */
+    char key[128];
+    int bad;           /* a mutation made this line an error */
+    int touched;       /* already mutated (or a copy): not again */
+    int crlf;
+} line;
+
+typedef struct {
+    line l[MAXL];
+    int n;
+    int missing;       /* a required key was deleted */
+} file;
+
+/* The base files: scenes run by ffsim, panels checked by ffsweep. */
+static const char *const scenes[] = {"params/uniform.ini", "params/stability.ini",
+                                     "params/stability.ini"};
+static const char *const panels[] = {"params/ci_fig2a.ini", "params/ci_fig2b.ini",
+                                     "params/ci_fig2c.ini", "params/ci_fig3a.ini",
+                                     "params/ci_fig3b.ini", "params/ci_eos.ini"};
+
+/* Required keys of the format (README, scene table). */
+static const char *const required[] = {"model.nu", "model.alpha", "model.zeta",
+                                       "mesh.h", "time.dt", "time.t_end",
+                                       "sweep.param", "sweep.values",
+                                       "sweep.logspace"};
+
+static uint64_t rng;
+static uint64_t next(void)
+{
+    rng ^= rng >> 12;
+    rng ^= rng << 25;
+    rng ^= rng >> 27;
+    return rng * 0x2545F4914F6CDD1DULL;
+}
+static int pick(int n) { return (int)(next() % (uint64_t)n); }
+
+static void trim(char *s)
+{
+    size_t n = strlen(s);
+    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r')) s[--n] = '\0';
+    size_t k = strspn(s, " \t");
+    memmove(s, s + k, strlen(s + k) + 1);
+}
+
+static int load(const char *path, file *f)
+{
+    FILE *in = fopen(path, "r");
+    char buf[1024], sec[128] = "";
+    if (!in) return -1;
+    memset(f, 0, sizeof *f);
+    while (fgets(buf, sizeof buf, in) && f->n < MAXL) {
+        line *l = &f->l[f->n++];
+        buf[strcspn(buf, "\n")] = '\0';
+        snprintf(l->text, sizeof l->text, "%s", buf);
+        char t[1024];
+        snprintf(t, sizeof t, "%s", buf);
+        trim(t);
+        if (!t[0]) l->kind = L_BLANK;
+        else if (t[0] == '#' || t[0] == ';') l->kind = L_COMMENT;
+        else if (t[0] == '[') {
+            l->kind = L_SECTION;
+            snprintf(sec, sizeof sec, "%.*s", (int)strcspn(t + 1, "]"), t + 1);
+        } else {
+            l->kind = L_KEY;
+            snprintf(l->key, sizeof l->key, "%.*s", (int)strcspn(t, " =\t"), t);
+        }
+        snprintf(l->section, sizeof l->section, "%s", sec);
+    }
+    fclose(in);
+    return 0;
+}
+
+static int is_required(const line *l)
+{
+    char k[300];
+    snprintf(k, sizeof k, "%s.%s", l->section, l->key);
+    for (size_t i = 0; i < sizeof required / sizeof required[0]; i++)
+        if (!strcmp(k, required[i])) return 1;
+    return 0;
+}
+
+static int in_curve(const line *l) { return !strncmp(l->section, "curve ", 6); }
+
+/* Insert a copy of line at position at (shifting the rest). */
+static void insert(file *f, int at, const line *l)
+{
+    if (f->n >= MAXL) return;
+    memmove(&f->l[at + 1], &f->l[at], (size_t)(f->n - at) * sizeof f->l[0]);
+    f->l[at] = *l;
+    f->n++;
+}
+
+/* Replace the value of key line l (after '=') by v. */
+static void set_value(line *l, const char *v)
+{
+    char *eq = strchr(l->text, '=');
+    if (!eq) return;
+    snprintf(eq + 1, sizeof l->text - (size_t)(eq + 1 - l->text), " %s", v);
+}
+
+enum { M_DELETE, M_DUP, M_VALUE, M_KEY, M_SECTION, M_INDENT, M_LONG, M_CTRL,
+       M_CRLF, M_COMMENT, NMUT };
+static const char *const mut_names[NMUT] = {"delete", "duplicate", "value", "key",
+                                            "section", "indent", "long", "control",
+                                            "crlf", "comment"};
+static const int mut_valid[NMUT] = {-1, 0, 0, 0, 0, 1, 0, 0, 1, 1};
+
+/* Apply mutation m to an untouched line; returns 0 if it found no line it
+ * applies to.  Marks what it broke. */
+static int mutate(file *f, int m)
+{
+    for (int tries = 0; tries < 50; tries++) {
+        int i = pick(f->n);
+        line *l = &f->l[i];
+        if (l->touched) continue;
+        switch (m) {
+        case M_DELETE: /* blank, comment or required key lines only */
+            if (l->kind == L_KEY && !is_required(l)) continue;
+            if (l->kind == L_SECTION) continue;
+            if (l->kind == L_KEY) f->missing = 1;
+            memmove(l, l + 1, (size_t)(f->n - i - 1) * sizeof *l);
+            f->n--;
+            return 1;
+        case M_DUP: { /* a key given twice, in any section */
+            if (l->kind != L_KEY) continue;
+            line c = *l;
+            c.touched = 1;
+            c.bad = 1;
+            l->touched = 1;
+            insert(f, i + 1, &c);
+            return 1;
+        }
+        case M_VALUE: { /* a value no key accepts */
+            static const char *const junk[] = {"1.0x", "0x10", "nan", "inf", "1e-400",
+                                               "1e-320", "--1", "", "2 3x"};
+            if (l->kind != L_KEY || !strcmp(l->key, "label")) continue;
+            set_value(l, junk[pick(sizeof junk / sizeof junk[0])]);
+            l->bad = l->touched = 1;
+            return 1;
+        }
+        case M_KEY: { /* an unknown key */
+            if (l->kind != L_KEY) continue;
+            char *p = l->text + strspn(l->text, " \t") + strlen(l->key);
+            char rest[1024];
+            snprintf(rest, sizeof rest, "%s", p);
+            snprintf(p, sizeof l->text - (size_t)(p - l->text), "zz%s", rest);
+            l->bad = l->touched = 1;
+            return 1;
+        }
+        case M_SECTION: { /* an unknown section: its first key is the error */
+            if (l->kind != L_SECTION || in_curve(l)) continue;
+            int j = i + 1;
+            while (j < f->n && f->l[j].kind != L_KEY && f->l[j].kind != L_SECTION) j++;
+            if (j >= f->n || f->l[j].kind != L_KEY || f->l[j].touched) continue;
+            char name[160];
+            snprintf(name, sizeof name, "[%szz]", l->section);
+            snprintf(l->text, sizeof l->text, "%s", name);
+            l->touched = 1;
+            f->l[j].bad = f->l[j].touched = 1;
+            return 1;
+        }
+        case M_INDENT: {
+            char t[1024];
+            snprintf(t, sizeof t, "%s%s", pick(2) ? "  " : "\t", l->text);
+            snprintf(l->text, sizeof l->text, "%s", t);
+            l->touched = 1;
+            return 1;
+        }
+        case M_LONG: { /* past inih's buffer: a comment or trailing blanks */
+            size_t n = strlen(l->text), want = LINE_MAX_OK + 1 + (size_t)pick(100);
+            if (l->kind == L_KEY || l->kind == L_SECTION) {
+                while (n < want) l->text[n++] = ' ';
+            } else {
+                if (!n) l->text[n++] = '#';
+                while (n < want) l->text[n++] = 'x';
+            }
+            l->text[n] = '\0';
+            l->bad = l->touched = 1;
+            return 1;
+        }
+        case M_CTRL: { /* a control byte (NUL included) anywhere */
+            static const char bytes[] = {0x00, 0x01, 0x07, 0x0b, 0x0c, 0x1b, 0x7f};
+            size_t n = strlen(l->text), at = n ? (size_t)pick((int)n + 1) : 0;
+            memmove(l->text + at + 1, l->text + at, n - at + 1);
+            l->text[at] = bytes[pick(sizeof bytes)];
+            /* the NUL is written by length: keep the rest */
+            l->kind = l->kind; /* unchanged */
+            l->bad = l->touched = 1;
+            l->crlf = -(int)(n + 1); /* length with the byte */
+            return 1;
+        }
+        case M_CRLF:
+            if (l->crlf) continue;
+            l->crlf = 1;
+            l->touched = 1;
+            return 1;
+        case M_COMMENT: {
+            line c = {0};
+            snprintf(c.text, sizeof c.text, "%s inserted comment %d",
+                     pick(2) ? "#" : ";", pick(1000));
+            c.kind = L_COMMENT;
+            c.touched = 1;
+            insert(f, i, &c);
+            return 1;
+        }
+        }
+    }
+    return 0;
+}
+
+static int save(const file *f, const char *path)
+{
+    FILE *out = fopen(path, "wb");
+    if (!out) return -1;
+    for (int i = 0; i < f->n; i++) {
+        const line *l = &f->l[i];
+        size_t n = l->crlf < 0 ? (size_t)-l->crlf : strlen(l->text);
+        fwrite(l->text, 1, n, out);
+        fputs(l->crlf > 0 ? "\r\n" : "\n", out);
+    }
+    return fclose(out);
+}
+
+/* Run argv with stdout to /dev/null and stderr to err; exit status or -1. */
+static int run(char *const argv[], const char *err)
+{
+    pid_t pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        struct rlimit cpu = {300, 300};
+        setrlimit(RLIMIT_CPU, &cpu);
+        if (!freopen("/dev/null", "w", stdout) || !freopen(err, "w", stderr)) _exit(127);
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    int st;
+    if (waitpid(pid, &st, 0) < 0) return -1;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+/* Files in dir whose name starts with prefix. */
+static int count_prefix(const char *dir, const char *prefix)
+{
+    DIR *d = opendir(dir);
+    int n = 0;
+    struct dirent *e;
+    if (!d) return -1;
+    while ((e = readdir(d)))
+        if (!strncmp(e->d_name, prefix, strlen(prefix))) n++;
+    closedir(d);
+    return n;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: fuzz_scene BUILD_DIR [SEED [CASES]]\n");
+        return 2;
+    }
+    const char *build = argv[1];
+    unsigned long seed = argc > 2 ? strtoul(argv[2], NULL, 10) : 12;
+    int cases = argc > 3 ? atoi(argv[3]) : 300;
+    rng = 0x9E3779B97F4A7C15ULL ^ (seed * 0xBF58476D1CE4E5B9ULL);
+    if (!rng) rng = 1;
+    char dir[] = "/tmp/ff_fuzz_XXXXXX";
+    if (!mkdtemp(dir)) { perror("mkdtemp"); return 3; }
+    char sim[512], sweep[512];
+    snprintf(sim, sizeof sim, "%s/ffsim", build);
+    snprintf(sweep, sizeof sweep, "%s/ffsweep", build);
+    int passed = 0, failed = 0, n_valid = 0, n_ran = 0, n_invalid = 0, used[NMUT] = {0};
+    for (int c = 0; c < cases; c++) {
+        int panel = c % 3 != 0; /* two panels per scene: checks are cheap */
+        const char *base = panel ? panels[pick(sizeof panels / sizeof panels[0])]
+                                 : scenes[pick(sizeof scenes / sizeof scenes[0])];
+        static file f;
+        if (load(base, &f)) { fprintf(stderr, "fuzz: cannot read %s\n", base); return 3; }
+        char curve[128] = "";
+        for (int i = 0; i < f.n && !curve[0]; i++)
+            if (f.l[i].kind == L_SECTION && in_curve(&f.l[i]))
+                snprintf(curve, sizeof curve, "%s", f.l[i].section + 6);
+        /* 2 cases in 5 only meaning-preserving mutations: valid files */
+        int nm = 1 + pick(3), valid = 1, harmless = pick(5) < 2;
+        char what[128] = "";
+        for (int k = 0; k < nm; k++) {
+            int m = pick(NMUT);
+            while (harmless && mut_valid[m] != 1) m = pick(NMUT);
+            if (!mutate(&f, m)) continue;
+            used[m]++;
+            if (mut_valid[m] == 0) valid = 0;
+            strncat(what, mut_names[m], sizeof what - strlen(what) - 2);
+            strncat(what, " ", sizeof what - strlen(what) - 1);
+        }
+        int expect_line = -1;
+        for (int i = 0; i < f.n && expect_line < 0; i++)
+            if (f.l[i].bad) expect_line = i + 1;
+        if (expect_line < 0 && f.missing) expect_line = 0;
+        valid = expect_line < 0;
+        char ini[600], out[600], err[600], msg[2048] = "", prefix[64];
+        snprintf(ini, sizeof ini, "%s/case%d.ini", dir, c);
+        snprintf(out, sizeof out, "%s/case%d.h5", dir, c);
+        snprintf(err, sizeof err, "%s/case%d.err", dir, c);
+        snprintf(prefix, sizeof prefix, "case%d.h5", c);
+        if (save(&f, ini)) { perror(ini); return 3; }
+        char *av[8];
+        /* stability.ini runs in seconds: run it; uniform.ini (minutes) and
+         * the panels (an hour): check them */
+        int check = panel || strcmp(base, "params/stability.ini");
+        if (panel) {
+            char *a[] = {sweep, ini, "--curve", curve, "--check", NULL};
+            memcpy(av, a, sizeof a);
+        } else if (check) {
+            char *a[] = {sim, ini, "--check", NULL};
+            memcpy(av, a, sizeof a);
+        } else {
+            char *a[] = {sim, ini, "-o", out, "-q", NULL};
+            memcpy(av, a, sizeof a);
+        }
+        int rc = run(av, err);
+        FILE *e = fopen(err, "r");
+        int lines = 0;
+        if (e) {
+            size_t n = fread(msg, 1, sizeof msg - 1, e);
+            msg[n] = '\0';
+            fclose(e);
+            for (size_t i = 0; i < n; i++) lines += msg[i] == '\n';
+        }
+        char want[700];
+        snprintf(want, sizeof want, ": %s:%d: ", ini, expect_line);
+        int left = count_prefix(dir, prefix);
+        int ok;
+        if (valid) {
+            ok = rc == 0 && left == (check ? 0 : 1);
+            n_valid++;
+            n_ran += !check;
+        } else {
+            ok = rc == 2 && strstr(msg, want) && lines == 1 && left == 0;
+            n_invalid++;
+        }
+        if (ok) {
+            passed++;
+            unlink(ini);
+        } else {
+            failed++;
+            printf("FAIL case %d (%s; %s): %s, exit %d, %d file(s) left, expected %s%s\n  %s",
+                   c, base, what, valid ? "valid" : "invalid", rc, left,
+                   valid ? "exit 0" : "exit 2 with", valid ? "" : want, msg);
+        }
+        unlink(err);
+        unlink(out);
+    }
+    printf("fuzz: seed %lu, %d cases: %d valid (%d run to the end, the others "
+           "checked), %d invalid (refused)\n", seed, cases, n_valid, n_ran, n_invalid);
+    printf("fuzz: mutations:");
+    for (int m = 0; m < NMUT; m++) printf(" %s %d", mut_names[m], used[m]);
+    printf("\n");
+    if (!failed) rmdir(dir);
+    else printf("fuzz: failing inputs kept in %s\n", dir);
+    printf("%d passed, %d failed\n", passed, failed);
+    return failed ? 1 : 0;
+}
