@@ -10,6 +10,9 @@
 #                   build/movies/NAME/ (parallel: make -j2 movies)
 #   make stability  the stiff and extreme cases: build/stability.md
 #   make robustness the steady driver on the hard points (sweeps)
+#   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
+#   make fuzz       the scene-file fuzz test alone (also in make check)
+#   make clean-tmp  remove temporaries left by killed runs (*.tmp.PID)
 #   make deps       only the package check / install
 #
 # Everything generated goes under build/.
@@ -17,9 +20,12 @@
 BUILD   := build
 .DEFAULT_GOAL := all
 CC      ?= gcc
+# CFLAGS is the user's (make CFLAGS='-O0 -g'); the language,
+# warnings and include paths the build needs are in FF_CFLAGS, always used.
 CFLAGS  ?= -O2 -g
-CFLAGS  += -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -pedantic \
+FF_CFLAGS := -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -pedantic \
            -Isolver -I/usr/include/suitesparse -I/usr/include/hdf5/serial
+ALL_CFLAGS = $(FF_CFLAGS) $(CFLAGS)
 GIT_COMMIT := $(shell git describe --always --dirty --long 2>/dev/null || echo unknown)
 LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
            -lhdf5 -lhdf5_hl -lgsl -lgslcblas -linih -lm
@@ -36,7 +42,8 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
-        convergence bench movies movie-stills robustness readings tail-study
+        convergence bench movies movie-stills robustness readings tail-study \
+        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -88,7 +95,7 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
 $(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h | $(BUILD)/obj
-	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
 	    $(LDLIBS) -lplplot -o $@
 # ---- movies --------------------------------------------------------------
 # MOVIES: what `make movies` makes (movie6 uses the self-propelled friction).
@@ -125,7 +132,7 @@ movie-stills:
 MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
              figures/ppm.c figures/sample.c figures/vtk.c
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
-	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
 
 all: $(BUILD)/ffsim $(BUILD)/ffsweep
 
@@ -133,24 +140,24 @@ deps:
 	@sh tests/deps.sh $(DEB_PKGS)
 
 $(BUILD)/obj/%.o: solver/%.c $(wildcard solver/*.h) | $(BUILD)/obj
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-$(BUILD)/obj/ff_h5.o: CFLAGS += -DFF_GIT_COMMIT='"$(GIT_COMMIT)"'
+$(BUILD)/obj/ff_h5.o: FF_CFLAGS += -DFF_GIT_COMMIT='"$(GIT_COMMIT)"'
 
 $(BUILD)/libff.a: $(LIB_OBJ)
 	ar rcs $@ $^
 
 $(BUILD)/ffsim: $(BUILD)/obj/ff_run.o $(BUILD)/libff.a
-	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
-	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
-	$(CC) $(CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
+	$(CC) $(ALL_CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
 
 # the movie test parses the VTK files with libxml2 and runs the programs
-$(BUILD)/tests/t30_movie: CFLAGS += -I/usr/include/libxml2
+$(BUILD)/tests/t30_movie: FF_CFLAGS += -I/usr/include/libxml2
 $(BUILD)/tests/t30_movie: LDLIBS += -lxml2
 
 $(BUILD)/obj $(BUILD)/tests:
@@ -159,6 +166,7 @@ $(BUILD)/obj $(BUILD)/tests:
 # Unit and physics tests (cmocka), then the command-line checks.
 check: deps
 	@$(MAKE) --no-print-directory unit
+	@$(MAKE) --no-print-directory sanitize-quick
 	@$(MAKE) --no-print-directory -j2 claims
 
 # Stability on stiff and extreme cases: one rule per row of
@@ -200,7 +208,7 @@ readings: deps $(foreach r,$(READINGS),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 
 # Work-precision diagram, and the benchmark (see README).
 $(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a
-	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot figures/ffconv.c figures/plot.c \
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffconv.c figures/plot.c \
 	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
 
 convergence: deps $(BUILD)/ffconv
@@ -223,11 +231,49 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 	$(BUILD)/claims_$* paper/claims_$*.tsv $(BUILD)/ci_$*.h5
 
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
-	$(CC) $(CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
+	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN)
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN) $(BUILD)/tests/fuzz_scene
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
+	@sh tests/robust.sh $(BUILD)
+	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
+
+# ---- sanitizers ---------------------------------------------------------
+# make sanitize: the unit suite, the CLI and robustness checks and short
+# runs (every friction law, a sweep, a movie frame) built with ASan and
+# UBSan under build/san/; any report fails (tests/sanitize.sh; leaks inside
+# libraries are listed, with reasons, in tests/lsan.supp).  Slow (about 3x
+# the unit suite).  make sanitize-quick (part of make check): the CLI and
+# robustness checks only.
+SAN_CFLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+              -fno-sanitize-recover=all
+SAN_BUILD := $(BUILD)/san
+sanitize: deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs san-tests
+	@sh tests/sanitize.sh $(SAN_BUILD) full
+sanitize-quick: deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs
+	@sh tests/sanitize.sh $(SAN_BUILD) quick
+san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
+san-tests: $(TEST_BIN)
+
+# ---- scene-file fuzzing ----------------------------------------------------
+# Mutated copies of the committed params files (seeded, deterministic),
+# judged by an oracle that knows what each mutation does: a valid file
+# runs, an invalid one stops with exit 2 and FILE:LINE, leaving nothing.
+$(BUILD)/tests/fuzz_scene: tests/fuzz_scene.c | $(BUILD)/tests
+	$(CC) $(ALL_CFLAGS) $< -o $@
+fuzz: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/tests/fuzz_scene
+	$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
+FUZZ_SEED ?= 12
+FUZZ_CASES ?= 200
+
+# Temporaries of runs killed by SIGKILL (OUT.tmp.PID next to OUT; SIGINT,
+# SIGTERM and SIGHUP remove their own): make clean-tmp removes them under
+# build/ and keeps the results.
+clean-tmp:
+	find $(BUILD) -name '*.tmp.[0-9]*' -type f -print -delete 2>/dev/null || true
 
 clean:
 	rm -rf $(BUILD)

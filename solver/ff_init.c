@@ -57,15 +57,17 @@ int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err)
     gsl_root_fsolver_free(sol);
     gsl_set_error_handler(old);
     if (st != GSL_SUCCESS || !(R > 0))
-        return ff_err_set(err, FF_ENUM, "rest radius: brent failed (%s)",
+        return ff_err_set(err, FF_ENUM, "%s: rest radius for model.eos_exponent "
+                          "= %g, nu = %g, lambda = %g, F0 = %g: brent failed (%s)",
+                          s->path, s->eos_exp, s->nu, s->lambda, ff_scene_F0(s),
                           gsl_strerror(st));
     *R_star = R;
     return FF_OK;
 }
 
-int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
+/* ff_sim_init's work; on failure the caller frees what was built. */
+static int sim_build(ff_sim *sim, const ff_scene *s, ff_err *err)
 {
-    memset(sim, 0, sizeof *sim);
     sim->scene = s;
     sim->eos.p = s->eos_exp;
     FF_TRY(ff_friction_init(&sim->friction, s, err));
@@ -76,6 +78,7 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     int rest = s->init == FF_INIT_REST;
     double R = rest ? sim->R_star : 1.0;
     ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed, s->mirror};
+    FF_TRY(ff_scene_check_mesh_size(s, R, err)); /* before gmsh allocates */
     FF_TRY(ff_mesh_disk(&spec, &sim->mesh, err));
     FF_TRY(ff_mesh_copy(&sim->mesh, &sim->ref, err));
 
@@ -137,6 +140,14 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     FF_TRY(ff_accel_init(&sim->accel, (int)nz, s->anderson, err));
     ff_diag_compute(sim, sim->rho, 0.0);
     return FF_OK;
+}
+
+int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
+{
+    memset(sim, 0, sizeof *sim); /* every part freeable before it is built */
+    int rc = sim_build(sim, s, err);
+    if (rc) ff_sim_free(sim);
+    return rc;
 }
 
 int ff_sim_update_model(ff_sim *sim, ff_err *err)

@@ -1,7 +1,12 @@
 /* ffsweep: one curve of a figure panel, steady states by continuation.
  *
  *   ffsweep PANEL.ini --curve NAME -o OUT.h5 [-s section.key=value]...
+ *   ffsweep PANEL.ini --curve NAME --check [-s section.key=value]...
  *
+ * Every point of every curve of the panel is checked (ff_sweep_validate)
+ * before anything is computed; --check stops there.  Exit status as for
+ * ffsim (ff_exit_status); SIGINT, SIGTERM and SIGHUP remove the temporary
+ * output and exit 128 + N.
  * Runs the curve twice, on the panel's mesh and on a mesh coarsened by
  * sweep.coarsen, and estimates the discretisation error of V and E at every
  * point by Richardson extrapolation with sweep.order:
@@ -36,6 +41,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -45,6 +51,7 @@
 #include "ff_snap.h"
 #include "ff_steady.h"
 #include "ff_sweep.h"
+#include "ff_tmp.h"
 
 enum { C_V, C_E, C_CONV, C_STEPS, C_REJ, C_ITERS, C_FACT, C_WALL, C_RRHO,
        C_RSHAPE, C_RV, NCOL };
@@ -77,14 +84,18 @@ static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
  * simulation, the steady state of every point solved, so that a point can
  * continue from any earlier one, and the points' results in solve order. */
 typedef struct {
-    ff_scene *s;
     const ff_sweep *w;
     const ff_curve *cv;
+    const ff_scene *base;  /* the panel's scene                            */
+    char **over;           /* the command line's overrides                 */
+    int n_over;
+    double coarsen;        /* 0: the panel's mesh, else sweep.coarsen       */
+    ff_scene cur;          /* the scene of the point solved (sim->scene)    */
     ff_sim sim;
     int live;          /* sim is initialised                              */
     int last;          /* the point whose state sim holds, -1: none        */
-    size_t stride;     /* doubles per stored state: x, v, rho, Vf          */
-    double *state;     /* FF_ADAPT_MAX states                              */
+    double *state[FF_ADAPT_MAX]; /* each point's x, v, rho, Vf            */
+    long state_nn[FF_ADAPT_MAX];  /* nodes of its mesh                     */
     double res[NCOL][FF_ADAPT_MAX];
     ff_adapt_curve pts;
     int snap_of[FF_ADAPT_MAX]; /* snapshot number of point k, -1: none     */
@@ -97,22 +108,31 @@ typedef struct {
     int tty, planned;
 } pass;
 
-static void pass_store(pass *p, int k)
+static int pass_store(pass *p, int k, ff_err *err)
 {
     ff_sim *sim = &p->sim;
     size_t nn = (size_t)sim->mesh.nn;
-    double *q = p->state + (size_t)k * p->stride;
+    double *q = malloc((5 * nn + 1) * sizeof *q);
+    if (!q) return ff_err_set(err, FF_ENOMEM, "ffsweep: out of memory");
     memcpy(q, sim->mesh.x, 2 * nn * sizeof *q);
     memcpy(q + 2 * nn, sim->v, 2 * nn * sizeof *q);
     memcpy(q + 4 * nn, sim->rho, nn * sizeof *q);
     q[5 * nn] = sim->Vf;
+    p->state[k] = q;
+    p->state_nn[k] = (long)nn;
+    return FF_OK;
 }
 
-static void pass_restore(pass *p, int k)
+/* Point k's state into the live sim, which must be on k's mesh. */
+static int pass_restore(pass *p, int k, ff_err *err)
 {
     ff_sim *sim = &p->sim;
     size_t nn = (size_t)sim->mesh.nn;
-    const double *q = p->state + (size_t)k * p->stride;
+    const double *q = p->state[k];
+    if (!q || (long)nn != p->state_nn[k])
+        return ff_err_set(err, FF_ENUM, "%s: the state of point %d is on a mesh "
+                          "of %ld nodes, the simulation's has %ld", p->cv->name,
+                          k + 1, p->state_nn[k], (long)nn);
     memcpy(sim->mesh.x, q, 2 * nn * sizeof *q);
     memcpy(sim->v, q + 2 * nn, 2 * nn * sizeof *q);
     memcpy(sim->rho, q + 4 * nn, nn * sizeof *q);
@@ -120,6 +140,33 @@ static void pass_restore(pass *p, int k)
     ff_coupled_recentre(sim);
     ff_diag_compute(sim, sim->rho, 0.0);
     p->last = k;
+    return FF_OK;
+}
+
+/* Makes p->sim the state to solve value x from: a continuation from
+ * point `from` (ff_sim_update_model, the stored state restored when sim
+ * holds another) or, when from < 0 or the swept key is structural
+ * (ff_sweep_cold), a cold start: new mesh, rest state. */
+static int pass_start(pass *p, double x, int from, ff_err *err)
+{
+    int k = p->pts.n;
+    FF_TRY(ff_sweep_point_at(p->w, p->cv, p->base, p->over, p->n_over, x,
+                             !(p->coarsen > 0) && k < p->w->n_values ? k : -1,
+                             p->coarsen, &p->cur, err));
+    if (ff_sweep_cold(p->w)) from = -1;
+    if (from < 0 && p->live) {
+        ff_sim_free(&p->sim);
+        p->live = 0;
+    }
+    if (!p->live) {
+        FF_TRY(ff_sim_init(&p->sim, &p->cur, err)); /* frees itself on failure */
+        p->live = 1;
+        p->last = -1;
+    } else {
+        FF_TRY(ff_sim_update_model(&p->sim, err));
+    }
+    if (from >= 0 && from != p->last) FF_TRY(pass_restore(p, from, err));
+    return FF_OK;
 }
 
 /* ff_adapt_solve: the steady state at swept value x, continued from point
@@ -133,26 +180,7 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
     if (k >= FF_ADAPT_MAX)
         return ff_err_set(err, FF_EINPUT, "curve %s: more than %d points",
                           p->cv->name, FF_ADAPT_MAX);
-    char set[128];
-    snprintf(set, sizeof set, "%s=%.17g", w->param, x);
-    FF_TRY(ff_scene_set(p->s, set, err));
-    if (from < 0 && p->live) {
-        ff_sim_free(&p->sim);
-        p->live = 0;
-    }
-    if (!p->live) {
-        FF_TRY(ff_sim_init(&p->sim, p->s, err));
-        p->live = 1;
-        p->last = -1;
-        if (!p->state) {
-            p->stride = 5 * (size_t)p->sim.mesh.nn + 1;
-            p->state = malloc(FF_ADAPT_MAX * p->stride * sizeof *p->state);
-            if (!p->state) return ff_err_set(err, FF_ENOMEM, "ffsweep: out of memory");
-        }
-    } else {
-        FF_TRY(ff_sim_update_model(&p->sim, err));
-    }
-    if (from >= 0 && from != p->last) pass_restore(p, from);
+    FF_TRY(pass_start(p, x, from, err));
     ff_steady_report rep;
     FF_TRY(ff_steady_solve(&p->sim, &rep, err));
     ff_sim *sim = &p->sim;
@@ -162,10 +190,10 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
     for (int c = 0; c < NCOL; c++) p->res[c][k] = row[c];
     if (!rep.converged) {
         size_t n = strlen(p->reasons);
-        snprintf(p->reasons + n, p->rlen - n, "%s %s = %g: %s\n", p->tag,
+        snprintf(p->reasons + n, p->rlen - n, "%.8s %.63s = %g: %.255s\n", p->tag,
                  w->param, x, rep.reason);
     }
-    pass_store(p, k);
+    FF_TRY(pass_store(p, k, err));
     p->last = k;
     const ff_curve *cv = p->cv;
     int want = p->h && cv->snap_all;
@@ -192,8 +220,10 @@ static void pass_free(pass *p)
 {
     if (p->live) ff_sim_free(&p->sim);
     p->live = 0;
-    free(p->state);
-    p->state = NULL;
+    for (int k = 0; k < FF_ADAPT_MAX; k++) {
+        free(p->state[k]);
+        p->state[k] = NULL;
+    }
 }
 
 /* Solve the values x[0..n-1] in order, each continued from the previous
@@ -224,11 +254,8 @@ static int pass_best(pass *p, ff_err *err)
     for (int k = 0; k < p->pts.n; k++)
         if (p->pts.conv[k] && (b < 0 || p->pts.E[k] > p->pts.E[b])) b = k;
     if (b < 0) return FF_OK;
-    char set[128];
-    snprintf(set, sizeof set, "%s=%.17g", p->w->param, p->pts.x[b]);
-    FF_TRY(ff_scene_set(p->s, set, err));
-    FF_TRY(ff_sim_update_model(&p->sim, err));
-    pass_restore(p, b);
+    FF_TRY(pass_start(p, p->pts.x[b], b, err));
+    if (p->last != b) FF_TRY(pass_restore(p, b, err)); /* a cold sweep */
     p->snap_of[b] = p->n_snap; /* the index attribute below */
     FF_TRY(write_snapshot(p->h, p->cv->name, p->n_snap++, p->pts.x[b], 1, 1,
                           &p->sim, err));
@@ -258,41 +285,90 @@ static int run_fine(pass *p, ff_adapt_max mx[2], ff_err *err)
 static int usage(void)
 {
     fprintf(stderr, "usage: ffsweep PANEL.ini --curve NAME -o OUT.h5 "
-                    "[-s section.key=value]...\n");
+                    "[-s section.key=value]...\n"
+                    "       ffsweep PANEL.ini --curve NAME --check "
+                    "[-s section.key=value]...\n"
+                    "  --check  only check the panel: every point of every "
+                    "curve (exit 0 or 2)\n");
     return FF_EINPUT;
+}
+
+/* The panel file and the output must differ (-o PANEL would replace it). */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
 }
 
 int main(int argc, char **argv)
 {
     const char *panel = NULL, *curve = NULL, *out = NULL;
     char *over[32];
-    int n_over = 0;
+    int n_over = 0, check = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--curve") && i + 1 < argc) curve = argv[++i];
-        else if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
-        else if (!strcmp(argv[i], "-s") && i + 1 < argc && n_over < 32)
+        const char **opt = !strcmp(argv[i], "--curve") ? &curve
+                           : !strcmp(argv[i], "-o")    ? &out : NULL;
+        if (opt && i + 1 < argc) {
+            if (*opt) {
+                fprintf(stderr, "ffsweep: command line: %s given twice\n",
+                        argv[i]);
+                return ff_exit_status(FF_EINPUT);
+            }
+            *opt = argv[++i];
+        } else if (!strcmp(argv[i], "-s") && i + 1 < argc) {
+            if (n_over == 32) {
+                fprintf(stderr, "ffsweep: command line: more than 32 -s\n");
+                return ff_exit_status(FF_EINPUT);
+            }
             over[n_over++] = argv[++i];
+        } else if (!strcmp(argv[i], "--check")) check = 1;
         else if (argv[i][0] != '-' && !panel) panel = argv[i];
-        else return usage();
+        else return ff_exit_status(usage());
     }
-    if (!panel || !curve || !out) return usage();
+    if (!panel || !curve || (!out && !check)) return ff_exit_status(usage());
+    if (out && same_file(panel, out)) {
+        fprintf(stderr, "ffsweep: command line: -o %s is the panel file\n", out);
+        return ff_exit_status(FF_EINPUT);
+    }
     static ff_sweep w;
-    ff_scene s;
+    ff_scene base, s, last;
     ff_err err = {0, ""};
-    int rc = ff_sweep_load(&w, &s, panel, &err);
+    int rc = ff_tmp_catch_signals(&err);
+    if (rc) {
+        fprintf(stderr, "ffsweep: %s\n", err.msg);
+        return ff_exit_status(rc);
+    }
+    rc = ff_sweep_load(&w, &base, panel, &err);
     int k = rc ? -1 : ff_sweep_curve(&w, curve);
     if (!rc && k < 0)
-        rc = ff_err_set(&err, FF_EINPUT, "%s: no [curve %s]", panel, curve);
+        rc = ff_err_set(&err, FF_EINPUT, "%s:0: no [curve %s]", panel, curve);
     const ff_curve *cv = k >= 0 ? &w.curves[k] : NULL;
-    for (int o = 0; !rc && o < cv->n_over; o++) rc = ff_scene_set(&s, cv->over[o], &err);
-    for (int o = 0; !rc && o < n_over; o++) rc = ff_scene_set(&s, over[o], &err);
-    if (!rc && s.mode != FF_MODE_STEADY) rc = ff_scene_set(&s, "time.mode=steady", &err);
+    /* every point of every curve, with the command line's overrides,
+     * before anything is computed */
+    if (!rc) rc = ff_sweep_validate(&w, &base, over, n_over, &err);
+    if (!rc) rc = ff_sweep_curve_scene(cv, &base, over, n_over, &s, &err);
+    if (!rc) /* the curve's model numbers as at its last point */
+        rc = ff_sweep_point(&w, cv, &base, over, n_over, w.n_values - 1, 0,
+                            &last, &err);
+    /* refinement and searches continue from stored states: not for a swept
+     * key that rebuilds the simulation at every point */
+    if (!rc && ff_sweep_cold(&w) && (w.refine > 0 || w.optimum))
+        rc = ff_err_set(&err, FF_EINPUT, "%s:0: sweep.refine / sweep.optimum: "
+                        "%s is swept cold (every point remeshes); adaptive "
+                        "sweeps need a continued one", panel, w.param);
+    if (check) { /* everything checked, nothing to compute */
+        ff_scene_free(&base);
+        if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
+        return ff_exit_status(rc);
+    }
     ff_h5 *h = NULL;
     static pass fine, coarse;
     static char reasons[16384];
     ff_adapt_max mx[2] = {{0}, {0}};
-    fine = (pass){.s = &s, .w = &w, .cv = cv, .reasons = reasons,
-                  .rlen = sizeof reasons, .tag = "fine", .t0 = now(), .tty = isatty(2)};
+    fine = (pass){.w = &w, .cv = cv, .base = &base, .over = over, .n_over = n_over,
+                  .reasons = reasons, .rlen = sizeof reasons, .tag = "fine",
+                  .t0 = now(), .tty = isatty(2)};
     if (!rc) rc = ff_h5_open(&h, out, &err);
     if (!rc) rc = ff_h5_write_scene(h, &s, &err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, &err);
@@ -324,17 +400,13 @@ int main(int argc, char **argv)
         org[j] = orgi[j];
         rank[perm[j]] = j;
     }
-    ff_scene sc = s;
     if (!rc && w.coarsen > 0) {
-        char buf[64];
-        coarse = (pass){.s = &sc, .w = &w, .cv = cv, .reasons = reasons,
+        coarse = (pass){.w = &w, .cv = cv, .base = &base, .over = over,
+                        .n_over = n_over, .coarsen = w.coarsen, .reasons = reasons,
                         .rlen = sizeof reasons, .tag = "coarse", .t0 = now(),
                         .tty = isatty(2), .planned = n};
-        snprintf(buf, sizeof buf, "mesh.h=%.17g", s.h * w.coarsen);
-        rc = ff_scene_set(&sc, buf, &err);
-        snprintf(buf, sizeof buf, "mesh.h_edge=%.17g", s.h_edge * w.coarsen);
-        if (!rc) rc = ff_scene_set(&sc, buf, &err);
-        if (!rc) rc = pass_list(&coarse, x, orgi, n, &err);
+        if (constant) coarse.w = &w1;
+        rc = pass_list(&coarse, x, orgi, n, &err);
         if (coarse.tty) fprintf(stderr, "\n");
         pass_free(&coarse);
     }
@@ -401,11 +473,11 @@ int main(int argc, char **argv)
             if (!rc) rc = ff_h5_attr_int(h, og, "converged", (int)col[C_CONV][j], &err);
         }
         if (!rc) rc = ff_h5_attr_str(h, g, "label", cv->label, &err);
-        /* the curve's model numbers (before the sweep set its parameter) */
-        if (!rc) rc = ff_h5_attr_real(h, g, "nu", s.nu, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "alpha", s.alpha, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "zeta", s.zeta, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "F0", ff_scene_F0(&s), &err);
+        /* the curve's model numbers (the swept one as at its last point) */
+        if (!rc) rc = ff_h5_attr_real(h, g, "nu", last.nu, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "alpha", last.alpha, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "zeta", last.zeta, &err);
+        if (!rc) rc = ff_h5_attr_real(h, g, "F0", ff_scene_F0(&last), &err);
         if (!rc) rc = ff_h5_attr_str(h, g, "param", w.param, &err);
         if (!rc) rc = ff_h5_attr_real(h, g, "coarsen", w.coarsen, &err);
         if (!rc) rc = ff_h5_attr_real(h, g, "order", w.order, &err);
@@ -423,6 +495,6 @@ int main(int argc, char **argv)
     ff_h5_abort(h);
     if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
     else if (reasons[0]) fprintf(stderr, "ffsweep: %s: unconverged points:\n%s", out, reasons);
-    ff_scene_free(&s);
-    return rc;
+    ff_scene_free(&base);
+    return ff_exit_status(rc);
 }
