@@ -21,8 +21,10 @@
  *           datasets value,
  *           V, E, V_coarse, E_coarse, V_err, E_err, converged, steps,
  *           rejected, iterations, factorizations, wall, res_rho, res_shape,
- *           res_V, origin (1-D, one entry per point, in increasing
- *           value: the grid and, with [sweep] refine or optimum, the
+ *           res_V, origin (1-D, one entry per point: the grid in its
+ *           order or, when points were inserted, every point in the
+ *           grid's direction (increasing or decreasing): with [sweep]
+ *           refine or optimum, the
  *           points refinement (origin 1) and the searches for maxima
  *           (origin 2) added, ff_adapt.h; a curve whose scene does not use
  *           the swept key is solved once and written at the sweep's two
@@ -388,12 +390,20 @@ int main(int argc, char **argv)
     if (!rc && cv->snap_best) rc = pass_best(&fine, &err);
     if (fine.tty) fprintf(stderr, "\n");
     pass_free(&fine);
-    /* the points in increasing value; the coarse pass solves them in that
-     * order by continuation */
+    /* the points in order; the coarse pass solves them in that order by
+     * continuation */
     int n = fine.pts.n, perm[FF_ADAPT_MAX], rank[FF_ADAPT_MAX + 1];
     static double x[FF_ADAPT_MAX], org[FF_ADAPT_MAX];
     int orgi[FF_ADAPT_MAX];
+    /* the grid's own order when nothing was inserted, else increasing
+     * (decreasing for a decreasing grid) */
     ff_adapt_order(&fine.pts, perm);
+    if (n == fine.w->n_values)
+        for (int j = 0; j < n; j++) perm[j] = j;
+    else if (w.n_values > 1 && w.values[0] > w.values[w.n_values - 1])
+        for (int a = 0, b = n - 1; a < b; a++, b--) {
+            int t = perm[a]; perm[a] = perm[b]; perm[b] = t;
+        }
     for (int j = 0; j < n; j++) {
         x[j] = fine.pts.x[perm[j]];
         orgi[j] = fine.pts.origin[perm[j]];
