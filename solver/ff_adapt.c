@@ -17,9 +17,8 @@ void ff_adapt_order(const ff_adapt_curve *c, int *perm)
         }
 }
 
-/* Solve a point at x from point `from` and append it with origin org. */
-static int add_point(ff_adapt_curve *c, double x, int from, int org,
-                     ff_adapt_solve f, void *ctx, ff_err *err)
+int ff_adapt_add(ff_adapt_curve *c, double x, int from, int org,
+                 ff_adapt_solve f, void *ctx, ff_err *err)
 {
     if (c->n >= FF_ADAPT_MAX)
         return ff_err_set(err, FF_EINPUT, "adaptive sweep: more than %d points",
@@ -31,7 +30,7 @@ static int add_point(ff_adapt_curve *c, double x, int from, int org,
     c->x[k] = x;
     c->V[k] = V;
     c->E[k] = E;
-    c->conv[k] = conv && isfinite(V) && isfinite(E) && E > 0;
+    c->conv[k] = conv && isfinite(V) && isfinite(E);
     c->origin[k] = org;
     return FF_OK;
 }
@@ -57,7 +56,7 @@ int ff_adapt_refine(ff_adapt_curve *c, const ff_adapt_opts *o, ff_adapt_solve f,
         /* the widest pair (in u) that asks for a point */
         double widest = 0, lo = HUGE_VAL, hi = -HUGE_VAL, vmax = 0;
         for (int k = 0; k < c->n; k++)
-            if (c->conv[k]) {
+            if (c->conv[k] && c->E[k] > 0) {
                 lo = fmin(lo, log10(c->E[k]));
                 hi = fmax(hi, log10(c->E[k]));
                 vmax = fmax(vmax, fabs(c->V[k]));
@@ -65,7 +64,9 @@ int ff_adapt_refine(ff_adapt_curve *c, const ff_adapt_opts *o, ff_adapt_solve f,
         for (int k = 0; k + 1 < c->n; k++) {
             int a = perm[k], b = perm[k + 1];
             double gap = coord(o, c->x[b]) - coord(o, c->x[a]);
-            if (!c->conv[a] || !c->conv[b] || gap <= 2 * o->min_step) continue;
+            if (!c->conv[a] || !c->conv[b] || !(c->E[a] > 0 && c->E[b] > 0) ||
+                gap <= 2 * o->min_step)
+                continue;
             if (differ(c, a, b, o->refine, hi - lo, vmax) && gap > widest) {
                 widest = gap;
                 split = k;
@@ -74,7 +75,7 @@ int ff_adapt_refine(ff_adapt_curve *c, const ff_adapt_opts *o, ff_adapt_solve f,
         if (split < 0 || *added >= o->max_solves) return FF_OK;
         int a = perm[split], b = perm[split + 1];
         double u = 0.5 * (coord(o, c->x[a]) + coord(o, c->x[b]));
-        FF_TRY(add_point(c, param(o, u), a, FF_ADAPT_REFINED, f, ctx, err));
+        FF_TRY(ff_adapt_add(c, param(o, u), a, FF_ADAPT_REFINED, f, ctx, err));
         (*added)++;
     }
 }
@@ -113,9 +114,10 @@ static double search_f(double u, void *p)
         double d = fabs(coord(s->o, c->x[k]) - u);
         if (c->conv[k] && d < best) { best = d; near = k; }
     }
-    s->rc = add_point(c, param(s->o, u), near, FF_ADAPT_SEARCH, s->f, s->ctx, s->err);
+    s->rc = ff_adapt_add(c, param(s->o, u), near, FF_ADAPT_SEARCH, s->f, s->ctx, s->err);
     s->evaluations++;
-    if (s->rc || !c->conv[c->n - 1] || (s->which && c->V[c->n - 1] == 0)) {
+    if (s->rc || !c->conv[c->n - 1] ||
+        (s->which ? c->V[c->n - 1] == 0 : !(c->E[c->n - 1] > 0))) {
         s->failed = 1;
         return s->worst;
     }
@@ -131,7 +133,8 @@ int ff_adapt_maximum(ff_adapt_curve *c, int which, const ff_adapt_opts *o,
     /* converged points in order; the interior maximum of largest value */
     int q[FF_ADAPT_MAX], nq = 0;
     for (int k = 0; k < c->n; k++)
-        if (c->conv[perm[k]] && (!which || c->V[perm[k]] != 0)) q[nq++] = perm[k];
+        if (c->conv[perm[k]] && (which ? c->V[perm[k]] != 0 : c->E[perm[k]] > 0))
+            q[nq++] = perm[k];
     int j = -1;
     for (int k = 1; k + 1 < nq; k++) {
         double mk = merit(c, q[k], which);
@@ -168,7 +171,7 @@ int ff_adapt_maximum(ff_adapt_curve *c, int which, const ff_adapt_opts *o,
     int k_best = mid;
     for (int k = 0; k < c->n; k++) {
         double u = coord(o, c->x[k]);
-        if (c->conv[k] && u >= a && u <= b && (!which || c->V[k] != 0) &&
+        if (c->conv[k] && u >= a && u <= b && (which ? c->V[k] != 0 : c->E[k] > 0) &&
             merit(c, k, which) < merit(c, k_best, which))
             k_best = k;
     }

@@ -59,7 +59,15 @@ typedef struct {
     int converged;     /* 1: the bracket reached xtol                   */
 } ff_adapt_max;
 
-/* Refine c (see above); returns the number of points added in *added. */
+/* Solve the point at x continued from point `from` (-1: from rest) and
+ * append it to c with origin org (FF_ADAPT_GRID for a grid point); it
+ * counts as converged when the solve converged with finite V and E. */
+int ff_adapt_add(ff_adapt_curve *c, double x, int from, int org,
+                 ff_adapt_solve f, void *ctx, ff_err *err);
+
+/* Refine c (see above); returns the number of points added in *added.
+ * Only points with E > 0 take part (refinement and maxima of E work on
+ * log E). */
 int ff_adapt_refine(ff_adapt_curve *c, const ff_adapt_opts *o, ff_adapt_solve f,
                     void *ctx, int *added, ff_err *err);
 

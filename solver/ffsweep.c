@@ -235,16 +235,8 @@ static int pass_list(pass *p, const double *x, const int *origin, int n,
 {
     for (int i = 0; i < n; i++) {
         int from = p->pts.n > 0 && p->pts.conv[p->pts.n - 1] ? p->pts.n - 1 : -1;
-        double V, E;
-        int conv;
-        int k = p->pts.n;
-        FF_TRY(pass_solve(p, x[i], from, &V, &E, &conv, err));
-        p->pts.x[k] = x[i];
-        p->pts.V[k] = V;
-        p->pts.E[k] = E;
-        p->pts.conv[k] = conv;
-        p->pts.origin[k] = origin ? origin[i] : FF_ADAPT_GRID;
-        p->pts.n++;
+        FF_TRY(ff_adapt_add(&p->pts, x[i], from, origin ? origin[i] : FF_ADAPT_GRID,
+                            pass_solve, p, err));
     }
     return FF_OK;
 }

@@ -43,18 +43,14 @@ static int solve(void *ctx, double x, int from, double *V, double *E,
     return FF_OK;
 }
 
-static void grid(ff_adapt_curve *c, mock *m, ff_adapt_solve f)
+/* The grid u = -4, -3.5, .., -1, each point continued from the last. */
+static void grid(ff_adapt_curve *c, mock *m)
 {
     ff_err err = {0, ""};
     c->n = 0;
-    for (int i = 0; i <= 6; i++) {
-        double x = pow(10.0, -4 + 0.5 * i), V, E;
-        int conv;
-        assert_int_equal(f(m, x, c->n - 1, &V, &E, &conv, &err), FF_OK);
-        c->x[c->n] = x; c->V[c->n] = V; c->E[c->n] = E;
-        c->conv[c->n] = conv; c->origin[c->n] = FF_ADAPT_GRID;
-        c->n++;
-    }
+    for (int i = 0; i <= 6; i++)
+        assert_int_equal(ff_adapt_add(c, pow(10.0, -4 + 0.5 * i), c->n - 1,
+                                      FF_ADAPT_GRID, solve, m, &err), FF_OK);
 }
 
 static void test_refine_and_maximum(void **st)
@@ -63,7 +59,7 @@ static void test_refine_and_maximum(void **st)
     static ff_adapt_curve c;
     mock m = {&c, 0, HUGE_VAL, 0};
     ff_err err = {0, ""};
-    grid(&c, &m, solve);
+    grid(&c, &m);
     ff_adapt_opts o = {1, 0.1, 0.02, 1e-3, 200};
     int added;
     assert_int_equal(ff_adapt_refine(&c, &o, solve, &m, &added, &err), FF_OK);
@@ -109,7 +105,7 @@ static void test_failed_search(void **st)
     static ff_adapt_curve c;
     mock m = {&c, 0, HUGE_VAL, 0};
     ff_err err = {0, ""};
-    grid(&c, &m, solve);
+    grid(&c, &m);
     m.fail_above = u0 - 0.01; /* the peak itself does not converge */
     ff_adapt_opts o = {1, 0.0, 0.02, 1e-3, 200};
     ff_adapt_max mx;
