@@ -1,6 +1,6 @@
 # Fountain-flow migration: the pipeline.  This file is its table of contents.
 #
-#   make            build the solver (build/ffsim, build/ffsweep)
+#   make            build the solver (build/ffsim, build/ffsweep, build/ffxdmf)
 #   make check      install missing Debian packages (as root), build, run the
 #                   unit and physics tests and the paper's claims
 #   make figures    every figure panel: HDF5 under build/, PDF+PNG under
@@ -29,7 +29,7 @@ DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
             plplot-driver-cairo libxml2-dev ffmpeg
 
-LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c,$(wildcard solver/*.c))
+LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
@@ -51,8 +51,9 @@ $(BUILD)/$(1)/%.h5: params/$(1).ini $(BUILD)/ffsweep
 	@mkdir -p $$(@D)
 	$(BUILD)/ffsweep $$< --curve $$* -o $$@
 
-$(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5)
-	sh figures/merge.sh $$@ $$^
+$(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5) $(BUILD)/ffxdmf
+	sh figures/merge.sh $$@ $$(filter %.h5,$$^)
+	$(BUILD)/ffxdmf $$@
 endef
 
 $(eval $(call panel,fig2a))      # Fig. 2(a): uniform friction
@@ -125,7 +126,7 @@ MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
 
-all: $(BUILD)/ffsim $(BUILD)/ffsweep
+all: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf
 
 deps:
 	@sh tests/deps.sh $(DEB_PKGS)
@@ -142,6 +143,9 @@ $(BUILD)/ffsim: $(BUILD)/obj/ff_run.o $(BUILD)/libff.a
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
+	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+
+$(BUILD)/ffxdmf: $(BUILD)/obj/ffxdmf.o $(BUILD)/libff.a
 	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests

@@ -1,6 +1,8 @@
 /* movie: frame list, insets and shared ranges of a movie; see movie.h. */
 #include "movie.h"
 
+#include "ff_names.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -59,7 +61,7 @@ static void open_transient(movie *m)
     snprintf(m->param, sizeof m->param, "t");
     for (int k = 0; k < m->n; k++) {
         snapshot s;
-        snprintf(m->group[k], sizeof m->group[k], "/frames/frame_%d", k);
+        snprintf(m->group[k], sizeof m->group[k], FF_FRAME_GROUP, k);
         panel_fields(m->f, m->file, m->group[k], &s);
         if (!isfinite(s.t) || !isfinite(s.Yc)) die(m->file, "a frame without attribute t or Yc");
         m->key[k] = s.t;
@@ -110,7 +112,7 @@ static void open_sweep(movie *m)
     for (int k = 0; k < c->n_snap; k++) {
         snapshot s;
         char g[128];
-        snprintf(g, sizeof g, "/%s/snap_%d", c->name, k);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, c->name, k);
         panel_fields(m->f, m->file, g, &s);
         if (s.converged) { /* unconverged points are not frames */
             if (!isfinite(s.value)) die(m->file, "a snapshot without attribute value");

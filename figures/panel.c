@@ -1,5 +1,7 @@
 #include "panel.h"
 
+#include "ff_names.h"
+
 #include <errno.h>
 #include <hdf5_hl.h>
 #include <math.h>
@@ -68,7 +70,7 @@ static void read_curve(hid_t f, const char *file, const char *name, curve *c)
     RD(V, "V"); RD(E, "E"); RD(Ve, "V_err"); RD(Ee, "E_err"); RD(conv, "converged");
     RD(fact, "factorizations"); RD(wall, "wall"); RD(steps, "steps"); RD(wall_coarse, "wall_coarse");
     for (c->n_snap = 0;; c->n_snap++) {
-        snprintf(p, sizeof p, "/%.63s/snap_%d", name, c->n_snap);
+        snprintf(p, sizeof p, FF_SNAP_GROUP, name, c->n_snap);
         if (H5Lexists(f, p, H5P_DEFAULT) <= 0) break;
     }
     c->has_snap = c->n_snap > 0;
@@ -181,7 +183,7 @@ void panel_fields(hid_t f, const char *file, const char *g, snapshot *s)
 void panel_snapshot(hid_t f, const char *file, const char *curve_name, int k, snapshot *s)
 {
     char g[160];
-    snprintf(g, sizeof g, "/%s/snap_%d", curve_name, k);
+    snprintf(g, sizeof g, FF_SNAP_GROUP, curve_name, k);
     panel_fields(f, file, g, s);
 }
 
@@ -192,7 +194,7 @@ int panel_frame_count(hid_t f, const char *file)
     (void)file;
     if (H5Lexists(f, "/frames", H5P_DEFAULT) <= 0) return 0;
     for (;; n++) {
-        snprintf(p, sizeof p, "/frames/frame_%d", n);
+        snprintf(p, sizeof p, FF_FRAME_GROUP, n);
         if (H5Lexists(f, p, H5P_DEFAULT) <= 0) break;
     }
     return n;
@@ -201,7 +203,7 @@ int panel_frame_count(hid_t f, const char *file)
 void panel_frame(hid_t f, const char *file, int k, snapshot *s)
 {
     char g[64];
-    snprintf(g, sizeof g, "/frames/frame_%d", k);
+    snprintf(g, sizeof g, FF_FRAME_GROUP, k);
     panel_fields(f, file, g, s);
 }
 

@@ -14,6 +14,9 @@
 #include <gmshc.h>
 #include <gsl/gsl_version.h>
 #include <hdf5.h>
+#include <hdf5_hl.h>
+
+#include "ff_units.h"
 
 #ifndef FF_GIT_COMMIT
 #define FF_GIT_COMMIT "unknown"
@@ -91,6 +94,21 @@ static char *group_norm(const char *path)
     return p;
 }
 
+/* A group (or file) creation property list of class cls whose groups
+ * track and index the creation order of their links, so that readers can
+ * list them in the order written (HDF5 User's Guide, "Link creation
+ * order"); -1 on failure. */
+static hid_t order_plist(hid_t cls)
+{
+    hid_t p = H5Pcreate(cls);
+    if (p >= 0 && H5Pset_link_creation_order(p, H5P_CRT_ORDER_TRACKED |
+                                                    H5P_CRT_ORDER_INDEXED) < 0) {
+        H5Pclose(p);
+        p = -1;
+    }
+    return p;
+}
+
 /* Opens group path, creating each missing component. */
 static int group_open(ff_h5 *h, const char *path, hid_t *g, ff_err *err)
 {
@@ -109,12 +127,16 @@ static int group_open(ff_h5 *h, const char *path, hid_t *g, ff_err *err)
         if (ex < 0) {
             rc = fail(h, err, p, "H5Lexists");
         } else if (!ex) {
-            hid_t n = H5Gcreate2(h->file, p, H5P_DEFAULT, H5P_DEFAULT,
-                                 H5P_DEFAULT);
-            if (n < 0)
+            hid_t cp = order_plist(H5P_GROUP_CREATE), n = -1;
+            if (cp < 0)
+                rc = fail(h, err, p, "H5Pset_link_creation_order");
+            else if ((n = H5Gcreate2(h->file, p, H5P_DEFAULT, cp,
+                                     H5P_DEFAULT)) < 0)
                 rc = fail(h, err, p, "H5Gcreate2");
             else if (H5Gclose(n) < 0)
                 rc = fail(h, err, p, "H5Gclose");
+            if (cp >= 0 && H5Pclose(cp) < 0 && !rc)
+                rc = fail(h, err, p, "H5Pclose");
         }
         *s = c;
         if (!c) break;
@@ -290,11 +312,16 @@ int ff_h5_open(ff_h5 **hp, const char *path, ff_err *err)
         return ff_err_set(err, FF_ENOMEM, "%s: out of memory", path);
     }
     snprintf(h->tmp, (size_t)n + 1, "%s.tmp.%ld", path, (long)getpid());
+    hid_t fcpl = -1;
     if (H5Eset_auto2(H5E_DEFAULT, NULL, NULL) < 0)
         rc = fail(h, err, NULL, "H5Eset_auto2");
-    else if ((h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, H5P_DEFAULT,
+    else if ((fcpl = order_plist(H5P_FILE_CREATE)) < 0)
+        rc = fail(h, err, NULL, "H5Pset_link_creation_order");
+    else if ((h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, fcpl,
                                   H5P_DEFAULT)) < 0)
         rc = fail(h, err, NULL, "H5Fcreate");
+    if (fcpl >= 0 && H5Pclose(fcpl) < 0 && !rc)
+        rc = fail(h, err, NULL, "H5Pclose");
     if (!rc) {
         h->created = 1;
         if ((h->str = H5Tcopy(H5T_C_S1)) < 0)
@@ -366,6 +393,44 @@ static int scene_key(const ff_key_view *k, void *vctx)
     return c->rc;
 }
 
+/* Writes attribute name on loc as a 1-D array of variable-length UTF-8
+ * strings, the items of the comma list (NULL: none). */
+static int put_str_list(ff_h5 *h, hid_t loc, const char *where,
+                        const char *name, char *list, ff_err *err)
+{
+    char obj[640];
+    hsize_t n = 0;
+    const char **item;
+    hid_t sp = -1, a = -1;
+    htri_t ex;
+    int rc = 0;
+    snprintf(obj, sizeof obj, "%s attribute %s", where, name);
+    for (char *p = list; p && *p; p++) n += *p == ',';
+    if (list && *list) n++;
+    if (!(item = malloc((size_t)(n ? n : 1) * sizeof *item)))
+        return ff_err_set(err, FF_ENOMEM, "%s: %s: out of memory", h->tmp, obj);
+    n = 0;
+    for (char *p = list && *list ? list : NULL, *q; p; p = q) {
+        if ((q = strchr(p, ','))) *q++ = '\0';
+        item[n++] = p;
+    }
+    if ((ex = H5Aexists(loc, name)) < 0)
+        rc = fail(h, err, obj, "H5Aexists");
+    else if (ex > 0 && H5Adelete(loc, name) < 0)
+        rc = fail(h, err, obj, "H5Adelete");
+    else if ((sp = H5Screate_simple(1, &n, NULL)) < 0)
+        rc = fail(h, err, obj, "H5Screate_simple");
+    else if ((a = H5Acreate2(loc, name, h->str, sp, H5P_DEFAULT,
+                             H5P_DEFAULT)) < 0)
+        rc = fail(h, err, obj, "H5Acreate2");
+    else if (n > 0 && H5Awrite(a, h->str, item) < 0)
+        rc = fail(h, err, obj, "H5Awrite");
+    if (a >= 0 && H5Aclose(a) < 0 && !rc) rc = fail(h, err, obj, "H5Aclose");
+    if (sp >= 0 && H5Sclose(sp) < 0 && !rc) rc = fail(h, err, obj, "H5Sclose");
+    free(item);
+    return rc;
+}
+
 /* Writes /scene: every key, given_keys, path and the text dataset. */
 int ff_h5_write_scene(ff_h5 *h, const ff_scene *s, ff_err *err)
 {
@@ -379,9 +444,7 @@ int ff_h5_write_scene(ff_h5 *h, const ff_scene *s, ff_err *err)
     else if (rc)
         rc = ff_err_set(err, FF_EINPUT, "%s: /scene: ff_scene_foreach"
                         " failed (%d)", h->tmp, rc);
-    if (!rc)
-        rc = put_str(h, c.g, "/scene", "given_keys", c.given ? c.given : "",
-                     err);
+    if (!rc) rc = put_str_list(h, c.g, "/scene", "given_keys", c.given, err);
     if (!rc) rc = put_str(h, c.g, "/scene", "path", s->path, err);
     if (!rc)
         rc = put_dataset(h, c.g, "/scene", "text", 0, NULL, h->str, h->str,
@@ -490,32 +553,43 @@ int ff_h5_series_append(ff_h5 *h, const double *row, ff_err *err)
     return 0;
 }
 
-/* Writes the buffered series: one 1-D float64 dataset per column plus
- * attribute rows; then drops the buffer. */
-static int series_write(ff_h5 *h, ff_err *err)
+static int attach_scale(ff_h5 *h, hid_t g, const char *group,
+                        const char *scale, ff_err *err);
+
+/* Writes the series buffered in src into dst: one 1-D float64 dataset per
+ * column, the first column a dimension scale of the others, plus
+ * attribute rows. */
+static int series_put(ff_h5 *dst, const ff_h5 *src, ff_err *err)
 {
     hsize_t dims[1];
     double *col;
     hid_t g;
     long r;
     int j, rc = 0;
-    if (!h->sgroup) return 0;
-    dims[0] = (hsize_t)h->nrow;
-    if (!(col = malloc((size_t)(h->nrow ? h->nrow : 1) * sizeof *col)))
-        return ff_err_set(err, FF_ENOMEM, "%s: %s: out of memory", h->tmp,
-                          h->sgroup);
-    if ((rc = group_open(h, h->sgroup, &g, err))) {
+    if (!src->sgroup) return 0;
+    dims[0] = (hsize_t)src->nrow;
+    if (!(col = malloc((size_t)(src->nrow ? src->nrow : 1) * sizeof *col)))
+        return ff_err_set(err, FF_ENOMEM, "%s: %s: out of memory", dst->tmp,
+                          src->sgroup);
+    if ((rc = group_open(dst, src->sgroup, &g, err))) {
         free(col);
         return rc;
     }
-    for (j = 0; j < h->ncol && !rc; j++) {
-        for (r = 0; r < h->nrow; r++) col[r] = h->rows[r * h->ncol + j];
-        rc = put_dataset(h, g, h->sgroup, h->names[j], 1, dims,
+    for (j = 0; j < src->ncol && !rc; j++) {
+        for (r = 0; r < src->nrow; r++) col[r] = src->rows[r * src->ncol + j];
+        rc = put_dataset(dst, g, src->sgroup, src->names[j], 1, dims,
                          H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, col, err);
     }
-    if (!rc) rc = put_int(h, g, h->sgroup, "rows", h->nrow, err);
+    if (!rc) rc = put_int(dst, g, src->sgroup, "rows", src->nrow, err);
+    if (!rc) rc = attach_scale(dst, g, src->sgroup, src->names[0], err);
     free(col);
-    rc = group_close(h, g, h->sgroup, rc, err);
+    return group_close(dst, g, src->sgroup, rc, err);
+}
+
+/* Writes the buffered series, then drops the buffer. */
+static int series_write(ff_h5 *h, ff_err *err)
+{
+    int rc = series_put(h, h, err);
     if (!rc) series_free(h);
     return rc;
 }
@@ -582,6 +656,8 @@ int ff_h5_attr_str(ff_h5 *h, const char *group, const char *name,
                        err);
 }
 
+static int describe(ff_h5 *h, ff_err *err);
+
 /* Writes the pending series, closes and renames to the final path; on
  * failure removes the temporary file.  Frees h either way. */
 int ff_h5_commit(ff_h5 *h, ff_err *err)
@@ -589,6 +665,7 @@ int ff_h5_commit(ff_h5 *h, ff_err *err)
     int rc;
     if (!h) return ff_err_set(err, FF_EINPUT, "ff_h5_commit: no file");
     rc = series_write(h, err);
+    if (!rc) rc = describe(h, err);
     if (!rc && H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
         rc = fail(h, err, NULL, "H5Fflush");
     if (!rc) rc = close_file(h, err);
@@ -606,4 +683,267 @@ int ff_h5_commit(ff_h5 *h, ff_err *err)
 void ff_h5_abort(ff_h5 *h)
 {
     if (h) discard(h);
+}
+
+/* ---- dimension scales, units, checkpoints, imports ------------------- */
+
+typedef struct {
+    ff_h5 *h;
+    hid_t scale;
+    hssize_t n;     /* length of the scale */
+    const char *group, *sname;
+    ff_err *err;
+    int rc;
+} scale_ctx;
+
+/* Attaches the scale to dataset name of the group if it is 1-D of the
+ * scale's length. */
+static herr_t scale_one(hid_t g, const char *name, const H5L_info_t *info,
+                        void *vctx)
+{
+    scale_ctx *c = vctx;
+    hid_t d, sp;
+    (void)info;
+    if (!strcmp(name, c->sname)) return 0;
+    if ((d = H5Oopen(g, name, H5P_DEFAULT)) < 0) {
+        c->rc = fail(c->h, c->err, name, "H5Oopen");
+        return -1;
+    }
+    if (H5Iget_type(d) == H5I_DATASET && (sp = H5Dget_space(d)) >= 0) {
+        if (H5Sget_simple_extent_ndims(sp) == 1 &&
+            H5Sget_simple_extent_npoints(sp) == c->n &&
+            H5DSattach_scale(d, c->scale, 0) < 0)
+            c->rc = fail(c->h, c->err, name, "H5DSattach_scale");
+        H5Sclose(sp);
+    }
+    if (H5Oclose(d) < 0 && !c->rc) c->rc = fail(c->h, c->err, name, "H5Oclose");
+    return c->rc ? -1 : 0;
+}
+
+/* Makes group/scale a dimension scale (HDF5 Dimension Scale Specification
+ * 1.0) and attaches it to dimension 0 of every other 1-D dataset of the
+ * group of its length: the series' columns against t, a curve's against
+ * the swept value. */
+static int attach_scale(ff_h5 *h, hid_t g, const char *group,
+                        const char *scale, ff_err *err)
+{
+    char obj[640];
+    scale_ctx c = {h, -1, 0, group, scale, err, 0};
+    hid_t sp;
+    join(obj, sizeof obj, group, scale);
+    if ((c.scale = H5Dopen2(g, scale, H5P_DEFAULT)) < 0)
+        return fail(h, err, obj, "H5Dopen2");
+    if ((sp = H5Dget_space(c.scale)) < 0) {
+        c.rc = fail(h, err, obj, "H5Dget_space");
+    } else {
+        c.n = H5Sget_simple_extent_npoints(sp);
+        H5Sclose(sp);
+    }
+    if (!c.rc && H5DSset_scale(c.scale, scale) < 0)
+        c.rc = fail(h, err, obj, "H5DSset_scale");
+    if (!c.rc && H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, NULL, scale_one,
+                            &c) < 0 && !c.rc)
+        c.rc = fail(h, err, group, "H5Literate");
+    if (H5Dclose(c.scale) < 0 && !c.rc) c.rc = fail(h, err, obj, "H5Dclose");
+    return c.rc;
+}
+
+int ff_h5_scale(ff_h5 *h, const char *group, const char *scale, ff_err *err)
+{
+    hid_t g;
+    FF_TRY(group_open(h, group, &g, err));
+    return group_close(h, g, group, attach_scale(h, g, group, scale, err), err);
+}
+
+typedef struct {
+    ff_h5 *h;
+    ff_err *err;
+    int rc;
+} visit_ctx;
+
+/* Puts units and description (ff_units.h) on the dataset at name. */
+static herr_t describe_one(hid_t root, const char *name, const H5L_info_t *info,
+                           void *vctx)
+{
+    visit_ctx *c = vctx;
+    char path[640];
+    hid_t o;
+    (void)info;
+    snprintf(path, sizeof path, "/%s", name);
+    if ((o = H5Oopen(root, name, H5P_DEFAULT)) < 0) {
+        c->rc = fail(c->h, c->err, path, "H5Oopen");
+        return -1;
+    }
+    if (H5Iget_type(o) == H5I_DATASET) {
+        const ff_quantity *q = ff_units_of(path);
+        if (q) {
+            c->rc = put_str(c->h, o, path, "units", q->units, c->err);
+            if (!c->rc)
+                c->rc = put_str(c->h, o, path, "description", q->description,
+                                c->err);
+        }
+    }
+    if (H5Oclose(o) < 0 && !c->rc) c->rc = fail(c->h, c->err, path, "H5Oclose");
+    return c->rc ? -1 : 0;
+}
+
+/* Units and descriptions on every dataset the table knows. */
+static int describe(ff_h5 *h, ff_err *err)
+{
+    visit_ctx c = {h, err, 0};
+    if (H5Lvisit(h->file, H5_INDEX_NAME, H5_ITER_INC, describe_one, &c) < 0 &&
+        !c.rc)
+        c.rc = fail(h, err, "/", "H5Lvisit");
+    return c.rc;
+}
+
+typedef struct {
+    ff_h5 *dst;
+    hid_t src;
+    ff_err *err;
+    int rc;
+} copy_ctx;
+
+/* Copies the top-level object name of the source file into dst. */
+static herr_t copy_one(hid_t g, const char *name, const H5L_info_t *info,
+                       void *vctx)
+{
+    copy_ctx *c = vctx;
+    (void)info;
+    if (H5Ocopy(g, name, c->dst->file, name, H5P_DEFAULT, H5P_DEFAULT) < 0) {
+        c->rc = fail(c->dst, c->err, name, "H5Ocopy");
+        return -1;
+    }
+    return 0;
+}
+
+int ff_h5_checkpoint(ff_h5 *h, const char *path, ff_h5_fill fill, void *ctx,
+                     ff_err *err)
+{
+    ff_h5 *c;
+    FF_TRY(ff_h5_open(&c, path, err));
+    copy_ctx cc = {c, h->file, err, 0};
+    if (H5Literate(h->file, H5_INDEX_CRT_ORDER, H5_ITER_INC, NULL, copy_one,
+                   &cc) < 0 && !cc.rc)
+        cc.rc = fail(h, err, "/", "H5Literate");
+    if (!cc.rc) cc.rc = series_put(c, h, err);
+    if (!cc.rc && fill) cc.rc = fill(c, ctx, err);
+    if (cc.rc) {
+        ff_h5_abort(c);
+        return cc.rc;
+    }
+    return ff_h5_commit(c, err);
+}
+
+int ff_h5_import(ff_h5 *h, const char *src, const char *group, long *members,
+                 ff_err *err)
+{
+    hid_t f, g;
+    htri_t ex;
+    H5G_info_t gi;
+    int rc = 0;
+    *members = -1;
+    if ((f = H5Fopen(src, H5F_ACC_RDONLY, H5P_DEFAULT)) < 0)
+        return ff_err_set(err, FF_EINPUT, "%s: cannot open as HDF5", src);
+    if ((ex = H5Lexists(f, group, H5P_DEFAULT)) < 0)
+        rc = ff_err_set(err, FF_ELIB, "%s: %s: H5Lexists failed", src, group);
+    else if (ex > 0 &&
+             H5Ocopy(f, group, h->file, group, H5P_DEFAULT, H5P_DEFAULT) < 0)
+        rc = fail(h, err, group, "H5Ocopy");
+    else if (ex > 0 && (g = H5Gopen2(f, group, H5P_DEFAULT)) >= 0) {
+        if (H5Gget_info(g, &gi) < 0)
+            rc = ff_err_set(err, FF_ELIB, "%s: %s: H5Gget_info failed", src, group);
+        else
+            *members = (long)gi.nlinks;
+        H5Gclose(g);
+    } else if (ex > 0) {
+        rc = ff_err_set(err, FF_EINPUT, "%s: %s: not a group", src, group);
+    }
+    if (H5Fclose(f) < 0 && !rc)
+        rc = ff_err_set(err, FF_ELIB, "%s: H5Fclose failed", src);
+    return rc;
+}
+
+int ff_h5_copy(ff_h5 *h, const char *from, const char *to, ff_err *err)
+{
+    char parent[640];
+    const char *name = strrchr(to, '/');
+    hid_t g;
+    int rc = 0;
+    if (!name || !name[1])
+        return ff_err_set(err, FF_EINPUT, "%s: %s: not a path /GROUP/NAME",
+                          h->tmp, to);
+    snprintf(parent, sizeof parent, "%.*s", (int)(name - to), to);
+    FF_TRY(group_open(h, parent[0] ? parent : "/", &g, err));
+    if (H5Ocopy(h->file, from, g, name + 1, H5P_DEFAULT, H5P_DEFAULT) < 0)
+        rc = fail(h, err, to, "H5Ocopy");
+    return group_close(h, g, parent, rc, err);
+}
+
+/* Column j of the open series of h from the source file f into col (n
+ * values, n the length of the first column read: *n < 0 before). */
+static int read_column(ff_h5 *h, hid_t f, const char *src, int j,
+                       double **col, long *n, ff_err *err)
+{
+    char p[640];
+    hid_t d, sp;
+    hsize_t dims[1];
+    int rc = 0;
+    join(p, sizeof p, h->sgroup, h->names[j]);
+    if ((d = H5Dopen2(f, p, H5P_DEFAULT)) < 0)
+        return ff_err_set(err, FF_EINPUT, "%s: %s: no such column", src, p);
+    if ((sp = H5Dget_space(d)) < 0 || H5Sget_simple_extent_ndims(sp) != 1 ||
+        H5Sget_simple_extent_dims(sp, dims, NULL) < 0)
+        rc = ff_err_set(err, FF_EINPUT, "%s: %s: not a 1-D column", src, p);
+    else if (*n >= 0 && (long)dims[0] != *n)
+        rc = ff_err_set(err, FF_EINPUT, "%s: %s: %llu rows, the first column "
+                        "has %ld", src, p, (unsigned long long)dims[0], *n);
+    else if (!(*col = malloc((dims[0] ? dims[0] : 1) * sizeof **col)))
+        rc = ff_err_set(err, FF_ENOMEM, "%s: %s: out of memory", src, p);
+    else if (dims[0] && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                                H5P_DEFAULT, *col) < 0)
+        rc = ff_err_set(err, FF_ELIB, "%s: %s: H5Dread failed", src, p);
+    if (!rc) *n = (long)dims[0];
+    if (sp >= 0) H5Sclose(sp);
+    H5Dclose(d);
+    return rc;
+}
+
+int ff_h5_series_import(ff_h5 *h, const char *src, long *rows, ff_err *err)
+{
+    hid_t f;
+    htri_t ex;
+    long n = -1;
+    int rc = 0;
+    *rows = 0;
+    if (!h->sgroup)
+        return ff_err_set(err, FF_EINPUT, "%s: no series open", h->tmp);
+    if ((f = H5Fopen(src, H5F_ACC_RDONLY, H5P_DEFAULT)) < 0)
+        return ff_err_set(err, FF_EINPUT, "%s: cannot open as HDF5", src);
+    double **cols = calloc((size_t)h->ncol, sizeof *cols);
+    double *row = malloc((size_t)h->ncol * sizeof *row);
+    if (!cols || !row)
+        rc = ff_err_set(err, FF_ENOMEM, "%s: out of memory", src);
+    else if ((ex = H5Lexists(f, h->sgroup, H5P_DEFAULT)) < 0)
+        rc = ff_err_set(err, FF_ELIB, "%s: %s: H5Lexists failed", src, h->sgroup);
+    else if (ex > 0) {
+        for (int j = 0; j < h->ncol && !rc; j++)
+            rc = read_column(h, f, src, j, &cols[j], &n, err);
+        for (long r = 0; r < n && !rc; r++) {
+            for (int j = 0; j < h->ncol; j++) row[j] = cols[j][r];
+            rc = ff_h5_series_append(h, row, err);
+        }
+        if (!rc) *rows = n;
+    }
+    for (int j = 0; cols && j < h->ncol; j++) free(cols[j]);
+    free(cols);
+    free(row);
+    if (H5Fclose(f) < 0 && !rc)
+        rc = ff_err_set(err, FF_ELIB, "%s: H5Fclose failed", src);
+    return rc;
+}
+
+const char *ff_h5_tmp_name(const ff_h5 *h)
+{
+    return h->tmp;
 }

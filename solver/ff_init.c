@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "ff_sim.h"
+#include "ff_state.h"
 
 typedef struct {
     double p, a, b; /* q(R) = a R^{2p} + b R^{2p-1} - 1 */
@@ -63,7 +64,25 @@ int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err)
     return FF_OK;
 }
 
+static int sim_init(ff_sim *sim, const ff_scene *s, const ff_state *st,
+                    ff_err *err);
+
+/* time.init = FILE: the saved state on the disk it was meshed on (its R_ref;
+ * R* of this scene for files that do not record it). */
 int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
+{
+    if (s->init != FF_INIT_FILE) return sim_init(sim, s, NULL, err);
+    ff_state st;
+    FF_TRY(ff_state_read(&st, s->init_file, err));
+    int rc = sim_init(sim, s, &st, err);
+    if (!rc) rc = ff_state_apply(sim, &st, err);
+    ff_state_free(&st);
+    if (rc) ff_sim_free(sim);
+    return rc;
+}
+
+static int sim_init(ff_sim *sim, const ff_scene *s, const ff_state *st,
+                    ff_err *err)
 {
     memset(sim, 0, sizeof *sim);
     sim->scene = s;
@@ -73,8 +92,10 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     FF_TRY(ff_rest_radius(s, &sim->R_star, err));
     sim->rho_star = 1.0 / (sim->R_star * sim->R_star);
 
-    int rest = s->init == FF_INIT_REST;
+    int rest = s->init != FF_INIT_REFERENCE;
     double R = rest ? sim->R_star : 1.0;
+    if (st && isfinite(st->R_ref) && st->R_ref > 0) R = st->R_ref;
+    sim->R_ref = R;
     ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed, s->mirror};
     FF_TRY(ff_mesh_disk(&spec, &sim->mesh, err));
     FF_TRY(ff_mesh_copy(&sim->mesh, &sim->ref, err));

@@ -2,10 +2,19 @@
  *
  *   ffsim SCENE.ini -o OUT.h5 [-s section.key=value]... [-q] [-v] [-S]
  *
- * -q: no summary line on stderr; -v: trace the steady-state driver (and
- * each frame written by a transient run with output.snapshot_every > 0);
- * -S: one key=value line on stdout saying how the run ended (make
- * stability collects them).
+ * -q: no progress lines and no summary line on stderr; -v: also trace the
+ * steady-state driver (every pseudo-time step, residuals labelled), each
+ * frame written by a transient run with output.snapshot_every > 0 and each
+ * checkpoint; -S: one key=value line on stdout saying how the run ended
+ * (make stability collects them).  Progress (ff_monitor.h): a transient
+ * run prints a line every 10 s, a steady solve one line at its end.
+ *
+ * Beside OUT.h5 the run writes OUT.xdmf, its XDMF sidecar (ParaView:
+ * open OUT.xdmf), and while it goes the checkpoint OUT.ckpt.h5 (+ .xdmf),
+ * a complete result file of the run so far renamed into place every
+ * output.checkpoint_every steps or output.checkpoint_wall seconds
+ * (ff_ckpt.h), removed when OUT.h5 is committed.  time.init = OUT.ckpt.h5
+ * resumes a killed run from it (ff_state.h).
  *
  * Exit status: 0 success, 2 bad input (nothing written), 3 library
  * failure, 4 numerical failure: no output file for a failed step or set-up;
@@ -17,9 +26,13 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "ff_ckpt.h"
 #include "ff_h5.h"
+#include "ff_monitor.h"
+#include "ff_names.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
+#include "ff_xdmf.h"
 
 /* a transient step that fails is split in two, at most this many times
  * (dt / 64) */
@@ -50,16 +63,12 @@ static int usage(void)
     return FF_EINPUT;
 }
 
-static int write_final(ff_h5 *h, const ff_sim *sim, ff_err *err)
+/* The end state in the snapshot layout (ff_snap.h: a restart can start
+ * from it), its step count and the run's timing. */
+static int write_final(ff_h5 *h, ff_sim *sim, ff_err *err)
 {
-    const ff_mesh *m = &sim->mesh;
-    FF_TRY(ff_h5_write_mesh(h, "final", m, err));
-    FF_TRY(ff_h5_write_array(h, "final", "v", sim->v, m->nn, 2, err));
-    FF_TRY(ff_h5_write_array(h, "final", "rho", sim->rho, m->nn, 1, err));
-    FF_TRY(ff_h5_attr_real(h, "final", "t", sim->t, err));
+    FF_TRY(ff_snap_write(h, "final", sim, err));
     FF_TRY(ff_h5_attr_int(h, "final", "steps", sim->step, err));
-    FF_TRY(ff_h5_attr_real(h, "final", "V", sim->diag.V, err));
-    FF_TRY(ff_h5_attr_real(h, "final", "E", sim->diag.E, err));
     FF_TRY(ff_h5_attr_real(h, "/", "R_star", sim->R_star, err));
     FF_TRY(ff_h5_attr_real(h, "/", "rho_star", sim->rho_star, err));
     const ff_timing *tm = &sim->time;
@@ -71,6 +80,52 @@ static int write_final(ff_h5 *h, const ff_sim *sim, ff_err *err)
     FF_TRY(ff_h5_attr_int(h, "timing", "factorizations",
                           sim->chol.n_factor + sim->lu_J.n_factor, err));
     return FF_OK;
+}
+
+/* What a checkpoint adds to the copy of the run so far: the state in
+ * /checkpoint, the pseudo-time step a steady solve takes next, and the
+ * root attributes. */
+typedef struct {
+    ff_sim *sim;
+    double dt_next; /* steady: the next pseudo-time step; 0: transient */
+} ckpt_state;
+
+static int fill_checkpoint(ff_h5 *c, void *vctx, ff_err *err)
+{
+    ckpt_state *k = vctx;
+    FF_TRY(ff_snap_write(c, "checkpoint", k->sim, err));
+    if (k->dt_next > 0)
+        FF_TRY(ff_h5_attr_real(c, "checkpoint", "dt_next", k->dt_next, err));
+    FF_TRY(ff_h5_attr_real(c, "/", "R_star", k->sim->R_star, err));
+    return ff_h5_attr_real(c, "/", "rho_star", k->sim->rho_star, err);
+}
+
+/* The checkpoint now, and a line about it with -v. */
+static int checkpoint(ff_ckpt *ck, ff_h5 *h, ff_sim *sim, double dt_next,
+                      ff_monitor *mon, int verbose, ff_err *err)
+{
+    ckpt_state k = {sim, dt_next};
+    FF_TRY(ff_ckpt_write(ck, h, fill_checkpoint, &k, err));
+    if (verbose)
+        ff_monitor_say(mon, "checkpoint %s at step %ld, t = %g", ck->path,
+                       sim->step, sim->t);
+    return FF_OK;
+}
+
+/* The steady driver's hook: a checkpoint when one is due. */
+typedef struct {
+    ff_ckpt *ck;
+    ff_h5 *h;
+    ff_monitor *mon;
+    int verbose;
+} steady_ctx;
+
+static int steady_hook(void *vctx, ff_sim *sim, const ff_steady_report *rep,
+                       double dt_next, ff_err *err)
+{
+    steady_ctx *c = vctx;
+    if (!ff_ckpt_due(c->ck, rep->steps)) return FF_OK;
+    return checkpoint(c->ck, c->h, sim, dt_next, c->mon, c->verbose, err);
 }
 
 static int write_steady(ff_h5 *h, const ff_steady_report *r, ff_err *err)
@@ -88,13 +143,15 @@ static int write_steady(ff_h5 *h, const ff_steady_report *r, ff_err *err)
     return ff_h5_attr_real(h, "steady", "dt_last", r->dt_last, err);
 }
 
-/* Frame K of a transient run: the fields (ff_snap.h) and the step. */
-static int write_frame(ff_h5 *h, int k, ff_sim *sim, ff_err *err)
+/* Frame K of a transient run: the fields (ff_snap.h), and the count of
+ * frames so far on /frames (so a checkpoint is complete). */
+static int write_frame(ff_h5 *h, int k, int every, ff_sim *sim, ff_err *err)
 {
     char g[64];
-    snprintf(g, sizeof g, "frames/frame_%d", k);
+    snprintf(g, sizeof g, FF_FRAME_GROUP, k);
     FF_TRY(ff_snap_write(h, g, sim, err));
-    return ff_h5_attr_int(h, g, "step", sim->step, err);
+    FF_TRY(ff_h5_attr_int(h, "frames", "count", k + 1, err));
+    return ff_h5_attr_int(h, "frames", "every", every, err);
 }
 
 /* One line of key=value pairs describing how the run ended (-S). */
@@ -127,31 +184,47 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
 {
     ff_sim sim;
     ff_h5 *h = NULL;
+    ff_ckpt ck;
+    ff_monitor mon;
+    char name[4200];
     summary sm = {want_summary, 0, 0, 0, {0}};
     int rc = ff_sim_init(&sim, s, err);
     if (rc) {
         if (want_summary) printf("converged=0 reason=%s\n", err->msg);
         return rc;
     }
+    snprintf(name, sizeof name, "ffsim %s", out);
+    ff_monitor_init(&mon, stderr, name, quiet);
     sm.N0 = sim.diag.N;
     sim.verbose = verbose;
+    int every = s->mode == FF_MODE_TRANSIENT ? s->snapshot_every : 0;
+    long rows = 0, frames = 0;
+    rc = ff_ckpt_init(&ck, out, s, err);
     if (!rc) rc = ff_h5_open(&h, out, err);
     if (!rc) rc = ff_h5_write_scene(h, s, err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, err);
     if (!rc) rc = ff_h5_series_begin(h, "series", NCOL, columns, err);
+    if (!rc) rc = ff_ckpt_resume(h, s, every > 0, &rows, &frames, err);
+    if (!rc && (rows || frames))
+        ff_monitor_say(&mon, "resuming at step %ld, t = %g from %s: %ld series "
+                       "rows and %ld frames taken over", sim.step, sim.t,
+                       s->init_file, rows, frames);
     double row[NCOL];
-    if (!rc) {
+    if (!rc && !rows) {
         series_row(&sim.diag, row);
         rc = ff_h5_series_append(h, row, err);
     }
     ff_steady_report rep;
     int unconverged = 0;
     if (!rc && s->mode == FF_MODE_STEADY) {
-        rc = ff_steady_solve(&sim, &rep, err);
+        steady_ctx sc = {&ck, h, &mon, verbose};
+        ff_steady_opts o = {sim.dt_resume, steady_hook, &sc};
+        rc = ff_steady_run(&sim, &o, &rep, err);
         if (!rc) {
             sm.have_rep = 1;
             sm.rep = rep;
             sm.converged = rep.converged;
+            ff_monitor_point(&mon, 0, 0, NULL, 0, &rep, sim.diag.V, sim.diag.E);
         }
         if (!rc) rc = write_steady(h, &rep, err);
         if (!rc) {
@@ -160,13 +233,8 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
         }
         unconverged = !rc && !rep.converged;
     }
-    int every = s->mode == FF_MODE_TRANSIENT ? s->snapshot_every : 0;
-    int frames = 0;
-    long framed = -1; /* step of the last frame written */
-    if (!rc && every > 0) {
-        rc = write_frame(h, frames++, &sim, err);
-        framed = sim.step;
-    }
+    int nframe = (int)frames;
+    if (!rc && every > 0 && !frames) rc = write_frame(h, nframe++, every, &sim, err);
     while (!rc && s->mode == FF_MODE_TRANSIENT && sim.t < s->t_end * (1 - 1e-12) &&
            sim.step < s->steps_max) {
         double dt = fmin(s->dt, s->t_end - sim.t);
@@ -176,22 +244,26 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
             series_row(&sim.diag, row);
             rc = ff_h5_series_append(h, row, err);
         }
-        if (!rc && every > 0 && (sim.step % every == 0 || last)) {
-            rc = write_frame(h, frames++, &sim, err);
-            framed = sim.step;
-        }
-        if (!rc && verbose && every > 0 && framed == sim.step)
-            fprintf(stderr, "ffsim: frame %d at step %ld, t = %g, V = %.6e, "
-                    "res_rho %.2e res_shape %.2e\n", frames - 1, sim.step,
-                    sim.t, sim.diag.V, sim.diag.res_rho, sim.diag.res_shape);
+        int framed = !rc && every > 0 && (sim.step % every == 0 || last);
+        if (framed) rc = write_frame(h, nframe++, every, &sim, err);
+        if (!rc && verbose && framed)
+            ff_monitor_say(&mon, "frame %d at step %ld, t = %g, V = %.6e, "
+                           "res_rho %.2e res_shape %.2e", nframe - 1, sim.step,
+                           sim.t, sim.diag.V, sim.diag.res_rho, sim.diag.res_shape);
+        if (!rc && !last && ff_ckpt_due(&ck, sim.step))
+            rc = checkpoint(&ck, h, &sim, 0.0, &mon, verbose, err);
+        if (!rc)
+            ff_monitor_step(&mon, sim.step, sim.t, s->t_end, sim.diag.V,
+                            sim.diag.E, verbose > 1);
     }
-    if (!rc && every > 0) rc = ff_h5_attr_int(h, "frames", "count", frames, err);
-    if (!rc && every > 0) rc = ff_h5_attr_int(h, "frames", "every", every, err);
+    ff_monitor_done(&mon);
     if (!rc) rc = write_final(h, &sim, err);
     if (!rc) {
         rc = ff_h5_commit(h, err);
         h = NULL;
     }
+    if (!rc) rc = ff_xdmf_write(out, err);
+    if (!rc) ff_ckpt_remove(&ck);
     if (!rc && !quiet)
         fprintf(stderr, "ffsim: %s: %ld steps to t = %g, V = %.6e, E = %.6e, "
                 "%d nodes\n", out, sim.step, sim.t, sim.diag.V, sim.diag.E,

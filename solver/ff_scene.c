@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <unistd.h>
 
 /* A key of the table: where it lives in ff_scene and what it may hold.
  * Reals and ints must lie in [lo, hi]; lo_open/hi_open make the bound
@@ -122,8 +123,11 @@ static const key_def keys[] = {
     {"time", "anderson", FF_KEY_INT, OFF(anderson), 0, 10, 0, 100, 0, 0, NULL,
      "depth of the Anderson acceleration of a step's iteration (0: off)"},
     {"time", "init", FF_KEY_CHOICE, OFF(init), 0, FF_INIT_REST, 0, 0, 0, 0,
-     init_names, "initial state: rest (alpha = 0 steady disk R*, rho*) or "
-     "reference (R0, rho0)"},
+     init_names, "initial state: rest (alpha = 0 steady disk R*, rho*), "
+     "reference (R0, rho0), or FILE.h5[:/GROUP], a saved state (mesh x, v, "
+     "rho, t) of a result or checkpoint file: GROUP /checkpoint (default "
+     "when present), /final (default otherwise), a frame or a snapshot; "
+     "the [mesh] keys must be those of the run that saved it"},
     {"time", "mode", FF_KEY_CHOICE, OFF(mode), 0, FF_MODE_TRANSIENT, 0, 0, 0, 0,
      mode_names, "transient: step dt to t_end; steady: pseudo-transient "
      "continuation to the steady state ([steady] section)"},
@@ -152,7 +156,34 @@ static const key_def keys[] = {
     {"output", "snapshot_every", FF_KEY_INT, OFF(snapshot_every), 0, 0, 0, 1e9,
      0, 0, NULL, "transient runs: write the fields as group /frames/frame_K "
      "at step 0 and every this many steps (and at the last step); 0: none"},
+    {"output", "checkpoint_every", FF_KEY_INT, OFF(checkpoint_every), 0, 0, 0,
+     1e9, 0, 0, NULL, "write the checkpoint OUT.ckpt.h5 (a complete result "
+     "file of the run so far, with its state in /checkpoint, renamed into "
+     "place) every this many steps (ffsim) or points (ffsweep); 0: by "
+     "checkpoint_wall only"},
+    {"output", "checkpoint_wall", FF_KEY_REAL, OFF(checkpoint_wall), 0, 60, 0,
+     INF, 0, 0, NULL, "also write the checkpoint when this many seconds of "
+     "wall time passed since the last one (0: by checkpoint_every only; "
+     "both 0: never); a killed run loses at most this much"},
 };
+
+/* Choice keys that also accept the name of a file, stored as a string:
+ * a value that is none of the choices and names a readable file selects
+ * the choice index `file_kind` and is kept at path_off. */
+static const struct {
+    size_t off, path_off, path_len;
+    int file_kind;
+} choice_files[] = {
+    {OFF(init), OFF(init_file), sizeof ((ff_scene *)0)->init_file, FF_INIT_FILE},
+};
+
+/* The entry of choice_files[] for key d, or -1. */
+static int choice_file(const key_def *d)
+{
+    for (int i = 0; i < (int)(sizeof choice_files / sizeof choice_files[0]); i++)
+        if (choice_files[i].off == d->offset) return i;
+    return -1;
+}
 
 #define NKEYS ((int)(sizeof keys / sizeof keys[0]))
 _Static_assert(sizeof keys / sizeof keys[0] <= 96, "ff_scene.line[] too short");
@@ -222,6 +253,25 @@ static int assign(ff_scene *s, int k, const char *value, const char *file,
         for (int c = 0; d->choices[c]; c++) {
             strncat(list, c ? ", " : "", sizeof list - strlen(list) - 1);
             strncat(list, d->choices[c], sizeof list - strlen(list) - 1);
+        }
+        int cf = choice_file(d);
+        if (cf >= 0) { /* FILE[:/GROUP] naming a readable file */
+            char *path = (char *)s + choice_files[cf].path_off;
+            const char *colon = strrchr(value, ':');
+            size_t n = colon && colon[1] == '/' ? (size_t)(colon - value) : strlen(value);
+            char file[600];
+            if (n == 0 || strlen(value) >= choice_files[cf].path_len)
+                return ff_err_set(err, FF_EINPUT, "%s: '%s' is not one of: %s, "
+                                  "nor a file name", where, value, list);
+            memcpy(file, value, n);
+            file[n] = '\0';
+            if (access(file, R_OK) != 0)
+                return ff_err_set(err, FF_EINPUT, "%s: '%s' is not one of: %s, "
+                                  "nor a readable file", where, file, list);
+            snprintf(path, choice_files[cf].path_len, "%s", value);
+            *int_at(s, d) = choice_files[cf].file_kind;
+            s->line[k] = line > 0 ? line : -1;
+            return FF_OK;
         }
         return ff_err_set(err, FF_EINPUT, "%s: '%s' is not one of: %s", where,
                           value, list);
@@ -435,7 +485,11 @@ int ff_scene_foreach(const ff_scene *s,
         } else {
             v.integer = *(const int *)((const char *)s + d->offset);
             v.real = v.integer;
-            if (d->type == FF_KEY_CHOICE) v.str = d->choices[v.integer];
+            int cf = d->type == FF_KEY_CHOICE ? choice_file(d) : -1;
+            if (cf >= 0 && v.integer == choice_files[cf].file_kind)
+                v.str = (const char *)s + choice_files[cf].path_off;
+            else if (d->type == FF_KEY_CHOICE)
+                v.str = d->choices[v.integer];
         }
         FF_TRY(fn(&v, ctx));
     }

@@ -18,7 +18,8 @@ typedef enum {
     FF_FRICTION_PATTERNED,
     FF_FRICTION_PROPELLED
 } ff_friction_kind;
-typedef enum { FF_INIT_REST, FF_INIT_REFERENCE } ff_init_kind;
+/* FF_INIT_FILE: time.init names a saved state (init_file, ff_state.h) */
+typedef enum { FF_INIT_REST, FF_INIT_REFERENCE, FF_INIT_FILE } ff_init_kind;
 typedef enum { FF_MODE_TRANSIENT, FF_MODE_STEADY } ff_mode_kind;
 typedef enum { FF_SOLVER_COUPLED, FF_SOLVER_SPD } ff_solver_kind;
 
@@ -60,6 +61,7 @@ typedef struct {
     int iter_max;     /* iterations allowed per step                        */
     int anderson;     /* Anderson acceleration depth (0: plain iteration)   */
     ff_init_kind init;
+    char init_file[600]; /* time.init = FILE.h5[:/GROUP] (FF_INIT_FILE)    */
     ff_mode_kind mode;
     ff_solver_kind solver;
     int refactor;     /* coupled: refactorise J every this many iterations  */
@@ -71,6 +73,10 @@ typedef struct {
     int series_every; /* write a time-series row every this many steps     */
     int snapshot_every; /* write the fields as /frames/frame_K every this
                            many steps of a transient run (0: never)        */
+    int checkpoint_every;   /* checkpoint file every this many steps (0: by
+                               wall time only)                             */
+    double checkpoint_wall; /* ... and at least every this many seconds of
+                               wall time (0: by steps only)                */
 
     /* bookkeeping */
     char path[512];   /* scene file it was read from                        */

@@ -65,12 +65,16 @@ typedef struct {
     ff_friction friction;
     ff_edge edge;
     double R_star, rho_star; /* alpha = 0 rest state of the scene's edge  */
+    double R_ref;            /* radius of the disk meshed at the start (the
+                                reference mesh ref is that disk)           */
 
     ff_mesh mesh;            /* current mesh (moves)                       */
     ff_mesh ref;             /* initial mesh: reference for the extension  */
     double *v;               /* 2 nn velocity from the last step           */
     double *rho;             /* nn density                                 */
     double t, dt_prev;
+    double dt_resume;        /* pseudo-time step a saved steady state was
+                                about to take (time.init = FILE), 0: none  */
     double Vf;               /* frame velocity along y (previous V)        */
     long step;
 

@@ -1,6 +1,7 @@
 /* ff_snap: nodal fields of a state for pictures; layout in ff_snap.h. */
 #include "ff_snap.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 
 /* The law evaluated pointwise at the nodes: f_i = f_fr(v_i; x_i, rho_i,
@@ -23,25 +24,72 @@ void ff_snap_friction(ff_sim *sim, double *f, double *eta_t, double *v0)
     }
 }
 
-int ff_snap_write(ff_h5 *h, const char *group, ff_sim *sim, ff_err *err)
+/* group/view/name: the nn x 2 field a (shifted by -shift along y) as
+ * nn x 3 with a zero third component, in scratch w (3 nn). */
+static int view_vector(ff_h5 *h, const char *view, const char *name,
+                       const double *a, double shift, int nn, double *w,
+                       ff_err *err)
+{
+    for (int i = 0; i < nn; i++) {
+        w[3 * i] = a[2 * i];
+        w[3 * i + 1] = a[2 * i + 1] - shift;
+        w[3 * i + 2] = 0.0;
+    }
+    return ff_h5_write_array(h, view, name, w, nn, 3, err);
+}
+
+/* The viewer copies of the fields (ff_snap.h: view/). */
+static int write_view(ff_h5 *h, const char *group, const ff_sim *sim,
+                      const double *f, const double *v0, double *w,
+                      ff_err *err)
+{
+    char view[192];
+    int nn = sim->mesh.nn;
+    snprintf(view, sizeof view, "%s/view", group);
+    for (int i = 0; i < nn; i++) w[i] = sim->rho[i] / sim->rho_star;
+    FF_TRY(ff_h5_write_array(h, view, "density_rel", w, nn, 1, err));
+    FF_TRY(view_vector(h, view, "velocity", sim->v, 0.0, nn, w, err));
+    FF_TRY(view_vector(h, view, "velocity_cluster_frame", sim->v,
+                       sim->diag.V, nn, w, err));
+    FF_TRY(view_vector(h, view, "friction_traction", f, 0.0, nn, w, err));
+    if (sim->friction.v0)
+        FF_TRY(view_vector(h, view, "v0", v0, 0.0, nn, w, err));
+    return FF_OK;
+}
+
+/* The state's fields, the view copies and the attributes of ff_snap.h. */
+static int write_all(ff_h5 *h, const char *group, ff_sim *sim, double *f,
+                     ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
-    double *f = malloc(5 * (size_t)m->nn * sizeof *f);
-    if (!f) return ff_err_set(err, FF_ENOMEM, "%s: out of memory", group);
-    double *eta_t = f + 2 * m->nn, *v0 = f + 3 * m->nn;
+    double *eta_t = f + 2 * m->nn, *v0 = f + 3 * m->nn, *w = f + 5 * m->nn;
     ff_snap_friction(sim, f, eta_t, v0);
-    int rc = ff_h5_write_mesh(h, group, m, err);
-    if (!rc) rc = ff_h5_write_array(h, group, "v", sim->v, m->nn, 2, err);
-    if (!rc) rc = ff_h5_write_array(h, group, "rho", sim->rho, m->nn, 1, err);
-    if (!rc) rc = ff_h5_write_array(h, group, "f_fr", f, m->nn, 2, err);
-    if (!rc) rc = ff_h5_write_array(h, group, "eta_t", eta_t, m->nn, 1, err);
-    if (!rc && sim->friction.v0)
-        rc = ff_h5_write_array(h, group, "v0", v0, m->nn, 2, err);
-    if (!rc) rc = ff_h5_attr_real(h, group, "t", sim->t, err);
-    if (!rc) rc = ff_h5_attr_real(h, group, "V", sim->diag.V, err);
-    if (!rc) rc = ff_h5_attr_real(h, group, "E", sim->diag.E, err);
-    if (!rc) rc = ff_h5_attr_real(h, group, "Yc", sim->diag.Yc, err);
-    if (!rc) rc = ff_h5_attr_real(h, group, "rho_star", sim->rho_star, err);
+    FF_TRY(ff_h5_write_mesh(h, group, m, err));
+    FF_TRY(ff_h5_write_array(h, group, "v", sim->v, m->nn, 2, err));
+    FF_TRY(ff_h5_write_array(h, group, "rho", sim->rho, m->nn, 1, err));
+    FF_TRY(ff_h5_write_array(h, group, "f_fr", f, m->nn, 2, err));
+    FF_TRY(ff_h5_write_array(h, group, "eta_t", eta_t, m->nn, 1, err));
+    if (sim->friction.v0)
+        FF_TRY(ff_h5_write_array(h, group, "v0", v0, m->nn, 2, err));
+    FF_TRY(write_view(h, group, sim, f, v0, w, err));
+    FF_TRY(ff_h5_attr_real(h, group, "t", sim->t, err));
+    FF_TRY(ff_h5_attr_real(h, group, "V", sim->diag.V, err));
+    FF_TRY(ff_h5_attr_real(h, group, "E", sim->diag.E, err));
+    FF_TRY(ff_h5_attr_real(h, group, "Yc", sim->diag.Yc, err));
+    FF_TRY(ff_h5_attr_real(h, group, "rho_star", sim->rho_star, err));
+    FF_TRY(ff_h5_attr_int(h, group, "step", sim->step, err));
+    FF_TRY(ff_h5_attr_real(h, group, "Vf", sim->Vf, err));
+    FF_TRY(ff_h5_attr_real(h, group, "origin_x", sim->rays.c[0], err));
+    FF_TRY(ff_h5_attr_real(h, group, "origin_y", sim->rays.c[1], err));
+    return ff_h5_attr_real(h, group, "R_ref", sim->R_ref, err);
+}
+
+int ff_snap_write(ff_h5 *h, const char *group, ff_sim *sim, ff_err *err)
+{
+    /* f (2 nn), eta_t (nn), v0 (2 nn), scratch (3 nn) */
+    double *f = malloc(8 * (size_t)sim->mesh.nn * sizeof *f);
+    if (!f) return ff_err_set(err, FF_ENOMEM, "%s: out of memory", group);
+    int rc = write_all(h, group, sim, f, err);
     free(f);
     return rc;
 }

@@ -26,8 +26,14 @@ static void residuals(const ff_sim *sim, double r[3])
 
 int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err)
 {
+    return ff_steady_run(sim, NULL, rep, err);
+}
+
+int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
+                  ff_err *err)
+{
     const ff_scene *s = sim->scene;
-    double t0 = now(), dt = s->st_dt0;
+    double t0 = now(), dt = o && o->dt0 > 0 ? o->dt0 : s->st_dt0;
     long f0 = sim->chol.n_factor + sim->lu_J.n_factor;
     memset(rep, 0, sizeof *rep);
     while (rep->steps < s->st_steps_max) {
@@ -62,13 +68,20 @@ int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err)
         rep->dt_last = dt;
         if (sim->verbose)
             fprintf(stderr, "steady: step %3ld dt %9.3g iters %3d V %.9e "
-                    "res %.2e %.2e %.2e\n", rep->steps, dt, sim->diag.iters,
-                    sim->diag.V, r[0], r[1], r[2]);
+                    "res_rho %.2e res_shape %.2e res_V %.2e (relative rates, "
+                    "tolerances %.0e %.0e %.0e)\n", rep->steps, dt,
+                    sim->diag.iters, sim->diag.V, r[0], r[1], r[2],
+                    s->st_tol_rho, s->st_tol_shape, s->st_tol_V);
         if (r[0] <= s->st_tol_rho && r[1] <= s->st_tol_shape && r[2] <= s->st_tol_V) {
             rep->converged = 1;
             break;
         }
         dt = fmin(dt * s->st_growth, s->st_dt_max);
+        if (o && o->hook) {
+            rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
+            rep->wall = now() - t0;
+            FF_TRY(o->hook(o->ctx, sim, rep, dt, err));
+        }
     }
     if (!rep->converged && !rep->reason[0])
         snprintf(rep->reason, sizeof rep->reason, "steady.steps_max = %d steps "

@@ -31,4 +31,21 @@ typedef struct {
  * rep->reason say why); an error code only for failures of the machinery. */
 int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err);
 
+/* Called after every accepted pseudo-time step with the report so far and
+ * the step dt_next the driver will try next; a nonzero return stops the
+ * solve with that status (checkpoints, ffsim). */
+typedef int (*ff_steady_hook)(void *ctx, ff_sim *sim,
+                              const ff_steady_report *rep, double dt_next,
+                              ff_err *err);
+
+typedef struct {
+    double dt0;          /* first pseudo-time step; 0: steady.dt0          */
+    ff_steady_hook hook; /* NULL: none                                     */
+    void *ctx;
+} ff_steady_opts;
+
+/* ff_steady_solve with options (NULL: the defaults). */
+int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
+                  ff_err *err);
+
 #endif

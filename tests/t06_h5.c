@@ -107,6 +107,32 @@ static void check_str(hid_t f, const char *obj, const char *name,
         H5Dclose(o);
 }
 
+/* Checks that attribute name of obj is a 1-D array of variable-length
+ * UTF-8 strings equal to want[0 .. n). */
+static void check_str_list(hid_t f, const char *obj, const char *name,
+                           const char *const *want, int n)
+{
+    char *s[8] = {NULL};
+    hid_t o = H5Aopen_by_name(f, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+    assert_true(o >= 0);
+    hid_t t = H5Aget_type(o), sp = H5Aget_space(o), m = H5Tcopy(H5T_C_S1);
+    H5Tset_size(m, H5T_VARIABLE);
+    H5Tset_cset(m, H5T_CSET_UTF8);
+    assert_int_equal(H5Tget_class(t), H5T_STRING);
+    assert_true(H5Tis_variable_str(t) > 0);
+    assert_int_equal(H5Sget_simple_extent_ndims(sp), 1);
+    assert_int_equal(H5Sget_simple_extent_npoints(sp), n);
+    assert_true(n <= 8 && H5Aread(o, m, s) >= 0);
+    for (int i = 0; i < n; i++) {
+        assert_string_equal(s[i], want[i]);
+        H5free_memory(s[i]);
+    }
+    H5Tclose(m);
+    H5Sclose(sp);
+    H5Tclose(t);
+    H5Aclose(o);
+}
+
 /* Reads dataset obj into buf as mtype, checking its rank and shape. */
 static void read_ds(hid_t f, const char *obj, hid_t mtype, void *buf,
                     int rank, hsize_t d0, hsize_t d1)
@@ -188,7 +214,8 @@ static void test_write_commit(void **state)
     assert_true(attr_real(f, "/scene", "model.zeta") == 2.5);
     assert_int_equal(attr_int(f, "/scene", "time.steps_max"), 1000);
     check_str(f, "/scene", "model.edge", "traction");
-    check_str(f, "/scene", "given_keys", "model.zeta,model.edge");
+    const char *given[2] = {"model.zeta", "model.edge"};
+    check_str_list(f, "/scene", "given_keys", given, 2);
     check_str(f, "/scene", "path", "params/disk.ini");
     check_str(f, "/scene/text", NULL, s.text);
 

@@ -21,6 +21,7 @@
 #include <sys/wait.h>
 
 #include "ff_h5.h"
+#include "ff_names.h"
 #include "ff_sweep.h"
 
 #define W 1280
@@ -354,7 +355,7 @@ static void write_propelled(const char *path)
     double beta[3] = {0, 0.5, 1}, V[3], E[3], conv[3] = {1, 0, 1}, zero[3] = {0, 0, 0};
     for (int k = 0; k < 3; k++) {
         char g[32];
-        snprintf(g, sizeof g, "m6/snap_%d", k);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, "m6", k);
         for (int i = 0; i < nn; i++) {
             double x = m->x[2 * i], y = m->x[2 * i + 1];
             rho[i] = 1 + 0.2 * y;
@@ -444,7 +445,7 @@ static void test_sweep_keywords(void **state)
         assert_true(isnan(Vc[i]));
         assert_true(conv[i] == 1);
         char g[32];
-        snprintf(g, sizeof g, "/m2/snap_%d", i);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, "m2", i);
         assert_true(h5_attr(sweep_h5, g, "index") == i);
         assert_true(h5_attr(sweep_h5, g, "value") == (i == 0 ? 0.01 : i == 1 ? 0.1 : 1));
     }
@@ -482,7 +483,7 @@ static void test_transient_frames(void **state)
     double want[4] = {0, 0.2, 0.4, 0.5};
     for (int k = 0; k < 4; k++) {
         char g[32];
-        snprintf(g, sizeof g, "/frames/frame_%d", k);
+        snprintf(g, sizeof g, FF_FRAME_GROUP, k);
         assert_true(fabs(h5_attr(run_h5, g, "t") - want[k]) < 1e-12);
     }
     char out[128];
@@ -495,7 +496,7 @@ static void test_transient_frames(void **state)
         snprintf(f, sizeof f, "%s/frame_%04d.ppm", out, k);
         check_ppm(f);
         snprintf(f, sizeof f, "%s/frame_%04d.vtu", out, k);
-        snprintf(g, sizeof g, "/frames/frame_%d", k);
+        snprintf(g, sizeof g, FF_FRAME_GROUP, k);
         check_vtu(f, run_h5, g, 0);
         key[k] = h5_attr(run_h5, g, "t");
     }
@@ -525,7 +526,7 @@ static void test_sweep_movie(void **state)
         snprintf(p, sizeof p, "%s/frame_%04d.ppm", out, k);
         check_ppm(p);
         snprintf(p, sizeof p, "%s/frame_%04d.vtu", out, k);
-        snprintf(g, sizeof g, "/m2/snap_%d", k);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, "m2", k);
         check_vtu(p, sweep_h5, g, 0);
         key[k] = h5_attr(sweep_h5, g, "value");
     }
@@ -570,7 +571,7 @@ static void test_propelled(void **state)
     char *txt = slurp(p, &n);
     assert_int_equal(atoi(txt), 2);
     free(txt);
-    const char *g[2] = {"/m6/snap_0", "/m6/snap_2"};
+    const char *g[2] = {"/m6/snap_0000", "/m6/snap_0002"};
     for (int k = 0; k < 2; k++) {
         assert_int_equal(run("%s/ffmovie frame movie6 %s %d %s", bin, prop_h5, k, out), 0);
         snprintf(p, sizeof p, "%s/frame_%04d.ppm", out, k);

@@ -1,0 +1,26 @@
+/* ffxdmf: the XDMF sidecar of result files (ff_xdmf.h), for files made
+ * without one (a merged panel, figures/merge.sh; files of older versions).
+ *
+ *   ffxdmf FILE.h5...      writes FILE.xdmf beside each
+ *
+ * Exit status: 0, 2 bad usage or input, 3 library failure, 6 output
+ * failure (the first failure's). */
+#include <stdio.h>
+
+#include "ff_xdmf.h"
+
+int main(int argc, char **argv)
+{
+    int rc = 0;
+    if (argc < 2) {
+        fprintf(stderr, "usage: ffxdmf FILE.h5...\n");
+        return FF_EINPUT;
+    }
+    for (int i = 1; i < argc; i++) {
+        ff_err err = {0, ""};
+        int r = ff_xdmf_write(argv[i], &err);
+        if (r) fprintf(stderr, "ffxdmf: %s\n", err.msg);
+        if (r && !rc) rc = r;
+    }
+    return rc;
+}
