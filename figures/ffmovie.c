@@ -442,25 +442,42 @@ static int out_fail(const char *path)
     return 6;
 }
 
-/* The .vtu of frame s: point data density, velocity, cluster-frame
- * velocity, friction traction, and eta_t and v0 when present. */
-static int write_vtu(const char *path, const snapshot *s)
+/* The .vtu of frame s: point data density, density / rho*, velocity,
+ * cluster-frame velocity, friction traction, and eta_t and v0 when
+ * present (the names of the XDMF sidecar, solver/ff_xdmf.h); field data
+ * TimeValue (the movie's key: t, or the swept value), t, param (the swept
+ * key, "t" for a transient run), value, V, E, rho_star. */
+static int write_vtu(const char *path, const movie *m, int k, const snapshot *s)
 {
-    double *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
+    double *vc = malloc(3 * (size_t)s->nn * sizeof *vc), *rel = vc + 2 * s->nn;
     if (!vc) { errno = ENOMEM; return out_fail(path); }
     for (int i = 0; i < s->nn; i++) {
         vc[2 * i] = s->v[2 * i];
         vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
+        rel[i] = s->rho[i] / s->rho_star;
     }
-    vtk_field fl[6];
+    vtk_field fl[7];
     int nf = 0;
     fl[nf++] = (vtk_field){"density", 1, s->rho};
+    fl[nf++] = (vtk_field){"density / rho*", 1, rel};
     fl[nf++] = (vtk_field){"velocity", 2, s->v};
     fl[nf++] = (vtk_field){"velocity_cluster_frame", 2, vc};
     if (s->f_fr) fl[nf++] = (vtk_field){"friction_traction", 2, s->f_fr};
     if (s->eta_t) fl[nf++] = (vtk_field){"eta_t", 1, s->eta_t};
     if (s->v0) fl[nf++] = (vtk_field){"v0", 2, s->v0};
-    int rc = vtk_write_vtu(path, s->nn, s->x, s->nt, s->tri, nf, fl);
+    vtk_datum fd[] = {
+        {"TimeValue", m->key[k], NULL},
+        {"t", s->t, NULL},
+        {"param", 0, m->param},
+        {"value", m->key[k], NULL},
+        {"V", s->V, NULL},
+        {"E", s->E, NULL},
+        {"rho_star", s->rho_star, NULL},
+    };
+    int nd = 0; /* the numbers the file has */
+    for (size_t j = 0; j < sizeof fd / sizeof fd[0]; j++)
+        if (fd[j].str || isfinite(fd[j].value)) fd[nd++] = fd[j];
+    int rc = vtk_write_vtu(path, s->nn, s->x, s->nt, s->tri, nf, fl, nd, fd);
     free(vc);
     return rc ? out_fail(path) : 0;
 }
@@ -486,7 +503,7 @@ static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *di
     snprintf(ppm, sizeof ppm, "%s/frame_%04d.ppm", dir, k);
     snprintf(vtu, sizeof vtu, "%s/frame_%04d.vtu", dir, k);
     int rc = ppm_write(ppm, W, H, rgb) ? out_fail(ppm) : 0;
-    if (!rc) rc = write_vtu(vtu, &s);
+    if (!rc) rc = write_vtu(vtu, m, k, &s);
     if (rc) unlink(ppm); /* a frame is its picture and its data */
     free(rgb);
     panel_snapshot_free(&s);

@@ -31,8 +31,31 @@ static int close_rename(FILE *f, int ok, const char *tmp, const char *path)
     return 0;
 }
 
+/* The FieldData element: one tuple per array. */
+static void field_data(FILE *f, int nd, const vtk_datum *data)
+{
+    if (nd <= 0) return;
+    fprintf(f, "    <FieldData>\n");
+    for (int k = 0; k < nd; k++) {
+        const vtk_datum *d = &data[k];
+        if (d->str) {
+            fprintf(f, "      <DataArray type=\"String\" Name=\"%s\" "
+                       "NumberOfTuples=\"1\" format=\"ascii\">\n       ", d->name);
+            for (const unsigned char *c = (const unsigned char *)d->str; *c; c++)
+                fprintf(f, " %u", *c);
+            fprintf(f, " 0\n      </DataArray>\n");
+        } else {
+            fprintf(f, "      <DataArray type=\"Float64\" Name=\"%s\" "
+                       "NumberOfTuples=\"1\" format=\"ascii\">%.17g</DataArray>\n",
+                    d->name, d->value);
+        }
+    }
+    fprintf(f, "    </FieldData>\n");
+}
+
 int vtk_write_vtu(const char *path, int nn, const double *x, int nt,
-                  const int *tri, int nf, const vtk_field *fields)
+                  const int *tri, int nf, const vtk_field *fields, int nd,
+                  const vtk_datum *data)
 {
     char tmp[4200];
     FILE *f = open_tmp(path, tmp, sizeof tmp);
@@ -40,8 +63,9 @@ int vtk_write_vtu(const char *path, int nn, const double *x, int nt,
     fprintf(f, "<?xml version=\"1.0\"?>\n"
                "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
                "byte_order=\"LittleEndian\">\n"
-               "  <UnstructuredGrid>\n"
-               "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n",
+               "  <UnstructuredGrid>\n");
+    field_data(f, nd, data);
+    fprintf(f, "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n",
             nn, nt);
     fprintf(f, "      <PointData>\n");
     for (int k = 0; k < nf; k++) {

@@ -234,7 +234,7 @@ static void check_vtu(const char *path, const char *h5, const char *g, int want_
     assert_true(have[0] && have[1] && have[2]);
     const char *need[] = {"density", "velocity", "velocity_cluster_frame",
                           "friction_traction", "eta_t", "v0"};
-    int found[6] = {0};
+    int found[8] = {0}; /* need[], density, density / rho* */
     double *a = malloc(3 * (size_t)nn * sizeof *a);
     for (xmlNode *c = child(piece, "PointData")->children; c; c = c->next) {
         if (c->type != XML_ELEMENT_NODE) continue;
@@ -244,19 +244,43 @@ static void check_vtu(const char *path, const char *h5, const char *g, int want_
         assert_int_equal(array_values(c, a, 3L * nn), nc * nn);
         for (int k = 0; k < 6; k++)
             if (!xmlStrcmp(name, (const xmlChar *)need[k])) found[k] = 1;
-        if (!xmlStrcmp(name, (const xmlChar *)"density")) { /* the file's rho */
+        int rel = !xmlStrcmp(name, (const xmlChar *)"density / rho*");
+        if (rel || !xmlStrcmp(name, (const xmlChar *)"density")) {
+            /* the file's rho, and rho / rho* */
             int n;
+            double rs = rel ? h5_attr(h5, g, "rho_star") : 1.0;
             snprintf(p, sizeof p, "%s/rho", g);
             double *rho = h5_doubles(h5, p, &n);
             assert_int_equal(n, nn);
-            for (int i = 0; i < nn; i++) assert_true(a[i] == rho[i]);
+            for (int i = 0; i < nn; i++) assert_true(fabs(a[i] - rho[i] / rs) <= 1e-15 * a[i]);
             free(rho);
+            found[6 + rel] = 1;
         }
         xmlFree(name);
     }
     for (int k = 0; k < 5; k++)
         if (!found[k]) fail_msg("%s: no point array %s", path, need[k]);
     assert_int_equal(found[5], want_v0);
+    assert_true(found[6] && found[7]);
+    /* field data: the frame's own numbers, V and E as in the HDF5 file */
+    const char *fd[] = {"TimeValue", "param", "value", "V", "E", "rho_star"};
+    int have_fd[6] = {0};
+    xmlNode *fdn = child(child(root, "UnstructuredGrid"), "FieldData");
+    if (!fdn) fail_msg("%s: no FieldData", path);
+    for (xmlNode *c = fdn->children; c; c = c->next) {
+        if (c->type != XML_ELEMENT_NODE) continue;
+        xmlChar *name = xmlGetProp(c, (const xmlChar *)"Name");
+        for (int k = 0; k < 6; k++)
+            if (!xmlStrcmp(name, (const xmlChar *)fd[k])) have_fd[k] = 1;
+        if (!xmlStrcmp(name, (const xmlChar *)"V") || !xmlStrcmp(name, (const xmlChar *)"E")) {
+            double x;
+            assert_int_equal(array_values(c, &x, 1), 1);
+            assert_true(x == h5_attr(h5, g, (const char *)name));
+        }
+        xmlFree(name);
+    }
+    for (int k = 0; k < 6; k++)
+        if (!have_fd[k]) fail_msg("%s: no field data %s", path, fd[k]);
     free(a);
     xmlFreeDoc(doc);
 }
