@@ -151,9 +151,10 @@ $(BUILD)/ffxdmf: $(BUILD)/obj/ffxdmf.o $(BUILD)/libff.a
 $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
 	$(CC) $(CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
 
-# the movie test parses the VTK files with libxml2 and runs the programs
-$(BUILD)/tests/t30_movie: CFLAGS += -I/usr/include/libxml2
-$(BUILD)/tests/t30_movie: LDLIBS += -lxml2
+# the movie and XDMF tests parse the VTK and XDMF files with libxml2 and
+# run the programs
+$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: CFLAGS += -I/usr/include/libxml2
+$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: LDLIBS += -lxml2
 
 $(BUILD)/obj $(BUILD)/tests:
 	mkdir -p $@
@@ -208,7 +209,7 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN)
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
 

@@ -92,6 +92,14 @@ static const ff_quantity *find(const entry *t, const char *name)
     return NULL;
 }
 
+/* 1 when the parent path[0, plen) ends in the component want. */
+static int parent_is(const char *parent, size_t plen, const char *want)
+{
+    size_t n = strlen(want);
+    return plen >= n && !strncmp(parent + plen - n, want, n) &&
+           (plen == n || parent[plen - n - 1] == '/');
+}
+
 const ff_quantity *ff_units_of(const char *path)
 {
     const char *name = strrchr(path, '/');
@@ -99,18 +107,14 @@ const ff_quantity *ff_units_of(const char *path)
     name++;
     size_t plen = (size_t)(name - 1 - path); /* parent is path[0, plen) */
     const char *parent = path;
-    while (*parent == '/') parent++, plen--;
-    const char *slash = memchr(parent, '/', plen);
-    int depth1 = plen > 0 && !slash; /* a top-level group */
-    if (depth1 && plen == 6 && !strncmp(parent, "series", 6))
-        return find(series, name);
-    if (depth1 && plen == 5 && !strncmp(parent, "scene", 5))
-        return find(scene, name);
-    if (plen >= 5 && !strncmp(parent + plen - 5, "/view", 5))
-        return find(view, name);
+    while (plen && *parent == '/') parent++, plen--;
+    int depth1 = plen > 0 && !memchr(parent, '/', plen); /* a top-level group */
+    if (parent_is(parent, plen, "series")) return find(series, name);
+    if (parent_is(parent, plen, "scene")) return find(scene, name);
+    if (parent_is(parent, plen, "view")) return find(view, name);
     const ff_quantity *q = find(fields, name);
-    int snapshot = !depth1 || (plen == 5 && !strncmp(parent, "final", 5)) ||
-                   (plen == 10 && !strncmp(parent, "checkpoint", 10));
+    int snapshot = !depth1 || parent_is(parent, plen, "final") ||
+                   parent_is(parent, plen, "checkpoint");
     if (snapshot && q) return q;
     return depth1 ? find(curve, name) : NULL;
 }
