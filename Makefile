@@ -27,7 +27,8 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 # Debian packages the build and the tests need.
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
-            plplot-driver-cairo libxml2-dev ffmpeg
+            plplot-driver-cairo libxml2-dev ffmpeg python3-h5py \
+            python3-paraview xvfb xauth
 
 LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
@@ -212,6 +213,7 @@ $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.
 unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
+	@sh tests/viewers.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD)

@@ -748,13 +748,6 @@ static int attach_scale(ff_h5 *h, hid_t g, const char *group,
     return c.rc;
 }
 
-int ff_h5_scale(ff_h5 *h, const char *group, const char *scale, ff_err *err)
-{
-    hid_t g;
-    FF_TRY(group_open(h, group, &g, err));
-    return group_close(h, g, group, attach_scale(h, g, group, scale, err), err);
-}
-
 typedef struct {
     ff_h5 *h;
     ff_err *err;

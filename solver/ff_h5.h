@@ -60,10 +60,6 @@ int ff_h5_attr_int(ff_h5 *h, const char *group, const char *name,
 int ff_h5_attr_str(ff_h5 *h, const char *group, const char *name,
                    const char *value, ff_err *err);
 
-/* Make group/scale a dimension scale of every other 1-D dataset of its
- * length in group. */
-int ff_h5_scale(ff_h5 *h, const char *group, const char *scale, ff_err *err);
-
 /* What a checkpoint adds to the copy of the file so far (its state). */
 typedef int (*ff_h5_fill)(ff_h5 *c, void *ctx, ff_err *err);
 

@@ -15,7 +15,7 @@
  * Output (one HDF5 file, group named after the curve):
  *   /NAME   attrs label, param, coarsen, order, reasons, nu, alpha, zeta,
  *           F0 (the curve's values; the swept one NaN: see value);
- *           datasets value (a dimension scale of the others),
+ *           datasets value,
  *           V, E, V_coarse, E_coarse, V_err, E_err, wall, wall_coarse,
  *           res_rho, res_shape, res_V (float64), converged, steps,
  *           rejected, iterations, factorizations, factorizations_coarse
@@ -153,7 +153,6 @@ static int write_curve(ff_h5 *h, const curve_out *o, ff_err *err)
     FF_TRY(ff_h5_write_array(h, g, "E_err", Eerr, n, 1, err));
     FF_TRY(ff_h5_write_array(h, g, "wall_coarse", wc, n, 1, err));
     FF_TRY(write_count(h, g, "factorizations_coarse", fc, n, err));
-    FF_TRY(ff_h5_scale(h, g, "value", err));
     FF_TRY(ff_h5_attr_str(h, g, "label", cv->label, err));
     FF_TRY(ff_h5_attr_real(h, g, "nu", o->nu, err));
     FF_TRY(ff_h5_attr_real(h, g, "alpha", o->alpha, err));
