@@ -6,7 +6,9 @@
  * /checkpoint in the snapshot layout, ff_snap.h) with its XDMF sidecar
  * OUT.ckpt.xdmf, each written under a temporary name and renamed into
  * place: at any moment the file under that name is the last complete
- * checkpoint, readable while the run goes on and after it is killed.  It
+ * checkpoint, readable while the run goes on and after it is killed.  The
+ * sidecar follows its checkpoint; each checkpoint holds everything the
+ * previous one did, so a sidecar one checkpoint old still resolves.  It
  * is written every output.checkpoint_every steps (ffsim) or points
  * (ffsweep) and whenever output.checkpoint_wall seconds passed since the
  * last one, and removed when the run commits its result (which holds all

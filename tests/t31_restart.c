@@ -8,6 +8,8 @@
  *     of a result, /checkpoint at the step it was written) with its XDMF
  *     sidecar; restarting from it (time.init = OUT.ckpt.h5) reaches the
  *     uninterrupted run's final state (V, E to 1e-10, fields to 1e-12);
+ *   - a sweep killed after some points leaves a checkpoint with the
+ *     points done and their snapshots;
  *   - a restart from a frame starts there without the history;
  *   - a missing file, a missing group and a mesh that does not match stop
  *     with exit status 2 and a message saying so.
@@ -218,8 +220,8 @@ static void same_history(const char *fa, const char *fb)
 /* Start a run, wait for its first checkpoint, kill it with SIGTERM. */
 static void run_killed(const char *ini, const char *out, const char *const *more)
 {
-    char ck[128];
-    snprintf(ck, sizeof ck, "%.*s.ckpt.h5", (int)(strlen(out) - 3), out);
+    char ck[128]; /* the sidecar, written after the checkpoint itself */
+    snprintf(ck, sizeof ck, "%.*s.ckpt.xdmf", (int)(strlen(out) - 3), out);
     const char *args[16] = {ini, "-o", out, "-q"};
     int n = 4;
     while (more && *more && n < 15) args[n++] = *more++;
@@ -303,6 +305,43 @@ static void test_killed_steady(void **state)
     same_final("sw.h5", "sr.h5", 1e-12);
 }
 
+static const char *sweep_ini =
+    "[model]\nnu = 0.2\nalpha = 0.5\nzeta = 1\n[mesh]\nh = 0.12\nh_edge = 0.04\n"
+    "layer = 0.3\n[time]\ndt = 0.5\nt_end = 1\nmode = steady\n"
+    "[steady]\ntol_rho = 1e-6\ntol_shape = 1e-6\ntol_V = 1e-6\n"
+    "[sweep]\nparam = model.zeta\nvalues = 0.3 1 3 10 30\ncoarsen = 1.5\n"
+    "[output]\ncheckpoint_every = 1\n"
+    "[curve c]\nlabel = c\nsnapshots = all\n";
+
+static void test_killed_sweep(void **state)
+{
+    (void)state;
+    write_text("sw.ini", sweep_ini);
+    const char *args[] = {"sw.ini", "--curve", "c", "-o", "c.h5", NULL};
+    pid_t pid = start("ffsweep", "sweep.err", args);
+    struct timespec nap = {0, 20000000};
+    for (int i = 0; i < 3000 && !exists("c.ckpt.xdmf"); i++) nanosleep(&nap, NULL);
+    assert_true(exists("c.ckpt.xdmf"));
+    kill(pid, SIGTERM);
+    assert_int_not_equal(finish(pid), 0);
+    assert_false(exists("c.h5"));
+    assert_true(exists("c.ckpt.xdmf"));
+    /* one complete line per point done, naming the curve and the value */
+    printf("  %s", slurp("sweep.err"));
+    assert_non_null(strstr(slurp("sweep.err"), "ffsweep sw.ini c: fine 1/5, model.zeta = 0.3: converged"));
+    hid_t f = h5open("c.ckpt.h5");
+    long done = (long)attr(f, "/c", "points_fine");
+    int n;
+    double *V = doubles(f, "/c/V", &n);
+    printf("  c.ckpt.h5: %ld points, V[0] = %g\n", done, V[0]);
+    assert_true(done >= 1 && n == done);
+    assert_true(attr(f, "/c", "complete") == 0);
+    assert_true(H5Lexists(f, "/c/snap_0000", H5P_DEFAULT) > 0);
+    assert_true(attr(f, "/c/snap_0000", "V") == V[0]);
+    free(V);
+    H5Fclose(f);
+}
+
 static void test_from_frame(void **state)
 {
     (void)state;
@@ -368,6 +407,7 @@ int main(void)
         cmocka_unit_test(test_continue_transient),
         cmocka_unit_test(test_killed_transient),
         cmocka_unit_test(test_killed_steady),
+        cmocka_unit_test(test_killed_sweep),
         cmocka_unit_test(test_from_frame),
         cmocka_unit_test(test_bad_restart),
     };
