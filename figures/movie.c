@@ -52,7 +52,7 @@ static void open_transient(movie *m)
 {
     m->n = panel_frame_count(m->f, m->file);
     if (!m->n)
-        die(m->file, "cannot read any frame /frames/frame_K (a transient ffsim "
+        die(m->file, "cannot read any frame /frames/frame_KKKK (a transient ffsim "
                      "run with output.snapshot_every > 0 writes them)");
     m->group = alloc(m->file, sizeof *m->group * (size_t)m->n);
     m->key = alloc(m->file, sizeof(double) * (size_t)m->n);
@@ -103,7 +103,7 @@ static void open_sweep(movie *m)
     if (panel_attr_str(m->f, path, "param", m->param, sizeof m->param))
         die(m->file, "the curve's attribute param");
     if (!c->n_snap)
-        die(m->file, "cannot read any snapshot /CURVE/snap_K (the panel's curve "
+        die(m->file, "cannot read any snapshot /CURVE/snap_KKKK (the panel's curve "
                      "needs snapshots = all)");
     m->group = alloc(m->file, sizeof *m->group * (size_t)c->n_snap);
     m->key = alloc(m->file, sizeof(double) * (size_t)c->n_snap);

@@ -1,6 +1,6 @@
 /* movie: what a movie is made of, read from the solver's HDF5 results --
- * the list of its frames (the frames /frames/frame_K of a transient run,
- * or the converged snapshots /CURVE/snap_K of a sweep's single curve, in
+ * the list of its frames (the frames /frames/frame_KKKK of a transient run,
+ * or the converged snapshots /CURVE/snap_KKKK of a sweep's single curve, in
  * sweep order), the curve or time series drawn in its insets, and the
  * colour ranges and windows shared by all its frames (so that colours and
  * scales mean the same in every frame).  Reading goes through panel.c:

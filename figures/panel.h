@@ -1,7 +1,7 @@
 /* panel: reading the solver's HDF5 results for pictures: a figure panel
  * (written by ffsweep and gathered by merge.sh) with its curves and their
- * snapshots /CURVE/snap_K, and a transient run (ffsim) with its time
- * series /series and its frames /frames/frame_K.  Snapshots and frames
+ * snapshots /CURVE/snap_KKKK, and a transient run (ffsim) with its time
+ * series /series and its frames /frames/frame_KKKK.  Snapshots and frames
  * share one layout (solver/ff_snap.h).
  *
  * Every reader exits with status 3 and the message "FILE: cannot read

@@ -154,7 +154,7 @@ static const key_def keys[] = {
     {"output", "series_every", FF_KEY_INT, OFF(series_every), 0, 1, 1, 1e9, 0,
      0, NULL, "write one time-series row every this many steps"},
     {"output", "snapshot_every", FF_KEY_INT, OFF(snapshot_every), 0, 0, 0, 1e9,
-     0, 0, NULL, "transient runs: write the fields as group /frames/frame_K "
+     0, 0, NULL, "transient runs: write the fields as group /frames/frame_KKKK "
      "at step 0 and every this many steps (and at the last step); 0: none"},
     {"output", "checkpoint_every", FF_KEY_INT, OFF(checkpoint_every), 0, 0, 0,
      1e9, 0, 0, NULL, "write the checkpoint OUT.ckpt.h5 (a complete result "

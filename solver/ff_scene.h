@@ -71,7 +71,7 @@ typedef struct {
     int st_steps_max;
     /* [output] */
     int series_every; /* write a time-series row every this many steps     */
-    int snapshot_every; /* write the fields as /frames/frame_K every this
+    int snapshot_every; /* write the fields as /frames/frame_KKKK every this
                            many steps of a transient run (0: never)        */
     int checkpoint_every;   /* checkpoint file every this many steps (0: by
                                wall time only)                             */
