@@ -249,14 +249,20 @@ static herr_t member(hid_t g, const char *name, const H5L_info_t *info, void *vc
 }
 
 /* Iterates the links of group path in creation order (name order in
- * files that do not track it). */
-static void each_link(hid_t f, const char *path, H5L_iterate_t fn, void *ctx)
+ * files that do not track it); -1 when the group cannot be read. */
+static int each_link(hid_t f, const char *path, H5L_iterate_t fn, void *ctx)
 {
+    H5G_info_t gi;
     hid_t g = H5Gopen2(f, path, H5P_DEFAULT);
-    if (g < 0) return;
-    if (H5Literate(g, H5_INDEX_CRT_ORDER, H5_ITER_INC, NULL, fn, ctx) < 0)
-        H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, NULL, fn, ctx);
-    H5Gclose(g);
+    if (g < 0) return -1;
+    int rc = H5Gget_info(g, &gi) < 0 ? -1 : 0;
+    if (!rc && H5Literate(g, gi.max_corder > 0 || !gi.nlinks ? H5_INDEX_CRT_ORDER
+                                                             : H5_INDEX_NAME,
+                          H5_ITER_INC, NULL, fn, ctx) < 0 &&
+        H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, NULL, fn, ctx) < 0)
+        rc = -1;
+    if (H5Gclose(g) < 0) rc = -1;
+    return rc;
 }
 
 /* One top-level object: a snapshot (one grid) or a group of snapshots (a
@@ -275,7 +281,7 @@ static herr_t top(hid_t root, const char *name, const H5L_info_t *info,
     }
     int curve = !attr_str(c->f, p, "param", param, sizeof param);
     member_ctx m = {c, p, curve ? "value" : "t", 0, 1, 0};
-    each_link(c->f, p, member, &m);
+    if (each_link(c->f, p, member, &m)) return 0; /* not a group */
     if (m.n) {
         fputs("      <Grid Name=\"", c->out);
         esc(c->out, name);
@@ -290,11 +296,11 @@ static herr_t top(hid_t root, const char *name, const H5L_info_t *info,
             fputs("\"/>\n", c->out);
         }
         m.dry = 0;
-        each_link(c->f, p, member, &m);
+        if (each_link(c->f, p, member, &m)) c->rc = -1;
         fputs("      </Grid>\n", c->out);
     }
     member_ctx b = {c, p, m.key, 1, 0, 0};
-    each_link(c->f, p, member, &b);
+    if (each_link(c->f, p, member, &b)) c->rc = -1;
     return 0;
 }
 
@@ -305,7 +311,8 @@ int ff_xdmf_write(const char *h5, ff_err *err)
     snprintf(tmp, sizeof tmp, "%s.tmp.%ld", xdmf, (long)getpid());
     const char *slash = strrchr(h5, '/');
     xdmf_ctx c = {-1, NULL, h5, slash ? slash + 1 : h5, 0, err, 0};
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    if (H5Eset_auto2(H5E_DEFAULT, NULL, NULL) < 0)
+        return ff_err_set(err, FF_ELIB, "%s: H5Eset_auto2 failed", h5);
     if ((c.f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT)) < 0)
         return ff_err_set(err, FF_ELIB, "%s: cannot open as HDF5 for its "
                           "sidecar", h5);
@@ -320,10 +327,12 @@ int ff_xdmf_write(const char *h5, ff_err *err)
           "  <Domain>\n    <Grid Name=\"", c.out);
     esc(c.out, c.base);
     fputs("\" GridType=\"Collection\" CollectionType=\"Spatial\">\n", c.out);
-    each_link(c.f, "/", top, &c);
+    if (each_link(c.f, "/", top, &c)) c.rc = -1;
     fputs("    </Grid>\n  </Domain>\n</Xdmf>\n", c.out);
     int rc = 0;
-    if (c.rc || fflush(c.out) != 0 || ferror(c.out))
+    if (c.rc)
+        rc = ff_err_set(err, FF_ELIB, "%s: cannot list the groups of %s", tmp, h5);
+    else if (fflush(c.out) != 0 || ferror(c.out))
         rc = ff_err_set(err, FF_EIO, "%s: write failed: %s", tmp, strerror(errno));
     if (fclose(c.out) != 0 && !rc)
         rc = ff_err_set(err, FF_EIO, "%s: close failed: %s", tmp, strerror(errno));

@@ -3,7 +3,10 @@
  * light XML describes the grids, the heavy arrays stay in the HDF5 file
  * and are referenced by path).
  *
- * Format: XDMF 3 ("XDMF Model and Format", xdmf.org): one Domain; each
+ * Format: XDMF 3 ("XDMF Model and Format", xdmf.org): one Domain holding
+ * one Grid of GridType Collection, CollectionType Spatial, named after the
+ * file (ParaView 5.11's Xdmf3 reader keeps only the first of several top-
+ * level grids when one is a temporal collection); in it each
  * snapshot-layout group of the file (ff_snap.h) is a Uniform Grid with a
  * Triangle Topology (tri, nt x 3, 0-based) and an XY Geometry (x, nn x 2);
  * a group of such groups is a Collection of CollectionType Temporal: the
@@ -18,7 +21,8 @@
  * where present, value, step, converged, best, inline.  Every DataItem
  * states the dimensions and number type read from the dataset it names,
  * as FILE.h5:/path with FILE.h5 the result file's base name (the sidecar
- * sits beside it). */
+ * sits beside it).  A grid with a Time shows at that time only: /final at
+ * its t beside the last frame, a curve's best snapshot at its value. */
 #ifndef FF_XDMF_H
 #define FF_XDMF_H
 

@@ -186,6 +186,7 @@ typedef struct {
     ff_monitor *mon;
     ff_ckpt *ck;
     int verbose;
+    int last;         /* the run's last pass: no checkpoint after its end */
 } pass_ctx;
 
 /* Steady states along the curve into o->res[pass]; snapshots written in
@@ -239,7 +240,7 @@ static int run_curve(ff_scene *s, curve_out *o, const pass_ctx *pc, ff_err *err)
             live = 0;
         }
         long pts = o->done[0] + o->done[1];
-        if (i + 1 < w->n_values && ff_ckpt_due(pc->ck, pts)) {
+        if ((i + 1 < w->n_values || !pc->last) && ff_ckpt_due(pc->ck, pts)) {
             rc = ff_ckpt_write(pc->ck, pc->h, fill_checkpoint, o, err);
             if (!rc && pc->verbose)
                 ff_monitor_say(pc->mon, "checkpoint %s after %ld points",
@@ -349,7 +350,7 @@ int main(int argc, char **argv)
         snprintf(g, sizeof g, "/%s/provenance", cv->name);
         if (!rc) rc = ff_h5_copy(h, "/provenance", g, &err);
     }
-    pass_ctx pc = {0, h, &mon, &ck, verbose};
+    pass_ctx pc = {0, h, &mon, &ck, verbose, !(w.coarsen > 0)};
     if (!rc) rc = run_curve(&s, &o, &pc, &err);
     if (!rc && w.coarsen > 0) {
         ff_scene sc = s;
@@ -359,6 +360,7 @@ int main(int argc, char **argv)
         snprintf(buf, sizeof buf, "mesh.h_edge=%.17g", s.h_edge * w.coarsen);
         if (!rc) rc = ff_scene_set(&sc, buf, &err);
         pc.pass = 1;
+        pc.last = 1;
         if (!rc) rc = run_curve(&sc, &o, &pc, &err);
     }
     ff_monitor_done(&mon);
@@ -369,6 +371,13 @@ int main(int argc, char **argv)
     }
     if (!rc) rc = ff_xdmf_write(out, &err);
     if (!rc) ff_ckpt_remove(&ck);
+    if (!rc) {
+        int conv = 0;
+        for (int i = 0; i < w.n_values; i++)
+            conv += o.res[0][C_CONV][i] && (!(w.coarsen > 0) || o.res[1][C_CONV][i]);
+        ff_monitor_say(&mon, "%s: %d of %d points converged on %s", out, conv,
+                       w.n_values, w.coarsen > 0 ? "both meshes" : "the mesh");
+    }
     ff_h5_abort(h);
     if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
     else if (o.reasons[0]) fprintf(stderr, "ffsweep: %s: unconverged points:\n%s", out, o.reasons);
