@@ -134,7 +134,8 @@ int ff_state_read(ff_state *st, const char *spec, ff_err *err)
     memset(st, 0, sizeof *st);
     FF_TRY(ff_state_spec(spec, st->file, sizeof st->file, st->group,
                          sizeof st->group, err));
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    if (H5Eset_auto2(H5E_DEFAULT, NULL, NULL) < 0)
+        return ff_err_set(err, FF_ELIB, "%s: H5Eset_auto2 failed", st->file);
     /* a file being written by another process is never this one: result
      * files appear by rename, complete */
     hid_t f = H5Fopen(st->file, H5F_ACC_RDONLY, H5P_DEFAULT);
