@@ -63,12 +63,22 @@ if "$py" -c 'import h5py' 2>/dev/null; then
 else
     echo "viewers: h5py missing (apt-get install python3-h5py): layout check skipped"
 fi
+# one virtual X server (24-bit: ParaView's GLX needs it) for all pictures;
+# started again once if it was not up (xvfb-run -a can lose the race for a
+# display number to another X server starting at the same moment)
+pv_all() {
+    xvfb-run -a -s "-screen 0 1280x1024x24" sh -c '
+        for r in run panel c1; do
+            pvpython figures/pvview.py "$1/$r.xdmf" "$1/$r.png" --check || exit 1
+        done' sh "$tmp" 2>"$tmp/pv.err"
+}
 if command -v pvpython >/dev/null && command -v xvfb-run >/dev/null; then
+    if ! pv_all && grep -q "bad X server connection" "$tmp/pv.err"; then
+        echo "viewers: the virtual X server was not up; trying once more"
+        pv_all
+    fi || { grep -v '^ *[0-9]* *0x' "$tmp/pv.err" | tail -20; fails=$((fails + 1)); }
     for r in run panel c1; do
-        xvfb-run -a -s "-screen 0 1280x1024x24" pvpython figures/pvview.py \
-            "$tmp/$r.xdmf" "$tmp/$r.png" --check 2>"$tmp/pv.err" ||
-            { cat "$tmp/pv.err"; fails=$((fails + 1)); continue; }
-        size=$(wc -c < "$tmp/$r.png")
+        size=$(wc -c < "$tmp/$r.png" 2>/dev/null || echo 0)
         if [ "$size" -lt 10000 ]; then
             echo "viewers: FAIL $r.png is $size bytes"; fails=$((fails + 1))
         fi
