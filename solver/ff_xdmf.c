@@ -337,9 +337,13 @@ int ff_xdmf_write(const char *h5, ff_err *err)
     if (fclose(c.out) != 0 && !rc)
         rc = ff_err_set(err, FF_EIO, "%s: close failed: %s", tmp, strerror(errno));
     if (H5Fclose(c.f) < 0 && !rc) rc = ff_err_set(err, FF_ELIB, "%s: H5Fclose failed", h5);
-    if (!rc && !c.grids)
-        rc = ff_err_set(err, FF_EINPUT, "%s: no snapshot-layout group to "
-                        "describe", h5);
+    if (!rc && !c.grids) { /* nothing a viewer can show: no sidecar */
+        unlink(tmp);
+        if (unlink(xdmf) != 0 && errno != ENOENT)
+            return ff_err_set(err, FF_EIO, "%s: stale sidecar: %s", xdmf,
+                              strerror(errno));
+        return FF_OK;
+    }
     if (!rc && rename(tmp, xdmf) != 0)
         rc = ff_err_set(err, FF_EIO, "%s: rename to %s: %s", tmp, xdmf,
                         strerror(errno));

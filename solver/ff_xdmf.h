@@ -36,7 +36,9 @@ int ff_xdmf_name(const char *h5, char *buf, size_t n, ff_err *err);
 
 /* Write the sidecar of the complete HDF5 file h5 (read back, so every
  * reference names an existing dataset of the stated shape), under a
- * temporary name renamed into place. */
+ * temporary name renamed into place.  A file with no snapshot-layout group
+ * (a sweep without snapshots: its curves are 1-D arrays, nothing for a
+ * mesh viewer) gets none, and a sidecar of that name is removed. */
 int ff_xdmf_write(const char *h5, ff_err *err);
 
 #endif

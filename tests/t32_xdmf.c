@@ -10,7 +10,8 @@
  * collection every non-best snapshot with Time = its swept value and names
  * the swept key; /final is a grid at its t.  Also: every dataset of the
  * files has non-empty units and description attributes, and frames and
- * snapshots are listed by name in the order written.
+ * snapshots are listed by name in the order written; a sweep without
+ * snapshots succeeds without a sidecar.
  * The programs are taken from $FF_BUILD (default build/). */
 #define _POSIX_C_SOURCE 200809L
 
@@ -417,6 +418,25 @@ static void test_steady(void **state)
     check_units("steady");
 }
 
+/* A sweep without snapshots: nothing for a mesh viewer, no sidecar. */
+static void test_no_snapshots(void **state)
+{
+    (void)state;
+    char p[160];
+    snprintf(p, sizeof p, "%s/nosnap.ini", dir);
+    write_text(p, "[model]\nnu = 0.2\nalpha = 0.5\nzeta = 1\n[mesh]\nh = 0.25\n"
+                  "[time]\ndt = 0.5\nt_end = 1\nmode = steady\n"
+                  "[sweep]\nparam = model.zeta\nvalues = 1\ncoarsen = 0\n"
+                  "[curve n]\nlabel = n\n");
+    assert_int_equal(run("%s/ffsweep %s --curve n -o %s/n.h5 -q", bin, p, dir), 0);
+    snprintf(p, sizeof p, "%s/n.h5", dir);
+    assert_int_equal(access(p, F_OK), 0);
+    snprintf(p, sizeof p, "%s/n.xdmf", dir);
+    assert_int_not_equal(access(p, F_OK), 0);
+    assert_int_equal(run("%s/ffxdmf %s/n.h5", bin, dir), 0);
+    assert_int_not_equal(access(p, F_OK), 0);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -462,6 +482,7 @@ int main(void)
         cmocka_unit_test(test_run),
         cmocka_unit_test(test_panel),
         cmocka_unit_test(test_steady),
+        cmocka_unit_test(test_no_snapshots),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
