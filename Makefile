@@ -1,6 +1,6 @@
 # Fountain-flow migration: the pipeline.  This file is its table of contents.
 #
-#   make            build the solver (build/ffsim, build/ffsweep)
+#   make            build the solver (build/ffsim, build/ffsweep, build/ffxdmf)
 #   make check      install missing Debian packages (as root), build, run the
 #                   unit and physics tests and the paper's claims
 #   make figures    every figure panel: HDF5 under build/, PDF+PNG under
@@ -33,9 +33,10 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 # Debian packages the build and the tests need.
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
-            plplot-driver-cairo libxml2-dev ffmpeg
+            plplot-driver-cairo libxml2-dev ffmpeg python3-h5py \
+            python3-paraview xvfb xauth
 
-LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c,$(wildcard solver/*.c))
+LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
@@ -58,8 +59,9 @@ $(BUILD)/$(1)/%.h5: params/$(1).ini $(BUILD)/ffsweep
 	@mkdir -p $$(@D)
 	$(BUILD)/ffsweep $$< --curve $$* -o $$@
 
-$(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5)
-	sh figures/merge.sh $$@ $$^
+$(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5) $(BUILD)/ffxdmf
+	sh figures/merge.sh $$@ $$(filter %.h5,$$^)
+	$(BUILD)/ffxdmf $$@
 endef
 
 $(eval $(call panel,fig2a))      # Fig. 2(a): uniform friction
@@ -134,7 +136,7 @@ MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
 
-all: $(BUILD)/ffsim $(BUILD)/ffsweep
+all: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf
 
 deps:
 	@sh tests/deps.sh $(DEB_PKGS)
@@ -153,12 +155,16 @@ $(BUILD)/ffsim: $(BUILD)/obj/ff_run.o $(BUILD)/libff.a
 $(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
 	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
+$(BUILD)/ffxdmf: $(BUILD)/obj/ffxdmf.o $(BUILD)/libff.a
+	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+
 $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
 	$(CC) $(ALL_CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
 
-# the movie test parses the VTK files with libxml2 and runs the programs
-$(BUILD)/tests/t30_movie: FF_CFLAGS += -I/usr/include/libxml2
-$(BUILD)/tests/t30_movie: LDLIBS += -lxml2
+# the movie and XDMF tests parse the VTK and XDMF files with libxml2 and
+# run the programs
+$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: FF_CFLAGS += -I/usr/include/libxml2
+$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: LDLIBS += -lxml2
 
 $(BUILD)/obj $(BUILD)/tests:
 	mkdir -p $@
@@ -233,9 +239,10 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(TEST_BIN) $(BUILD)/tests/fuzz_scene
-	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(TEST_BIN) $(BUILD)/tests/fuzz_scene
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
+	@sh tests/viewers.sh $(BUILD)
 	@sh tests/robust.sh $(BUILD)
 	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
 

@@ -1,6 +1,8 @@
 /* movie: frame list, insets and shared ranges of a movie; see movie.h. */
 #include "movie.h"
 
+#include "ff_names.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -50,7 +52,7 @@ static void open_transient(movie *m)
 {
     m->n = panel_frame_count(m->f, m->file);
     if (!m->n)
-        die(m->file, "cannot read any frame /frames/frame_K (a transient ffsim "
+        die(m->file, "cannot read any frame /frames/frame_KKKK (a transient ffsim "
                      "run with output.snapshot_every > 0 writes them)");
     m->group = alloc(m->file, sizeof *m->group * (size_t)m->n);
     m->key = alloc(m->file, sizeof(double) * (size_t)m->n);
@@ -59,7 +61,7 @@ static void open_transient(movie *m)
     snprintf(m->param, sizeof m->param, "t");
     for (int k = 0; k < m->n; k++) {
         snapshot s;
-        snprintf(m->group[k], sizeof m->group[k], "/frames/frame_%d", k);
+        snprintf(m->group[k], sizeof m->group[k], FF_FRAME_GROUP, k);
         panel_fields(m->f, m->file, m->group[k], &s);
         if (!isfinite(s.t) || !isfinite(s.Yc)) die(m->file, "a frame without attribute t or Yc");
         m->key[k] = s.t;
@@ -101,7 +103,7 @@ static void open_sweep(movie *m)
     if (panel_attr_str(m->f, path, "param", m->param, sizeof m->param))
         die(m->file, "the curve's attribute param");
     if (!c->n_snap)
-        die(m->file, "cannot read any snapshot /CURVE/snap_K (the panel's curve "
+        die(m->file, "cannot read any snapshot /CURVE/snap_KKKK (the panel's curve "
                      "needs snapshots = all)");
     m->group = alloc(m->file, sizeof *m->group * (size_t)c->n_snap);
     m->key = alloc(m->file, sizeof(double) * (size_t)c->n_snap);
@@ -110,7 +112,7 @@ static void open_sweep(movie *m)
     for (int k = 0; k < c->n_snap; k++) {
         snapshot s;
         char g[128];
-        snprintf(g, sizeof g, "/%s/snap_%d", c->name, k);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, c->name, k);
         panel_fields(m->f, m->file, g, &s);
         if (s.converged) { /* unconverged points are not frames */
             if (!isfinite(s.value)) die(m->file, "a snapshot without attribute value");

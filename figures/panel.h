@@ -1,7 +1,7 @@
 /* panel: reading the solver's HDF5 results for pictures: a figure panel
  * (written by ffsweep and gathered by merge.sh) with its curves and their
- * snapshots /CURVE/snap_K, and a transient run (ffsim) with its time
- * series /series and its frames /frames/frame_K.  Snapshots and frames
+ * snapshots /CURVE/snap_KKKK, and a transient run (ffsim) with its time
+ * series /series and its frames /frames/frame_KKKK.  Snapshots and frames
  * share one layout (solver/ff_snap.h).
  *
  * Every reader exits with status 3 and the message "FILE: cannot read
@@ -22,7 +22,7 @@ typedef struct {
     double x[MAXN], V[MAXN], E[MAXN], Ve[MAXN], Ee[MAXN], conv[MAXN];
     double fact[MAXN], wall[MAXN], steps[MAXN], wall_coarse[MAXN];
     int has_snap;
-    int n_snap;  /* snapshots snap_0 .. snap_{n_snap-1} */
+    int n_snap;  /* snapshots snap_0000 .. (FF_SNAP_GROUP) */
     double nu, alpha, zeta, F0; /* the curve's model numbers (NAN: absent) */
     double origin[MAXN];  /* 0 grid, 1 inserted by refinement, 2 by a search */
     /* the located maxima of E (opt[0]) and |V| (opt[1]) (ffsweep's
@@ -52,9 +52,9 @@ int panel_curves(hid_t f, const char *file, curve *cs);
 /* Snapshot k of curve name. */
 void panel_snapshot(hid_t f, const char *file, const char *name, int k, snapshot *s);
 void panel_snapshot_free(snapshot *s);
-/* The fields of any snapshot-layout group (e.g. "/frames/frame_3"). */
+/* The fields of any snapshot-layout group (e.g. "/frames/frame_0003"). */
 void panel_fields(hid_t f, const char *file, const char *group, snapshot *s);
-/* Number of frames /frames/frame_0 ... of a transient run (0: none). */
+/* Number of frames /frames/frame_0000 ... of a transient run (0: none). */
 int panel_frame_count(hid_t f, const char *file);
 /* Frame k of a transient run. */
 void panel_frame(hid_t f, const char *file, int k, snapshot *s);

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "ff_sim.h"
+#include "ff_state.h"
 
 typedef struct {
     double p, a, b; /* q(R) = a R^{2p} + b R^{2p-1} - 1 */
@@ -65,8 +66,10 @@ int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err)
     return FF_OK;
 }
 
-/* ff_sim_init's work; on failure the caller frees what was built. */
-static int sim_build(ff_sim *sim, const ff_scene *s, ff_err *err)
+/* ff_sim_init's work; st (time.init = FILE) fixes the disk the saved state
+ * was meshed on.  On failure the caller frees what was built. */
+static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
+                     ff_err *err)
 {
     sim->scene = s;
     sim->eos.p = s->eos_exp;
@@ -75,8 +78,10 @@ static int sim_build(ff_sim *sim, const ff_scene *s, ff_err *err)
     FF_TRY(ff_rest_radius(s, &sim->R_star, err));
     sim->rho_star = 1.0 / (sim->R_star * sim->R_star);
 
-    int rest = s->init == FF_INIT_REST;
+    int rest = s->init != FF_INIT_REFERENCE;
     double R = rest ? sim->R_star : 1.0;
+    if (st && isfinite(st->R_ref) && st->R_ref > 0) R = st->R_ref;
+    sim->R_ref = R;
     ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed, s->mirror};
     FF_TRY(ff_scene_check_mesh_size(s, R, err)); /* before gmsh allocates */
     FF_TRY(ff_mesh_disk(&spec, &sim->mesh, err));
@@ -142,10 +147,19 @@ static int sim_build(ff_sim *sim, const ff_scene *s, ff_err *err)
     return FF_OK;
 }
 
+/* time.init = FILE: the saved state on the disk it was meshed on (its R_ref;
+ * R* of this scene for files that do not record it). */
 int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
 {
     memset(sim, 0, sizeof *sim); /* every part freeable before it is built */
-    int rc = sim_build(sim, s, err);
+    ff_state st, *stp = NULL;
+    if (s->init == FF_INIT_FILE) {
+        FF_TRY(ff_state_read(&st, s->init_file, err));
+        stp = &st;
+    }
+    int rc = sim_build(sim, s, stp, err);
+    if (!rc && stp) rc = ff_state_apply(sim, stp, err);
+    if (stp) ff_state_free(stp);
     if (rc) ff_sim_free(sim);
     return rc;
 }

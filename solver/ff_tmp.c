@@ -10,15 +10,17 @@
 #include <unistd.h>
 
 /* The only process-wide state of the solver: what the signal handler needs,
- * and it can reach nothing else.  armed is cleared before path changes, so
- * the handler never reads a half-written path. */
-static char tmp_path[PATH_MAX];
-static volatile sig_atomic_t tmp_armed;
+ * and it can reach nothing else.  A slot's armed flag is cleared before its
+ * path changes, so the handler never reads a half-written path.  Several
+ * files can be armed at once (a result and its checkpoint being written). */
+static char tmp_path[FF_TMP_SLOTS][PATH_MAX];
+static volatile sig_atomic_t tmp_armed[FF_TMP_SLOTS];
 
 /* Async-signal-safe: unlink and _exit only. */
 static void on_signal(int sig)
 {
-    if (tmp_armed) unlink(tmp_path);
+    for (int k = 0; k < FF_TMP_SLOTS; k++)
+        if (tmp_armed[k]) unlink(tmp_path[k]);
     _exit(128 + sig);
 }
 
@@ -41,19 +43,25 @@ int ff_tmp_catch_signals(ff_err *err)
     return FF_OK;
 }
 
-int ff_tmp_arm(const char *path, ff_err *err)
+int ff_tmp_arm(const char *path, int *slot, ff_err *err)
 {
     size_t n = strlen(path);
-    tmp_armed = 0;
-    if (n >= sizeof tmp_path)
+    *slot = -1;
+    if (n >= sizeof tmp_path[0])
         return ff_err_set(err, FF_EINPUT, "%.100s...: path longer than %zu "
-                          "bytes", path, sizeof tmp_path - 1);
-    memcpy(tmp_path, path, n + 1);
-    tmp_armed = 1;
-    return FF_OK;
+                          "bytes", path, sizeof tmp_path[0] - 1);
+    for (int k = 0; k < FF_TMP_SLOTS; k++)
+        if (!tmp_armed[k]) {
+            memcpy(tmp_path[k], path, n + 1);
+            tmp_armed[k] = 1;
+            *slot = k;
+            return FF_OK;
+        }
+    return ff_err_set(err, FF_ELIB, "%s: more than %d temporary files open "
+                      "at once", path, FF_TMP_SLOTS);
 }
 
-void ff_tmp_disarm(void)
+void ff_tmp_disarm(int slot)
 {
-    tmp_armed = 0;
+    if (slot >= 0 && slot < FF_TMP_SLOTS) tmp_armed[slot] = 0;
 }

@@ -4,7 +4,7 @@
  * A result file is written as "OUT.tmp.PID" next to OUT and renamed at the
  * end (ff_h5.c), so a failed run leaves nothing under OUT; without this
  * module an interrupted run would leave the temporary behind.  The handler
- * unlinks the path armed last (a static copy: it must not allocate) and
+ * unlinks every armed path (static copies: it must not allocate) and
  * _exits with 128 + the signal number, as a shell reports a killed job.
  * SIGKILL cannot be caught: `make clean-tmp` removes what it leaves. */
 #ifndef FF_TMP_H
@@ -17,11 +17,16 @@
  * non-interactive shell): that choice of the caller is kept. */
 int ff_tmp_catch_signals(ff_err *err);
 
-/* The file a signal must remove from now on (one at a time: arming again
- * replaces it).  FF_EINPUT if the path is longer than PATH_MAX. */
-int ff_tmp_arm(const char *path, ff_err *err);
+/* At most this many files armed at once (a result, its checkpoint). */
+#define FF_TMP_SLOTS 4
 
-/* Nothing to remove any more (the file was renamed or deleted). */
-void ff_tmp_disarm(void);
+/* A file a signal must remove from now on, in *slot (-1 on failure).
+ * FF_EINPUT if the path is longer than PATH_MAX, FF_ELIB when every slot
+ * is taken. */
+int ff_tmp_arm(const char *path, int *slot, ff_err *err);
+
+/* Slot's file needs no removal any more (it was renamed or deleted); a
+ * slot of -1 is ignored. */
+void ff_tmp_disarm(int slot);
 
 #endif

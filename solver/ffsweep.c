@@ -1,6 +1,6 @@
 /* ffsweep: one curve of a figure panel, steady states by continuation.
  *
- *   ffsweep PANEL.ini --curve NAME -o OUT.h5 [-s section.key=value]...
+ *   ffsweep PANEL.ini --curve NAME -o OUT.h5 [-s section.key=value]... [-q] [-v]
  *   ffsweep PANEL.ini --curve NAME --check [-s section.key=value]...
  *
  * Every point of every curve of the panel is checked (ff_sweep_validate)
@@ -15,13 +15,17 @@
  * V_coarse = E_coarse = NaN, wall_coarse = factorizations_coarse = 0).
  * A point that does not converge is kept, flagged (converged = 0) and its
  * reason written; the next point then starts cold from the rest state.
+ * Progress (ff_monitor.h): one line per point of both passes on stderr
+ * (-q: none; -v: also the steady driver's trace of every pseudo-time step).
  * Output (one HDF5 file, group named after the curve):
  *   /NAME   attrs label, param, coarsen, order, reasons, nu, alpha, zeta,
- *           F0 (the curve's values; the swept one as at its last point);
- *           datasets value,
- *           V, E, V_coarse, E_coarse, V_err, E_err, converged, steps,
- *           rejected, iterations, factorizations, wall, res_rho, res_shape,
- *           res_V, origin (1-D, one entry per point: the grid in its
+ *           F0 (the curve's values; the swept one NaN: see value),
+ *           complete, points_fine, points_coarse (a checkpoint holds the
+ *           points done so far); datasets value,
+ *           V, E, V_coarse, E_coarse, V_err, E_err, wall, wall_coarse,
+ *           res_rho, res_shape, res_V (float64), converged, steps,
+ *           rejected, iterations, factorizations, factorizations_coarse,
+ *           origin (int32) (1-D, one entry per point: the grid in its
  *           order or, when points were inserted, every point in the
  *           grid's direction (increasing or decreasing): with [sweep]
  *           refine or optimum, the
@@ -33,54 +37,60 @@
  *           attrs value, value_lo, value_hi (final bracket), V, E, V_err,
  *           E_err, index (in the curve), evaluations, bracketed (the
  *           bracket reached optimum_tol), converged
- *   /NAME/snap_K  fields of the fine solve at snapshot K (ff_snap.h): x,
- *           tri, bnd, v, rho, f_fr, eta_t (tangent friction coefficient),
- *           v0 (self-propulsion velocity, propelled law only); attrs
- *           value, index (in the curve), converged, t, V, E, Yc,
- *           rho_star, best (1 for the snapshot of largest E)
- *   /scene, /provenance as for ffsim. */
+ *   /NAME/snap_KKKK  fields of the fine solve at snapshot K (ff_snap.h):
+ *           x, tri, bnd, v, rho, f_fr, eta_t, v0 (propelled law only),
+ *           view/; attrs param (the swept key), value, index (in the
+ *           curve), converged, best (1 for the snapshot of largest E), and
+ *           those of ff_snap.h
+ *   /NAME/scene, /NAME/provenance  the curve's own copies of /scene and
+ *           /provenance (a merged panel keeps every curve's)
+ *   /scene, /provenance as for ffsim.
+ * Beside OUT.h5: OUT.xdmf (XDMF sidecar, ff_xdmf.h); while it runs the
+ * checkpoint OUT.ckpt.h5 (the points done so far, ff_ckpt.h), every
+ * output.checkpoint_every points or output.checkpoint_wall seconds. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "ff_adapt.h"
+#include "ff_ckpt.h"
 #include "ff_h5.h"
+#include "ff_monitor.h"
+#include "ff_names.h"
 #include "ff_sim.h"
 #include "ff_snap.h"
 #include "ff_steady.h"
 #include "ff_sweep.h"
 #include "ff_tmp.h"
+#include "ff_xdmf.h"
 
 enum { C_V, C_E, C_CONV, C_STEPS, C_REJ, C_ITERS, C_FACT, C_WALL, C_RRHO,
        C_RSHAPE, C_RV, NCOL };
 static const char *const col_names[NCOL] = {
     "V", "E", "converged", "steps", "rejected", "iterations", "factorizations",
     "wall", "res_rho", "res_shape", "res_V"};
+/* the counts among them, written as int32 */
+static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0};
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-/* Snapshot K of a curve: the fields (ff_snap.h) plus the swept value,
- * whether it converged and whether it is the curve's point of largest E
- * (its index in the sorted curve is written when the curve is complete). */
-static int write_snapshot(ff_h5 *h, const char *curve, int k, double value,
-                          int converged, int best, ff_sim *sim, ff_err *err)
+/* Snapshot K of a curve: the fields (ff_snap.h) plus the swept key and
+ * value, whether it converged and whether it is the curve's point of
+ * largest E (its index in the ordered curve is written with the curve). */
+static int write_snapshot(ff_h5 *h, const char *curve, const char *param,
+                          int k, double value, int converged, int best,
+                          ff_sim *sim, ff_err *err)
 {
     char g[160];
-    snprintf(g, sizeof g, "%s/snap_%d", curve, k);
+    snprintf(g, sizeof g, FF_SNAP_GROUP, curve, k);
     FF_TRY(ff_snap_write(h, g, sim, err));
+    FF_TRY(ff_h5_attr_str(h, g, "param", param, err));
     FF_TRY(ff_h5_attr_real(h, g, "value", value, err));
     FF_TRY(ff_h5_attr_int(h, g, "converged", converged, err));
-    return ff_h5_attr_real(h, g, "best", best, err);
+    return ff_h5_attr_int(h, g, "best", best, err);
 }
+
+struct sweep_run;
 
 /* One pass along a curve (the panel's mesh, or the coarse one): the live
  * simulation, the steady state of every point solved, so that a point can
@@ -102,13 +112,29 @@ typedef struct {
     ff_adapt_curve pts;
     int snap_of[FF_ADAPT_MAX]; /* snapshot number of point k, -1: none     */
     int n_snap;
-    char *reasons;
-    size_t rlen;
-    const char *tag;
-    ff_h5 *h;          /* snapshots are written when not NULL              */
-    double t0;
-    int tty, planned;
+    int best_k, best_snap; /* the `best` snapshot: its point, number (-1)  */
+    int index;         /* 0 the panel's mesh (snapshots), 1 the coarse   */
+    struct sweep_run *run;
 } pass;
+
+/* A curve's run: its two passes, the maxima located, the file, progress
+ * and checkpoints, and what its group records of the curve. */
+typedef struct sweep_run {
+    const ff_sweep *w;     /* the sweep (w1 for a constant curve)          */
+    const ff_sweep *grid;  /* the panel's sweep, for the two ends          */
+    const ff_curve *cv;
+    pass fine, coarse;
+    int fine_done;         /* the fine pass (refinement, maxima) finished  */
+    int constant;          /* one state written at both ends (origin 3)    */
+    ff_adapt_max mx[2];
+    char reasons[16384];
+    double nu, alpha, zeta, F0; /* the curve's numbers, NaN for the swept key */
+    ff_h5 *h;
+    ff_monitor mon;
+    ff_ckpt ck;
+    long ckpt_points;      /* points in the last checkpoint                */
+    int verbose;
+} sweep_run;
 
 static int pass_store(pass *p, int k, ff_err *err)
 {
@@ -171,6 +197,154 @@ static int pass_start(pass *p, double x, int from, ff_err *err)
     return FF_OK;
 }
 
+/* A count column as int32 (exact: counts are small integers). */
+static int write_count(ff_h5 *h, const char *g, const char *name,
+                       const double *a, int n, ff_err *err)
+{
+    static int iv[FF_ADAPT_MAX];
+    for (int i = 0; i < n; i++) iv[i] = (int)a[i];
+    return ff_h5_write_iarray(h, g, name, iv, n, 1, err);
+}
+
+/* The order in which the curve's points are written: the solve order
+ * while only grid points exist, else increasing swept value (decreasing
+ * for a decreasing grid).  perm[j] is the solve index of the j-th. */
+static void curve_order(const sweep_run *r, int perm[FF_ADAPT_MAX])
+{
+    const ff_adapt_curve *pts = &r->fine.pts;
+    const ff_sweep *g = r->grid;
+    int n = pts->n, inserted = 0;
+    for (int k = 0; k < n; k++) inserted |= pts->origin[k] != FF_ADAPT_GRID;
+    if (!inserted) {
+        for (int j = 0; j < n; j++) perm[j] = j;
+        return;
+    }
+    ff_adapt_order(pts, perm);
+    if (g->n_values > 1 && g->values[0] > g->values[g->n_values - 1])
+        for (int a = 0, b = n - 1; a < b; a++, b--) {
+            int t = perm[a]; perm[a] = perm[b]; perm[b] = t;
+        }
+}
+
+/* The curve group in h: the points done so far in curve order, fine
+ * columns with the coarse pass's where it has reached them (the coarse
+ * pass solves the points in curve order), the estimate
+ *     err(Q) = |Q_h - Q_{c h}| / (c^p - 1)
+ * where both exist, the snapshots' index in the curve, the located maxima
+ * once the fine pass is done, and the curve's attributes.  The result file
+ * and every checkpoint are written by this one function. */
+static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
+{
+    const ff_sweep *w = r->grid;
+    const ff_curve *cv = r->cv;
+    const pass *fp = &r->fine, *cp = &r->coarse;
+    const char *g = cv->name;
+    int n = fp->pts.n, nc = cp->pts.n, est = w->coarsen > 0;
+    static int perm[FF_ADAPT_MAX], rank[FF_ADAPT_MAX];
+    static double x[FF_ADAPT_MAX + 1], org[FF_ADAPT_MAX + 1];
+    static double col[NCOL][FF_ADAPT_MAX + 1], Vc[FF_ADAPT_MAX + 1];
+    static double Ec[FF_ADAPT_MAX + 1], wc[FF_ADAPT_MAX + 1], fc[FF_ADAPT_MAX + 1];
+    static double Verr[FF_ADAPT_MAX + 1], Eerr[FF_ADAPT_MAX + 1];
+    double f = pow(w->coarsen, w->order) - 1.0;
+    curve_order(r, perm);
+    for (int j = 0; j < n; j++) {
+        int k = perm[j], have = est && j < nc;
+        rank[k] = j;
+        x[j] = fp->pts.x[k];
+        org[j] = fp->pts.origin[k];
+        for (int c = 0; c < NCOL; c++) col[c][j] = fp->res[c][k];
+        Vc[j] = have ? cp->res[C_V][j] : NAN;
+        Ec[j] = have ? cp->res[C_E][j] : NAN;
+        wc[j] = have ? cp->res[C_WALL][j] : 0;
+        fc[j] = have ? cp->res[C_FACT][j] : 0;
+        Verr[j] = have ? fabs(col[C_V][j] - Vc[j]) / f : 0;
+        Eerr[j] = have ? fabs(col[C_E][j] - Ec[j]) / f : 0;
+        if (have) col[C_CONV][j] = col[C_CONV][j] && cp->res[C_CONV][j];
+    }
+    int complete = r->fine_done && (!est || nc == n);
+    if (r->constant && n == 1) { /* the same state at the last value */
+        x[1] = w->values[w->n_values - 1];
+        for (int c = 0; c < NCOL; c++) col[c][1] = col[c][0];
+        Vc[1] = Vc[0]; Ec[1] = Ec[0]; wc[1] = fc[1] = 0;
+        Verr[1] = Verr[0]; Eerr[1] = Eerr[0];
+        org[0] = org[1] = 3;
+        n = 2;
+    }
+    FF_TRY(ff_h5_write_array(h, g, "value", x, n, 1, err));
+    for (int c = 0; c < NCOL; c++)
+        FF_TRY(col_int[c] ? write_count(h, g, col_names[c], col[c], n, err)
+                          : ff_h5_write_array(h, g, col_names[c], col[c], n, 1, err));
+    FF_TRY(write_count(h, g, "origin", org, n, err));
+    FF_TRY(ff_h5_write_array(h, g, "V_coarse", Vc, n, 1, err));
+    FF_TRY(ff_h5_write_array(h, g, "E_coarse", Ec, n, 1, err));
+    FF_TRY(ff_h5_write_array(h, g, "V_err", Verr, n, 1, err));
+    FF_TRY(ff_h5_write_array(h, g, "E_err", Eerr, n, 1, err));
+    FF_TRY(ff_h5_write_array(h, g, "wall_coarse", wc, n, 1, err));
+    FF_TRY(write_count(h, g, "factorizations_coarse", fc, n, err));
+    for (int k = 0; k <= fp->pts.n; k++) { /* snapshots: their place */
+        int sn = k < fp->pts.n ? fp->snap_of[k] : fp->best_snap;
+        int kk = k < fp->pts.n ? k : fp->best_k;
+        if (sn < 0) continue;
+        char sg[160];
+        snprintf(sg, sizeof sg, FF_SNAP_GROUP, g, sn);
+        FF_TRY(ff_h5_attr_int(h, sg, "index", rank[kk], err));
+    }
+    /* the located maxima, with the estimate at their point */
+    for (int which = 0; r->fine_done && which < 2; which++) {
+        const ff_adapt_max *m = &r->mx[which];
+        if (!m->found) continue;
+        char og[160];
+        snprintf(og, sizeof og, "%s/optimum_%s", g, which ? "V" : "E");
+        int j = rank[m->index];
+        const char *an[] = {"value", "value_lo", "value_hi", "V", "E", "V_err",
+                            "E_err"};
+        double av[] = {m->x, m->x_lo, m->x_hi, col[C_V][j], col[C_E][j],
+                       Verr[j], Eerr[j]};
+        for (int a = 0; a < 7; a++) FF_TRY(ff_h5_attr_real(h, og, an[a], av[a], err));
+        FF_TRY(ff_h5_attr_int(h, og, "index", j, err));
+        FF_TRY(ff_h5_attr_int(h, og, "evaluations", m->evaluations, err));
+        FF_TRY(ff_h5_attr_int(h, og, "bracketed", m->converged, err));
+        FF_TRY(ff_h5_attr_int(h, og, "converged", (int)col[C_CONV][j], err));
+    }
+    FF_TRY(ff_h5_attr_str(h, g, "label", cv->label, err));
+    FF_TRY(ff_h5_attr_real(h, g, "nu", r->nu, err));
+    FF_TRY(ff_h5_attr_real(h, g, "alpha", r->alpha, err));
+    FF_TRY(ff_h5_attr_real(h, g, "zeta", r->zeta, err));
+    FF_TRY(ff_h5_attr_real(h, g, "F0", r->F0, err));
+    FF_TRY(ff_h5_attr_str(h, g, "param", w->param, err));
+    FF_TRY(ff_h5_attr_real(h, g, "coarsen", w->coarsen, err));
+    FF_TRY(ff_h5_attr_real(h, g, "order", w->order, err));
+    FF_TRY(ff_h5_attr_str(h, g, "reasons", r->reasons, err));
+    FF_TRY(ff_h5_attr_int(h, g, "complete", complete, err));
+    FF_TRY(ff_h5_attr_int(h, g, "points_fine", fp->pts.n, err));
+    FF_TRY(ff_h5_attr_int(h, g, "points_coarse", nc, err));
+    for (int k = 0; k < cv->n_over; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "override_%d", k);
+        FF_TRY(ff_h5_attr_str(h, g, name, cv->over[k], err));
+    }
+    return FF_OK;
+}
+
+static int fill_checkpoint(ff_h5 *c, void *ctx, ff_err *err)
+{
+    return write_curve(c, ctx, err);
+}
+
+/* A checkpoint of the points solved so far when one is due (force: now),
+ * at most one per count of points. */
+static int run_checkpoint(sweep_run *r, int force, ff_err *err)
+{
+    long pts = r->fine.pts.n + r->coarse.pts.n;
+    if (!pts || pts == r->ckpt_points || (!force && !ff_ckpt_due(&r->ck, pts)))
+        return FF_OK;
+    FF_TRY(ff_ckpt_write(&r->ck, r->h, fill_checkpoint, r, err));
+    r->ckpt_points = pts;
+    if (r->verbose)
+        ff_monitor_say(&r->mon, "checkpoint %s after %ld points", r->ck.path, pts);
+    return FF_OK;
+}
+
 /* ff_adapt_solve: the steady state at swept value x, continued from point
  * `from` (-1: from the rest state of a fresh simulation). */
 static int pass_solve(void *ctx, double x, int from, double *V, double *E,
@@ -182,7 +356,9 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
     if (k >= FF_ADAPT_MAX)
         return ff_err_set(err, FF_EINPUT, "curve %s: more than %d points",
                           p->cv->name, FF_ADAPT_MAX);
+    FF_TRY(run_checkpoint(p->run, 0, err)); /* the points solved so far */
     FF_TRY(pass_start(p, x, from, err));
+    p->sim.verbose = p->run->verbose;
     ff_steady_report rep;
     FF_TRY(ff_steady_solve(&p->sim, &rep, err));
     ff_sim *sim = &p->sim;
@@ -190,28 +366,29 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
                         rep.rejected, rep.iters, rep.factorizations, rep.wall,
                         rep.res_rho, rep.res_shape, rep.res_V};
     for (int c = 0; c < NCOL; c++) p->res[c][k] = row[c];
+    sweep_run *r = p->run;
     if (!rep.converged) {
-        size_t n = strlen(p->reasons);
-        snprintf(p->reasons + n, p->rlen - n, "%.8s %.63s = %g: %.255s\n", p->tag,
-                 w->param, x, rep.reason);
+        size_t n = strlen(r->reasons);
+        snprintf(r->reasons + n, sizeof r->reasons - n, "%s %.63s = %g: %.255s\n",
+                 p->index ? "coarse" : "fine", w->param, x, rep.reason);
     }
     FF_TRY(pass_store(p, k, err));
     p->last = k;
     const ff_curve *cv = p->cv;
-    int want = p->h && cv->snap_all;
-    for (int j = 0; p->h && j < cv->n_snap; j++)
+    int fine = p->index == 0;
+    int want = fine && cv->snap_all;
+    for (int j = 0; fine && j < cv->n_snap; j++)
         want |= fabs(cv->snap[j] - x) <= 1e-9 * fabs(cv->snap[j]);
     p->snap_of[k] = -1;
     if (want) {
         p->snap_of[k] = p->n_snap;
-        FF_TRY(write_snapshot(p->h, cv->name, p->n_snap++, x, rep.converged, 0,
-                              sim, err));
+        FF_TRY(write_snapshot(r->h, cv->name, w->param, p->n_snap++, x,
+                              rep.converged, 0, sim, err));
     }
-    if (p->tty) {
-        double el = now() - p->t0;
-        fprintf(stderr, "\rffsweep %s %s: %d points (%d planned), %.0f s   ",
-                cv->name, p->tag, k + 1, p->planned, el);
-    }
+    if (fine && k + 1 > r->mon.n) /* a point inserted after the grid */
+        ff_monitor_sweep(&r->mon, k + 1, r->mon.coarse_guess);
+    ff_monitor_point(&r->mon, p->index, k, w->param, x, &rep, sim->diag.V,
+                     sim->diag.E);
     *V = sim->diag.V;
     *E = sim->diag.E;
     *converged = rep.converged;
@@ -250,9 +427,10 @@ static int pass_best(pass *p, ff_err *err)
     if (b < 0) return FF_OK;
     FF_TRY(pass_start(p, p->pts.x[b], b, err));
     if (p->last != b) FF_TRY(pass_restore(p, b, err)); /* a cold sweep */
-    p->snap_of[b] = p->n_snap; /* the index attribute below */
-    FF_TRY(write_snapshot(p->h, p->cv->name, p->n_snap++, p->pts.x[b], 1, 1,
-                          &p->sim, err));
+    p->best_k = b; /* the index attribute: write_curve */
+    p->best_snap = p->n_snap;
+    FF_TRY(write_snapshot(p->run->h, p->cv->name, p->w->param, p->n_snap++,
+                          p->pts.x[b], 1, 1, &p->sim, err));
     return FF_OK;
 }
 
@@ -261,7 +439,6 @@ static int pass_best(pass *p, ff_err *err)
 static int run_fine(pass *p, ff_adapt_max mx[2], ff_err *err)
 {
     const ff_sweep *w = p->w;
-    p->planned = w->n_values;
     FF_TRY(pass_list(p, w->values, NULL, w->n_values, err));
     ff_adapt_opts o = {w->log, w->refine, w->refine_min, w->optimum_tol,
                        w->max_added};
@@ -279,7 +456,7 @@ static int run_fine(pass *p, ff_adapt_max mx[2], ff_err *err)
 static int usage(void)
 {
     fprintf(stderr, "usage: ffsweep PANEL.ini --curve NAME -o OUT.h5 "
-                    "[-s section.key=value]...\n"
+                    "[-s section.key=value]... [-q] [-v]\n"
                     "       ffsweep PANEL.ini --curve NAME --check "
                     "[-s section.key=value]...\n"
                     "  --check  only check the panel: every point of every "
@@ -299,7 +476,7 @@ int main(int argc, char **argv)
 {
     const char *panel = NULL, *curve = NULL, *out = NULL;
     char *over[32];
-    int n_over = 0, check = 0;
+    int n_over = 0, check = 0, quiet = 0, verbose = 0;
     for (int i = 1; i < argc; i++) {
         const char **opt = !strcmp(argv[i], "--curve") ? &curve
                            : !strcmp(argv[i], "-o")    ? &out : NULL;
@@ -317,6 +494,8 @@ int main(int argc, char **argv)
             }
             over[n_over++] = argv[++i];
         } else if (!strcmp(argv[i], "--check")) check = 1;
+        else if (!strcmp(argv[i], "-q")) quiet = 1;
+        else if (!strcmp(argv[i], "-v")) verbose++;
         else if (argv[i][0] != '-' && !panel) panel = argv[i];
         else return ff_exit_status(usage());
     }
@@ -326,7 +505,7 @@ int main(int argc, char **argv)
         return ff_exit_status(FF_EINPUT);
     }
     static ff_sweep w;
-    ff_scene base, s, last;
+    ff_scene base, s;
     ff_err err = {0, ""};
     int rc = ff_tmp_catch_signals(&err);
     if (rc) {
@@ -342,161 +521,105 @@ int main(int argc, char **argv)
      * before anything is computed */
     if (!rc) rc = ff_sweep_validate(&w, &base, over, n_over, &err);
     if (!rc) rc = ff_sweep_curve_scene(cv, &base, over, n_over, &s, &err);
-    if (!rc) /* the curve's model numbers as at its last point */
-        rc = ff_sweep_point(&w, cv, &base, over, n_over, w.n_values - 1, 0,
-                            &last, &err);
     /* refinement and searches continue from stored states: not for a swept
      * key that rebuilds the simulation at every point */
     if (!rc && ff_sweep_cold(&w) && (w.refine > 0 || w.optimum))
         rc = ff_err_set(&err, FF_EINPUT, "%s:0: sweep.refine / sweep.optimum: "
                         "%s is swept cold (every point remeshes); adaptive "
                         "sweeps need a continued one", panel, w.param);
+    if (!rc && s.init == FF_INIT_FILE)
+        rc = ff_err_set(&err, FF_EINPUT, "%s:0: time.init = %s: a sweep starts "
+                        "from rest (restart one ffsim solve instead)", panel,
+                        s.init_file);
     if (check) { /* everything checked, nothing to compute */
         ff_scene_free(&base);
         if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
         return ff_exit_status(rc);
     }
-    ff_h5 *h = NULL;
-    static pass fine, coarse;
-    static char reasons[16384];
-    ff_adapt_max mx[2] = {{0}, {0}};
-    fine = (pass){.w = &w, .cv = cv, .base = &base, .over = over, .n_over = n_over,
-                  .reasons = reasons, .rlen = sizeof reasons, .tag = "fine",
-                  .t0 = now(), .tty = isatty(2)};
-    if (!rc) rc = ff_h5_open(&h, out, &err);
-    if (!rc) rc = ff_h5_write_scene(h, &s, &err);
-    if (!rc) rc = ff_h5_write_provenance(h, argc, argv, &err);
-    fine.h = h;
+    static sweep_run r;
+    static ff_sweep w1;
+    char name[400];
+    const char *bn = strrchr(panel, '/');
+    snprintf(name, sizeof name, "ffsweep %s %s", bn ? bn + 1 : panel, curve);
+    r.w = r.grid = &w;
+    r.cv = cv;
+    r.verbose = verbose;
+    ff_monitor_init(&r.mon, stderr, name, quiet);
+    if (!rc) { /* the curve's numbers as its group records them */
+        const char *q = w.param;
+        r.nu = strcmp(q, "model.nu") ? s.nu : NAN;
+        r.alpha = strcmp(q, "model.alpha") ? s.alpha : NAN;
+        r.zeta = strcmp(q, "model.zeta") ? s.zeta : NAN;
+        r.F0 = strcmp(q, "model.F0") && strcmp(q, "model.nu") ? ff_scene_F0(&s) : NAN;
+        ff_monitor_sweep(&r.mon, w.n_values,
+                         w.coarsen > 0 ? 1.0 / (w.coarsen * w.coarsen) : 0.0);
+        rc = ff_ckpt_init(&r.ck, out, &s, &err);
+    }
+    if (!rc) rc = ff_h5_open(&r.h, out, &err);
+    if (!rc) rc = ff_h5_write_scene(r.h, &s, &err);
+    if (!rc) rc = ff_h5_write_provenance(r.h, argc, argv, &err);
+    if (!rc) {
+        char g[160];
+        snprintf(g, sizeof g, "/%s/scene", cv->name);
+        rc = ff_h5_copy(r.h, "/scene", g, &err);
+        snprintf(g, sizeof g, "/%s/provenance", cv->name);
+        if (!rc) rc = ff_h5_copy(r.h, "/provenance", g, &err);
+    }
     /* a curve whose scene does not use the swept key (a reference law) is
      * one steady state: solved once, written at both ends of the sweep */
-    static ff_sweep w1;
-    int constant = !rc && !ff_scene_uses(&s, w.param) && w.n_values > 1;
+    r.constant = !rc && !ff_scene_uses(&s, w.param) && w.n_values > 1;
     w1 = w;
-    if (constant) {
+    if (r.constant) {
         w1.n_values = 1;
         w1.refine = 0;
         w1.optimum = 0;
-        fine.w = &w1;
+        r.w = &w1;
+        ff_monitor_sweep(&r.mon, 1, r.mon.coarse_guess);
     }
-    if (!rc) rc = run_fine(&fine, mx, &err);
-    if (!rc && cv->snap_best) rc = pass_best(&fine, &err);
-    if (fine.tty) fprintf(stderr, "\n");
-    pass_free(&fine);
-    /* the points in order; the coarse pass solves them in that order by
-     * continuation */
-    int n = fine.pts.n, perm[FF_ADAPT_MAX], rank[FF_ADAPT_MAX + 1];
-    static double x[FF_ADAPT_MAX], org[FF_ADAPT_MAX];
-    int orgi[FF_ADAPT_MAX];
-    /* the grid's own order when nothing was inserted, else increasing
-     * (decreasing for a decreasing grid) */
-    ff_adapt_order(&fine.pts, perm);
-    if (n == fine.w->n_values)
-        for (int j = 0; j < n; j++) perm[j] = j;
-    else if (w.n_values > 1 && w.values[0] > w.values[w.n_values - 1])
-        for (int a = 0, b = n - 1; a < b; a++, b--) {
-            int t = perm[a]; perm[a] = perm[b]; perm[b] = t;
-        }
+    r.fine = (pass){.w = r.w, .cv = cv, .base = &base, .over = over,
+                    .n_over = n_over, .index = 0, .run = &r, .best_k = -1,
+                    .best_snap = -1};
+    if (!rc) rc = run_fine(&r.fine, r.mx, &err);
+    if (!rc && cv->snap_best) rc = pass_best(&r.fine, &err);
+    pass_free(&r.fine);
+    r.fine_done = !rc;
+    if (!rc) rc = run_checkpoint(&r, 1, &err);
+    /* the coarse pass solves the points in curve order, by continuation */
+    int n = r.fine.pts.n, perm[FF_ADAPT_MAX], orgi[FF_ADAPT_MAX];
+    static double x[FF_ADAPT_MAX];
+    curve_order(&r, perm);
     for (int j = 0; j < n; j++) {
-        x[j] = fine.pts.x[perm[j]];
-        orgi[j] = fine.pts.origin[perm[j]];
-        org[j] = orgi[j];
-        rank[perm[j]] = j;
+        x[j] = r.fine.pts.x[perm[j]];
+        orgi[j] = r.fine.pts.origin[perm[j]];
     }
     if (!rc && w.coarsen > 0) {
-        coarse = (pass){.w = &w, .cv = cv, .base = &base, .over = over,
-                        .n_over = n_over, .coarsen = w.coarsen, .reasons = reasons,
-                        .rlen = sizeof reasons, .tag = "coarse", .t0 = now(),
-                        .tty = isatty(2), .planned = n};
-        if (constant) coarse.w = &w1;
-        rc = pass_list(&coarse, x, orgi, n, &err);
-        if (coarse.tty) fprintf(stderr, "\n");
-        pass_free(&coarse);
+        r.coarse = (pass){.w = r.w, .cv = cv, .base = &base, .over = over,
+                          .n_over = n_over, .coarsen = w.coarsen, .index = 1,
+                          .run = &r, .best_k = -1, .best_snap = -1};
+        ff_monitor_sweep(&r.mon, n, r.mon.coarse_guess);
+        rc = pass_list(&r.coarse, x, orgi, n, &err);
+        pass_free(&r.coarse);
     }
+    ff_monitor_done(&r.mon);
+    if (!rc) rc = write_curve(r.h, &r, &err);
     if (!rc) {
-        double f = pow(w.coarsen, w.order) - 1.0;
-        static double col[NCOL][FF_ADAPT_MAX], Vc[FF_ADAPT_MAX], Ec[FF_ADAPT_MAX];
-        static double wc[FF_ADAPT_MAX], fc[FF_ADAPT_MAX];
-        static double Verr[FF_ADAPT_MAX], Eerr[FF_ADAPT_MAX];
-        for (int j = 0; j < n; j++) {
-            for (int c = 0; c < NCOL; c++) col[c][j] = fine.res[c][perm[j]];
-            if (w.coarsen > 0) {
-                Vc[j] = coarse.res[C_V][j];
-                Ec[j] = coarse.res[C_E][j];
-                wc[j] = coarse.res[C_WALL][j];
-                fc[j] = coarse.res[C_FACT][j];
-                Verr[j] = fabs(col[C_V][j] - Vc[j]) / f;
-                Eerr[j] = fabs(col[C_E][j] - Ec[j]) / f;
-                col[C_CONV][j] = col[C_CONV][j] && coarse.res[C_CONV][j];
-            } else { /* no estimate */
-                Vc[j] = Ec[j] = NAN;
-                wc[j] = fc[j] = Verr[j] = Eerr[j] = 0;
-            }
-        }
-        if (constant) { /* the same state at the last value */
-            x[1] = w.values[w.n_values - 1];
-            for (int c = 0; c < NCOL; c++) col[c][1] = col[c][0];
-            Vc[1] = Vc[0]; Ec[1] = Ec[0]; wc[1] = fc[1] = 0;
-            Verr[1] = Verr[0]; Eerr[1] = Eerr[0];
-            org[0] = org[1] = 3;
-            n = 2;
-        }
-        const char *g = cv->name;
-        rc = ff_h5_write_array(h, g, "value", x, n, 1, &err);
-        for (int c = 0; !rc && c < NCOL; c++)
-            rc = ff_h5_write_array(h, g, col_names[c], col[c], n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "origin", org, n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "V_coarse", Vc, n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "E_coarse", Ec, n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "V_err", Verr, n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "E_err", Eerr, n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "wall_coarse", wc, n, 1, &err);
-        if (!rc) rc = ff_h5_write_array(h, g, "factorizations_coarse", fc, n, 1, &err);
-        /* snapshots: their place in the sorted curve */
-        for (int k = 0; !rc && k < n; k++) {
-            if (fine.snap_of[k] < 0) continue;
-            char sg[160];
-            snprintf(sg, sizeof sg, "%s/snap_%d", g, fine.snap_of[k]);
-            rc = ff_h5_attr_int(h, sg, "index", rank[k], &err);
-        }
-        /* the located maxima, with the estimate at their point */
-        for (int which = 0; !rc && which < 2; which++) {
-            if (!mx[which].found) continue;
-            char og[160];
-            snprintf(og, sizeof og, "%s/optimum_%s", g, which ? "V" : "E");
-            int j = rank[mx[which].index];
-            const char *an[] = {"value", "value_lo", "value_hi", "V", "E", "V_err",
-                                "E_err"};
-            double av[] = {mx[which].x, mx[which].x_lo, mx[which].x_hi, col[C_V][j],
-                           col[C_E][j], Verr[j], Eerr[j]};
-            for (int a = 0; !rc && a < 7; a++) rc = ff_h5_attr_real(h, og, an[a], av[a], &err);
-            if (!rc) rc = ff_h5_attr_int(h, og, "index", j, &err);
-            if (!rc) rc = ff_h5_attr_int(h, og, "evaluations", mx[which].evaluations, &err);
-            if (!rc) rc = ff_h5_attr_int(h, og, "bracketed", mx[which].converged, &err);
-            if (!rc) rc = ff_h5_attr_int(h, og, "converged", (int)col[C_CONV][j], &err);
-        }
-        if (!rc) rc = ff_h5_attr_str(h, g, "label", cv->label, &err);
-        /* the curve's model numbers (the swept one as at its last point) */
-        if (!rc) rc = ff_h5_attr_real(h, g, "nu", last.nu, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "alpha", last.alpha, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "zeta", last.zeta, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "F0", ff_scene_F0(&last), &err);
-        if (!rc) rc = ff_h5_attr_str(h, g, "param", w.param, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "coarsen", w.coarsen, &err);
-        if (!rc) rc = ff_h5_attr_real(h, g, "order", w.order, &err);
-        if (!rc) rc = ff_h5_attr_str(h, g, "reasons", reasons, &err);
-        for (int o = 0; !rc && o < cv->n_over; o++) {
-            char name[32];
-            snprintf(name, sizeof name, "override_%d", o);
-            rc = ff_h5_attr_str(h, g, name, cv->over[o], &err);
-        }
+        rc = ff_h5_commit(r.h, &err);
+        r.h = NULL;
     }
+    if (!rc) rc = ff_xdmf_write(out, &err);
+    if (!rc) ff_ckpt_remove(&r.ck);
     if (!rc) {
-        rc = ff_h5_commit(h, &err);
-        h = NULL;
+        int conv = 0;
+        for (int j = 0; j < n; j++)
+            conv += r.fine.res[C_CONV][perm[j]] &&
+                    (!(w.coarsen > 0) || r.coarse.res[C_CONV][j]);
+        ff_monitor_say(&r.mon, "%s: %d of %d points converged on %s", out, conv,
+                       n, w.coarsen > 0 ? "both meshes" : "the mesh");
     }
-    ff_h5_abort(h);
+    ff_h5_abort(r.h);
     if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
-    else if (reasons[0]) fprintf(stderr, "ffsweep: %s: unconverged points:\n%s", out, reasons);
+    else if (r.reasons[0])
+        fprintf(stderr, "ffsweep: %s: unconverged points:\n%s", out, r.reasons);
     ff_scene_free(&base);
     return ff_exit_status(rc);
 }

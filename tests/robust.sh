@@ -71,7 +71,8 @@ sweep() {
 }
 
 # attr FILE PATH: the first value h5dump prints for dataset or attribute
-attr() { h5dump -d "$2" "$1" 2>/dev/null | sed -n 's/^ *(0): \([^,]*\).*/\1/p' | head -1; }
+# the first value of a dataset (-A 0: not its attributes' values)
+attr() { h5dump -A 0 -d "$2" "$1" 2>/dev/null | sed -n 's/^ *(0): \([^,]*\).*/\1/p' | head -1; }
 x197=$(printf '%197s' '' | tr ' ' x)
 
 echo "-- 1: lines longer than inih's buffer"
@@ -144,7 +145,7 @@ sweep sw_param 2 "sw_param.ini:16: sweep.param: 'model.zetta' is not a scene key
 echo "-- 5: sweeping a mesh key remeshes every point"
 sweep sw_mesh 0 "" "$(printf '%s\n' "$panel" | sed 's/^param = model.zeta/param = mesh.h/; s/^values = 1 2/values = 0.3 0.15/')"
 sweep sw_mesh1 0 "" "$(printf '%s\n' "$panel" | sed 's/^h = 0.25/h = 0.15/; s/^values = 1 2/values = 1/')"
-v2=$(h5dump -d /a/V "$tmp/sw_mesh.h5" | sed -n 's/^ *(0): [^,]*, *\(.*\)/\1/p')
+v2=$(h5dump -A 0 -d /a/V "$tmp/sw_mesh.h5" | sed -n 's/^ *(0): [^,]*, *\(.*\)/\1/p')
 v1=$(attr "$tmp/sw_mesh1.h5" /a/V)
 v0=$(attr "$tmp/sw_mesh.h5" /a/V)
 if [ -n "$v1" ] && [ "$v2" = "$v1" ] && [ "$v0" != "$v1" ]; then pass "mesh sweep: V(h = 0.15) = $v2 as alone, V(h = 0.3) = $v0"
@@ -207,8 +208,10 @@ sim eos 2 "eos.ini:3: model.eos_exponent: 0.1 < 0.5" \
     "$(printf '%s\n' "$good" | sed 's/^alpha = 0.5/eos_exponent = 0.1\nalpha = 0.5/')"
 printf '%s\n' "$steady" > "$tmp/unconv.ini"
 "$ffsim" "$tmp/unconv.ini" -o "$tmp/unconv.h5" -s steady.steps_max=1 2> "$tmp/unconv.err"; rc=$?
+# two lines: the progress line of the solve (ff_monitor) and the error
 if [ $rc -eq 4 ] && ! grep -q "steps to t" "$tmp/unconv.err" && grep -q "steady state not reached" "$tmp/unconv.err" &&
-   [ "$(wc -l < "$tmp/unconv.err")" -eq 1 ]; then pass "unconverged: exit 4, one line: $(cat "$tmp/unconv.err")"
+   grep -q "steady state: NOT converged" "$tmp/unconv.err" &&
+   [ "$(wc -l < "$tmp/unconv.err")" -eq 2 ]; then pass "unconverged: exit 4, progress and error lines: $(tail -n 1 "$tmp/unconv.err")"
 else fail "unconverged: exit $rc: $(cat "$tmp/unconv.err")"; fi
 
 echo "-- 11: mesh.seed gives another mesh of the same sizes"

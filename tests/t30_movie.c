@@ -21,6 +21,7 @@
 #include <sys/wait.h>
 
 #include "ff_h5.h"
+#include "ff_names.h"
 #include "ff_sweep.h"
 
 #define W 1280
@@ -233,7 +234,7 @@ static void check_vtu(const char *path, const char *h5, const char *g, int want_
     assert_true(have[0] && have[1] && have[2]);
     const char *need[] = {"density", "velocity", "velocity_cluster_frame",
                           "friction_traction", "eta_t", "v0"};
-    int found[6] = {0};
+    int found[8] = {0}; /* need[], density, density / rho* */
     double *a = malloc(3 * (size_t)nn * sizeof *a);
     for (xmlNode *c = child(piece, "PointData")->children; c; c = c->next) {
         if (c->type != XML_ELEMENT_NODE) continue;
@@ -243,19 +244,43 @@ static void check_vtu(const char *path, const char *h5, const char *g, int want_
         assert_int_equal(array_values(c, a, 3L * nn), nc * nn);
         for (int k = 0; k < 6; k++)
             if (!xmlStrcmp(name, (const xmlChar *)need[k])) found[k] = 1;
-        if (!xmlStrcmp(name, (const xmlChar *)"density")) { /* the file's rho */
+        int rel = !xmlStrcmp(name, (const xmlChar *)"density / rho*");
+        if (rel || !xmlStrcmp(name, (const xmlChar *)"density")) {
+            /* the file's rho, and rho / rho* */
             int n;
+            double rs = rel ? h5_attr(h5, g, "rho_star") : 1.0;
             snprintf(p, sizeof p, "%s/rho", g);
             double *rho = h5_doubles(h5, p, &n);
             assert_int_equal(n, nn);
-            for (int i = 0; i < nn; i++) assert_true(a[i] == rho[i]);
+            for (int i = 0; i < nn; i++) assert_true(fabs(a[i] - rho[i] / rs) <= 1e-15 * a[i]);
             free(rho);
+            found[6 + rel] = 1;
         }
         xmlFree(name);
     }
     for (int k = 0; k < 5; k++)
         if (!found[k]) fail_msg("%s: no point array %s", path, need[k]);
     assert_int_equal(found[5], want_v0);
+    assert_true(found[6] && found[7]);
+    /* field data: the frame's own numbers, V and E as in the HDF5 file */
+    const char *fd[] = {"TimeValue", "param", "value", "V", "E", "rho_star"};
+    int have_fd[6] = {0};
+    xmlNode *fdn = child(child(root, "UnstructuredGrid"), "FieldData");
+    if (!fdn) fail_msg("%s: no FieldData", path);
+    for (xmlNode *c = fdn->children; c; c = c->next) {
+        if (c->type != XML_ELEMENT_NODE) continue;
+        xmlChar *name = xmlGetProp(c, (const xmlChar *)"Name");
+        for (int k = 0; k < 6; k++)
+            if (!xmlStrcmp(name, (const xmlChar *)fd[k])) have_fd[k] = 1;
+        if (!xmlStrcmp(name, (const xmlChar *)"V") || !xmlStrcmp(name, (const xmlChar *)"E")) {
+            double x;
+            assert_int_equal(array_values(c, &x, 1), 1);
+            assert_true(x == h5_attr(h5, g, (const char *)name));
+        }
+        xmlFree(name);
+    }
+    for (int k = 0; k < 6; k++)
+        if (!have_fd[k]) fail_msg("%s: no field data %s", path, fd[k]);
     free(a);
     xmlFreeDoc(doc);
 }
@@ -354,7 +379,7 @@ static void write_propelled(const char *path)
     double beta[3] = {0, 0.5, 1}, V[3], E[3], conv[3] = {1, 0, 1}, zero[3] = {0, 0, 0};
     for (int k = 0; k < 3; k++) {
         char g[32];
-        snprintf(g, sizeof g, "m6/snap_%d", k);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, "m6", k);
         for (int i = 0; i < nn; i++) {
             double x = m->x[2 * i], y = m->x[2 * i + 1];
             rho[i] = 1 + 0.2 * y;
@@ -444,7 +469,7 @@ static void test_sweep_keywords(void **state)
         assert_true(isnan(Vc[i]));
         assert_true(conv[i] == 1);
         char g[32];
-        snprintf(g, sizeof g, "/m2/snap_%d", i);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, "m2", i);
         assert_true(h5_attr(sweep_h5, g, "index") == i);
         assert_true(h5_attr(sweep_h5, g, "value") == (i == 0 ? 0.01 : i == 1 ? 0.1 : 1));
     }
@@ -482,7 +507,7 @@ static void test_transient_frames(void **state)
     double want[4] = {0, 0.2, 0.4, 0.5};
     for (int k = 0; k < 4; k++) {
         char g[32];
-        snprintf(g, sizeof g, "/frames/frame_%d", k);
+        snprintf(g, sizeof g, FF_FRAME_GROUP, k);
         assert_true(fabs(h5_attr(run_h5, g, "t") - want[k]) < 1e-12);
     }
     char out[128];
@@ -495,7 +520,7 @@ static void test_transient_frames(void **state)
         snprintf(f, sizeof f, "%s/frame_%04d.ppm", out, k);
         check_ppm(f);
         snprintf(f, sizeof f, "%s/frame_%04d.vtu", out, k);
-        snprintf(g, sizeof g, "/frames/frame_%d", k);
+        snprintf(g, sizeof g, FF_FRAME_GROUP, k);
         check_vtu(f, run_h5, g, 0);
         key[k] = h5_attr(run_h5, g, "t");
     }
@@ -525,7 +550,7 @@ static void test_sweep_movie(void **state)
         snprintf(p, sizeof p, "%s/frame_%04d.ppm", out, k);
         check_ppm(p);
         snprintf(p, sizeof p, "%s/frame_%04d.vtu", out, k);
-        snprintf(g, sizeof g, "/m2/snap_%d", k);
+        snprintf(g, sizeof g, FF_SNAP_GROUP, "m2", k);
         check_vtu(p, sweep_h5, g, 0);
         key[k] = h5_attr(sweep_h5, g, "value");
     }
@@ -570,7 +595,7 @@ static void test_propelled(void **state)
     char *txt = slurp(p, &n);
     assert_int_equal(atoi(txt), 2);
     free(txt);
-    const char *g[2] = {"/m6/snap_0", "/m6/snap_2"};
+    const char *g[2] = {"/m6/snap_0000", "/m6/snap_0002"};
     for (int k = 0; k < 2; k++) {
         assert_int_equal(run("%s/ffmovie frame movie6 %s %d %s", bin, prop_h5, k, out), 0);
         snprintf(p, sizeof p, "%s/frame_%04d.ppm", out, k);
