@@ -41,7 +41,7 @@ LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
+.PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
         convergence bench movies movie-stills robustness readings tail-study \
         sanitize sanitize-quick san-programs san-tests fuzz clean-tmp
@@ -198,6 +198,18 @@ $(BUILD)/tail_study.md: $(foreach r,$(TAIL_ROWS),$(BUILD)/tail_study/$(r).row)
 	sh figures/stability_table.sh $^ > $@.tmp && mv $@.tmp $@
 tail-study: deps $(BUILD)/tail_study.md
 	@cat $(BUILD)/tail_study.md
+
+# Observed order of convergence of V and E at zeta = 100 (params/order_study.tsv,
+# sequences in params/order_sequences.tsv; rows as for stability).
+ORDER_ROWS := $(shell sed -n '/^[^\#]/s/\t.*//p' params/order_study.tsv)
+$(BUILD)/order_study/%.row: params/order_study.tsv params/stability.ini $(BUILD)/ffsim
+	@mkdir -p $(@D)
+	@sh figures/stability_row.sh $(BUILD)/ffsim params/order_study.tsv $* $(@D) 3600 > $@.tmp && mv $@.tmp $@
+	@echo "order study: $* done"
+$(BUILD)/order_study.md: params/order_sequences.tsv figures/order_table.sh $(foreach r,$(ORDER_ROWS),$(BUILD)/order_study/$(r).row)
+	sh figures/order_table.sh params/order_sequences.tsv $(BUILD)/order_study > $@.tmp && mv $@.tmp $@
+order-study: deps $(BUILD)/order_study.md
+	@cat $(BUILD)/order_study.md
 
 # Robustness of the steady driver: the hard points of issue 10 as sweeps
 # (fine + coarse mesh, continuation); prints the converged count per curve.
