@@ -17,8 +17,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "ff_clock.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
 #include "ff_steady.h"
@@ -32,13 +32,6 @@ typedef struct {
     double V, E, wall, nodes, conv, steps, fact;
     ff_timing tm;
 } result;
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static int solve(const char *path, double zeta, int level, result *r)
 {
@@ -60,13 +53,13 @@ static int solve(const char *path, double zeta, int level, result *r)
     ff_err err = {0, ""};
     ff_sim sim;
     ff_steady_report rep;
-    double t0 = now();
+    double t0 = ff_clock_now();
     if (ff_scene_load(&s, path, over, 7, &err) || ff_sim_init(&sim, &s, &err) ||
         ff_steady_solve(&sim, &rep, &err)) {
         fprintf(stderr, "ffconv: %s\n", err.msg);
         return 1;
     }
-    r->wall = now() - t0;
+    r->wall = ff_clock_now() - t0;
     r->V = sim.diag.V;
     r->E = sim.diag.E;
     r->nodes = sim.mesh.nn;

@@ -5,32 +5,25 @@
 
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "ff_clock.h"
 #include "ff_state.h"
 #include "ff_xdmf.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 int ff_ckpt_init(ff_ckpt *c, const char *out, const ff_scene *s, ff_err *err)
 {
     memset(c, 0, sizeof *c);
     c->every = s->checkpoint_every;
     c->wall = s->checkpoint_wall;
-    c->last = now();
+    c->last = ff_clock_now();
     return ff_state_checkpoint_name(out, c->path, sizeof c->path, err);
 }
 
 int ff_ckpt_due(const ff_ckpt *c, long n)
 {
     return (c->every > 0 && n > 0 && n % c->every == 0) ||
-           (c->wall > 0 && now() - c->last >= c->wall);
+           (c->wall > 0 && ff_clock_now() - c->last >= c->wall);
 }
 
 int ff_ckpt_write(ff_ckpt *c, ff_h5 *h, ff_h5_fill fill, void *ctx,
@@ -39,7 +32,7 @@ int ff_ckpt_write(ff_ckpt *c, ff_h5 *h, ff_h5_fill fill, void *ctx,
     FF_TRY(ff_h5_checkpoint(h, c->path, fill, ctx, err));
     FF_TRY(ff_xdmf_write(c->path, err));
     c->written++;
-    c->last = now();
+    c->last = ff_clock_now();
     return FF_OK;
 }
 

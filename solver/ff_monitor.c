@@ -6,15 +6,9 @@
 #include <math.h>
 #include <stdarg.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "ff_clock.h"
 
 void ff_monitor_init(ff_monitor *m, FILE *out, const char *name, int quiet)
 {
@@ -23,7 +17,7 @@ void ff_monitor_init(ff_monitor *m, FILE *out, const char *name, int quiet)
     snprintf(m->name, sizeof m->name, "%s", name);
     m->quiet = quiet;
     m->tty = !quiet && isatty(fileno(out));
-    m->t0 = m->last = now();
+    m->t0 = m->last = ff_clock_now();
     m->every = 10.0;
 }
 
@@ -68,7 +62,7 @@ static void say(ff_monitor *m, const char *fmt, va_list ap)
     vfprintf(m->out, fmt, ap);
     fputc('\n', m->out);
     fflush(m->out);
-    m->last = now();
+    m->last = ff_clock_now();
 }
 
 void ff_monitor_say(ff_monitor *m, const char *fmt, ...)
@@ -112,7 +106,7 @@ void ff_monitor_point(ff_monitor *m, int pass, int i, const char *param,
     if (m->coarse_guess > 0)
         snprintf(coarse, sizeof coarse, ", coarse %d/%d", m->done[1], m->n);
     snprintf(what, sizeof what, "fine %d/%d%s, %.0f s elapsed%s", m->done[0],
-             m->n, coarse, now() - m->t0, left);
+             m->n, coarse, ff_clock_now() - m->t0, left);
     show_status(m, what);
 }
 
@@ -120,11 +114,11 @@ void ff_monitor_step(ff_monitor *m, long step, double t, double t_end,
                      double V, double E, int force)
 {
     if (m->quiet) return;
-    double el = now() - m->t0, frac = t_end > 0 ? t / t_end : 0;
+    double el = ff_clock_now() - m->t0, frac = t_end > 0 ? t / t_end : 0;
     char left[48] = "";
     if (frac > 0 && frac < 1)
         snprintf(left, sizeof left, ", ~%.0f s left", el * (1 - frac) / frac);
-    if (force || now() - m->last >= m->every)
+    if (force || ff_clock_now() - m->last >= m->every)
         ff_monitor_say(m, "step %ld, t = %.6g of %g (%.0f%%), V = %.6e, "
                        "E = %.6e, %.0f s elapsed%s", step, t, t_end,
                        100 * frac, V, E, el, left);

@@ -3,14 +3,8 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "ff_clock.h"
 
 /* Relative residuals of the state after a step: density change per unit
  * time over mean density, normal edge speed in the cluster frame over the
@@ -33,7 +27,7 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
                   ff_err *err)
 {
     const ff_scene *s = sim->scene;
-    double t0 = now(), dt = o && o->dt0 > 0 ? o->dt0 : s->st_dt0;
+    double t0 = ff_clock_now(), dt = o && o->dt0 > 0 ? o->dt0 : s->st_dt0;
     long f0 = sim->chol.n_factor + sim->lu_J.n_factor;
     memset(rep, 0, sizeof *rep);
     while (rep->steps < s->st_steps_max) {
@@ -79,7 +73,7 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
         dt = fmin(dt * s->st_growth, s->st_dt_max);
         if (o && o->hook) {
             rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
-            rep->wall = now() - t0;
+            rep->wall = ff_clock_now() - t0;
             FF_TRY(o->hook(o->ctx, sim, rep, dt, err));
         }
     }
@@ -88,6 +82,6 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
                  "reached; residuals rho %.2e shape %.2e V %.2e", s->st_steps_max,
                  rep->res_rho, rep->res_shape, rep->res_V);
     rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
-    rep->wall = now() - t0;
+    rep->wall = ff_clock_now() - t0;
     return FF_OK;
 }

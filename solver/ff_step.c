@@ -13,19 +13,12 @@
 #include <float.h>
 #include <math.h>
 #include <string.h>
-#include <time.h>
 
+#include "ff_clock.h"
 #include "ff_sim.h"
 
 #define BACKTRACK_MAX 12
 #define REFRESH_RATE 0.5
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* x_new and rho_new that follow from the velocity v over dt: with the
  * positions of the coupled iterate z, or with ff_mesh_velocity (z NULL). */
@@ -33,7 +26,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
                          const double *z, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
-    double t0 = now();
+    double t0 = ff_clock_now();
     if (z) {
         FF_TRY(ff_coupled_place(sim, dt, z, sim->x_new, sim->u, err));
     } else {
@@ -46,7 +39,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
                 return ff_err_set(err, FF_ENUM, "triangle %d inverted by the "
                                   "mesh motion", t);
     }
-    double t1 = now();
+    double t1 = ff_clock_now();
     double *b = sim->b_rho;
     ff_assemble_density(sim, dt, m->x, sim->x_new, v, sim->u, sim->rho, b);
     FF_TRY(ff_lu_factor(&sim->lu, &sim->D, err));
@@ -57,7 +50,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
                               "not positive", sim->rho_new[i], i,
                               sim->x_new[2 * i], sim->x_new[2 * i + 1]);
     sim->time.mesh += t1 - t0;
-    sim->time.density += now() - t1;
+    sim->time.density += ff_clock_now() - t1;
     return FF_OK;
 }
 
@@ -92,7 +85,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
     for (int it = 1; it <= s->iter_max; it++) {
         /* an iterate that inverts the mesh or empties a node is pulled back
          * towards the last admissible one (halving), history forgotten */
-        double t0 = now();
+        double t0 = ff_clock_now();
         int rc = ff_coupled_residual(sim, dt, z, F, err);
         for (int half = 0; rc == FF_ENUM && it > 1 && half < BACKTRACK_MAX; half++) {
             for (size_t i = 0; i < nz; i++) z[i] = 0.5 * (z[i] + z_ok[i]);
@@ -117,13 +110,13 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
             FF_TRY(ff_coupled_jacobian(sim, dt, z, err));
             last_refresh = it;
         }
-        double t2 = now();
+        double t2 = ff_clock_now();
         if (refresh) FF_TRY(ff_lu_factor(&sim->lu_J, &sim->J, err));
-        double t3 = now();
+        double t3 = ff_clock_now();
         FF_TRY(ff_lu_solve(&sim->lu_J, &sim->J, F, dz, err));
         sim->time.assemble += t2 - t0;
         sim->time.factor += t3 - t2;
-        sim->time.solve += now() - t3;
+        sim->time.solve += ff_clock_now() - t3;
         double nv = 0, ndv = 0, nr = 0, ndr = 0, ndx = 0, xmax = 0;
         for (size_t i = 0; i < nz; i++) gz[i] = z[i] - dz[i];
         for (size_t i = 0; i < nn; i++) {
@@ -175,16 +168,16 @@ static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
         ff_edge_load(sim, sim->x_new, load);
         for (size_t i = 0; i < nn; i++) g[i] = ff_eos_g(&sim->eos, sim->rho_new[i]);
         int with_matrix = it == 1 || !sim->friction.linear;
-        double t0 = now();
+        double t0 = ff_clock_now();
         FF_TRY(ff_assemble_velocity(sim, sim->x_new, sim->rho_new, dt, vk, g,
                                     load, R, with_matrix, err));
-        double t1 = now();
+        double t1 = ff_clock_now();
         if (with_matrix) FF_TRY(ff_chol_factor(&sim->chol, &sim->K, err));
-        double t2 = now();
+        double t2 = ff_clock_now();
         FF_TRY(ff_chol_solve(&sim->chol, R, R, err));
         sim->time.assemble += t1 - t0;
         sim->time.factor += t2 - t1;
-        sim->time.solve += now() - t2;
+        sim->time.solve += ff_clock_now() - t2;
         double nv = 0, nd = 0;
         for (size_t i = 0; i < 2 * nn; i++) {
             gk[i] = vk[i] - R[i];
@@ -230,9 +223,9 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
     sim->t += dt;
     sim->dt_prev = dt;
     sim->step++;
-    double t0 = now();
+    double t0 = ff_clock_now();
     ff_diag_compute(sim, sim->rho_old, dt);
-    sim->time.diag += now() - t0;
+    sim->time.diag += ff_clock_now() - t0;
     sim->Vf = sim->diag.V;
     return FF_OK;
 }
