@@ -72,6 +72,7 @@ typedef struct {
     void *symbolic;
     void *numeric;
     long n_factor;
+    int valued;      /* the analysis saw the values (first factorisation) */
     double control[20];
     double info[90];
 } ff_lu;
