@@ -60,6 +60,8 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
  * every time.refactor iterations and when the chord stalls,
  * Anderson-accelerated; ends with the exact density solve for the
  * converged velocity and positions, so N is conserved to roundoff. */
+#define STAGNATION 40
+
 static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
@@ -79,8 +81,8 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
     z[G + 1] = dt * sim->Vf; /* translation guess: the last V */
     z[G + 2] = ctr[1] + z[G + 1];
     z[G + 3] = ff_mesh_extent_y(m, &ymin, &ymax);
-    double *z_ok = sim->z_ok, e_prev = HUGE_VAL;
-    int last_refresh = 0, stalled = 0;
+    double *z_ok = sim->z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
+    int last_refresh = 0, stalled = 0, it_anchor = 0;
     ff_accel_reset(&sim->accel, (int)nz);
     for (int it = 1; it <= s->iter_max; it++) {
         /* an iterate that inverts the mesh or empties a node is pulled back
@@ -135,6 +137,20 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         double e = fmax(ndv / (nv + s->v_floor), ndr / nr);
         stalled = it > last_refresh + 1 && e > REFRESH_RATE * e_prev;
         e_prev = e;
+        /* a step whose update has not halved in STAGNATION iterations
+         * (with fresh matrices meanwhile) will not reach tol_step within
+         * iter_max: reaching 1e-10 from 1 in 200 iterations halves the
+         * update every 6 iterations on average.  It fails now, so that a
+         * rejected pseudo-time step costs tens of iterations, not
+         * iter_max. */
+        if (e < 0.5 * e_anchor) {
+            e_anchor = e;
+            it_anchor = it;
+        }
+        if (it - it_anchor >= STAGNATION && it < s->iter_max)
+            return ff_err_set(err, FF_ENUM, "no convergence: the update did not "
+                              "halve in %d iterations (iteration %d, relative "
+                              "update %.2e)", STAGNATION, it, e);
         if (sim->verbose > 2)
             fprintf(stderr, "    it %d |dv| %.3e/%.3e |drho| %.3e |dx| %.3e%s\n",
                     it, ndv, nv, ndr, ndx, refresh ? " (new matrix)" : "");
