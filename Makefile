@@ -255,6 +255,7 @@ unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(TEST_BI
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
 	@sh tests/viewers.sh $(BUILD)
+	@sh tests/estimate.sh $(BUILD)
 	@sh tests/robust.sh $(BUILD)
 	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
 
