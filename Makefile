@@ -175,38 +175,38 @@ check: deps
 	@$(MAKE) --no-print-directory sanitize-quick
 	@$(MAKE) --no-print-directory -j2 claims
 
-# Stability on stiff and extreme cases: one rule per row of
-# params/stability.tsv (each an ffsim run), gathered into build/stability.md.
-STAB_ROWS := $(shell sed -n '/^[^\#]/s/\t.*//p' params/stability.tsv)
-$(BUILD)/stability/%.row: params/stability.tsv params/stability.ini $(BUILD)/ffsim
-	@mkdir -p $(@D)
-	@sh figures/stability_row.sh $(BUILD)/ffsim params/stability.tsv $* $(@D) > $@.tmp && mv $@.tmp $@
-	@echo "stability: $* done"
-$(BUILD)/stability.md: $(foreach r,$(STAB_ROWS),$(BUILD)/stability/$(r).row)
+# Row studies: one ffsim run per row of a table (name, what, overrides of
+# params/stability.ini; figures/stability_row.sh), one make rule each, so
+# rows run in parallel under -j.  $(call row_runs,DIR,TABLE,TIMEOUT_S)
+# defines DIR_ROWS and the rule for $(BUILD)/DIR/ROW.row.
+define row_runs
+$(1)_ROWS := $$(shell sed -n '/^[^\#]/s/\t.*//p' $(2))
+$(BUILD)/$(1)/%.row: $(2) params/stability.ini $(BUILD)/ffsim
+	@mkdir -p $$(@D)
+	@sh figures/stability_row.sh $(BUILD)/ffsim $(2) $$* $$(@D) $(3) > $$@.tmp && mv $$@.tmp $$@
+	@echo "$(1): $$* done"
+endef
+
+# Stability on stiff and extreme cases (params/stability.tsv), gathered
+# into build/stability.md.
+$(eval $(call row_runs,stability,params/stability.tsv,600))
+$(BUILD)/stability.md: $(foreach r,$(stability_ROWS),$(BUILD)/stability/$(r).row)
 	sh figures/stability_table.sh $^ > $@.tmp && mv $@.tmp $@
 stability: deps $(BUILD)/stability.md
 	@cat $(BUILD)/stability.md
 
 # The rear tail of stick-slip at alpha = 1, v* = 3e-3 in physical time under
-# refinement of mesh and dt (params/tail_study.tsv, rows as for stability).
-TAIL_ROWS := $(shell sed -n '/^[^\#]/s/\t.*//p' params/tail_study.tsv)
-$(BUILD)/tail_study/%.row: params/tail_study.tsv params/stability.ini $(BUILD)/ffsim
-	@mkdir -p $(@D)
-	@sh figures/stability_row.sh $(BUILD)/ffsim params/tail_study.tsv $* $(@D) 7200 > $@.tmp && mv $@.tmp $@
-	@echo "tail study: $* done"
-$(BUILD)/tail_study.md: $(foreach r,$(TAIL_ROWS),$(BUILD)/tail_study/$(r).row)
+# refinement of mesh and dt (params/tail_study.tsv).
+$(eval $(call row_runs,tail_study,params/tail_study.tsv,7200))
+$(BUILD)/tail_study.md: $(foreach r,$(tail_study_ROWS),$(BUILD)/tail_study/$(r).row)
 	sh figures/stability_table.sh $^ > $@.tmp && mv $@.tmp $@
 tail-study: deps $(BUILD)/tail_study.md
 	@cat $(BUILD)/tail_study.md
 
 # Observed order of convergence of V and E at zeta = 100 (params/order_study.tsv,
-# sequences in params/order_sequences.tsv; rows as for stability).
-ORDER_ROWS := $(shell sed -n '/^[^\#]/s/\t.*//p' params/order_study.tsv)
-$(BUILD)/order_study/%.row: params/order_study.tsv params/stability.ini $(BUILD)/ffsim
-	@mkdir -p $(@D)
-	@sh figures/stability_row.sh $(BUILD)/ffsim params/order_study.tsv $* $(@D) 3600 > $@.tmp && mv $@.tmp $@
-	@echo "order study: $* done"
-$(BUILD)/order_study.md: params/order_sequences.tsv figures/order_table.sh $(foreach r,$(ORDER_ROWS),$(BUILD)/order_study/$(r).row)
+# sequences in params/order_sequences.tsv).
+$(eval $(call row_runs,order_study,params/order_study.tsv,3600))
+$(BUILD)/order_study.md: params/order_sequences.tsv figures/order_table.sh $(foreach r,$(order_study_ROWS),$(BUILD)/order_study/$(r).row)
 	sh figures/order_table.sh params/order_sequences.tsv $(BUILD)/order_study > $@.tmp && mv $@.tmp $@
 order-study: deps $(BUILD)/order_study.md
 	@cat $(BUILD)/order_study.md

@@ -246,31 +246,23 @@ int ff_lu_analyze(ff_lu *lu, const ff_csc *A, ff_err *err)
     umfpack_di_defaults(lu->control);
     lu->symbolic = lu->numeric = NULL;
     lu->n_factor = 0;
-    lu->valued = 0;
-    int st = umfpack_di_symbolic(A->n, A->n, A->p, A->i, NULL, &lu->symbolic,
-                                 lu->control, lu->info);
-    if (st != UMFPACK_OK)
-        return ff_err_set(err, FF_ELIB, "umfpack_di_symbolic: status %d", st);
     return FF_OK;
 }
 
 int ff_lu_factor(ff_lu *lu, const ff_csc *A, ff_err *err)
 {
-    /* The analysis of the pattern alone cannot see the diagonal's values,
-     * and UMFPACK's automatic choice then takes its unsymmetric strategy
-     * (column ordering, pivots anywhere in the column): on the coupled
-     * Jacobian of the Fig. 2(a) mesh 2.3 times the fill and 3.2 times the
-     * flops of the symmetric strategy (AMD on A + A', diagonal pivots
-     * preferred) it picks once it sees the values.  So the first
-     * factorisation repeats the analysis with the values, and later ones
-     * keep it. */
-    if (!lu->valued) {
-        if (lu->symbolic) umfpack_di_free_symbolic(&lu->symbolic);
+    /* The symbolic analysis is done once, at the first factorisation, with
+     * the values: from the pattern alone UMFPACK's automatic choice takes
+     * its unsymmetric strategy (column ordering, pivots anywhere in the
+     * column), on the coupled Jacobian of the Fig. 2(a) mesh 2.3 times the
+     * fill and 3.2 times the flops of the symmetric strategy (AMD on
+     * A + A', diagonal pivots preferred) it picks once it sees the values.
+     * Later factorisations keep it (the pattern does not change). */
+    if (!lu->symbolic) {
         int st = umfpack_di_symbolic(A->n, A->n, A->p, A->i, A->x, &lu->symbolic,
                                      lu->control, lu->info);
         if (st != UMFPACK_OK)
             return ff_err_set(err, FF_ELIB, "umfpack_di_symbolic: status %d", st);
-        lu->valued = 1;
     }
     if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
     int st = umfpack_di_numeric(A->p, A->i, A->x, lu->symbolic, &lu->numeric,

@@ -72,11 +72,12 @@ typedef struct {
     void *symbolic;
     void *numeric;
     long n_factor;
-    int valued;      /* the analysis saw the values (first factorisation) */
     double control[20];
     double info[90];
 } ff_lu;
 
+/* Checks that A is stored in full and sets UMFPACK's defaults; the
+ * symbolic analysis waits for the first ff_lu_factor (it needs values). */
 int ff_lu_analyze(ff_lu *lu, const ff_csc *A, ff_err *err);
 int ff_lu_factor(ff_lu *lu, const ff_csc *A, ff_err *err);
 int ff_lu_solve(ff_lu *lu, const ff_csc *A, const double *b, double *x,
