@@ -218,7 +218,8 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
     double Yc, Ly, ymin, ymax, ctr[2];
     ff_mesh_area(m, ctr);
     Yc = ctr[1];
-    Ly = ff_mesh_extent_y(m, &ymin, &ymax);
+    ff_mesh_extent_y(m, &ymin, &ymax);
+    Ly = ff_edge_extent(&sim->edge, ymin, ymax, Yc);
     if (with_matrix && sim->edge.tension > 0 && theta > 0) {
         for (int k = 0; k < m->nb; k++) {
             int e[2] = {m->bnd[k], m->bnd[(k + 1) % m->nb]};
@@ -252,7 +253,9 @@ void ff_edge_load(const ff_sim *sim, const double *x, double *load)
     mx.x = (double *)x;
     double ctr[2], ymin, ymax;
     ff_mesh_area(&mx, ctr);
-    ff_edge_load_at(sim, x, ctr[1], ff_mesh_extent_y(&mx, &ymin, &ymax), load);
+    ff_mesh_extent_y(&mx, &ymin, &ymax);
+    ff_edge_load_at(sim, x, ctr[1], ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]),
+                    load);
 }
 
 void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,

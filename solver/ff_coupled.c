@@ -22,7 +22,7 @@
  *                                   unique and a steady state, y = 0,
  *                                   sigma = dt V e_y, does not depend on the
  *                                   path to it),
- *   Yc - C_y(x^{n+1}) = 0,  Ly - (max - min of the edge y) = 0.
+ *   Yc - C_y(x^{n+1}) = 0,  Ly - L_y(x^{n+1}, Yc) = 0 (ff_edge_extent).
  *
  * Jacobian: the momentum and density rows in (v, rho) are assembled
  * exactly (ff_assemble_coupled); their columns in the positions y are
@@ -174,7 +174,8 @@ static void motion_rows(ff_sim *sim, double dt, const double *z,
     Fg[0] = C[0] - sim->rays.c[0] - sig[0];
     Fg[1] = C[1] - sim->rays.c[1] - sig[1];
     Fg[2] = sig[2] - C[1];
-    Fg[3] = sig[3] - (x_new[2 * m->bnd[kmax] + 1] - x_new[2 * m->bnd[kmin] + 1]);
+    Fg[3] = sig[3] - ff_edge_extent(&sim->edge, x_new[2 * m->bnd[kmin] + 1],
+                                    x_new[2 * m->bnd[kmax] + 1], sig[2]);
 }
 
 int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
@@ -257,6 +258,8 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
             for (int e = 0; e < 3; e++) PUT(FF_ZB * i + e, G + c);
     PUT(G + 2, G + 1);
     PUT(G + 2, G + 2);
+    PUT(G + 3, G + 1);                          /* symmetric extent on */
+    PUT(G + 3, G + 2);                          /* sigma_y and Yc      */
     PUT(G + 3, G + 3);
 #undef PUT
     int rc = ff_csc_pairs(&sim->J, n, q, row, col, err);
@@ -435,10 +438,22 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
     }
     add(J, G + 2, G + 1, -1.0); /* C_y moves with sigma_y */
     add(J, G + 2, G + 2, 1.0);
+    /* Ly row: Ly - (y_max - y_min), or (symmetric) Ly - 2 (y_max - Yc) or
+     * Ly - 2 (Yc - y_min), whichever side is farther */
     int kmin, kmax;
     extent_nodes(m, x_new, &kmin, &kmax);
-    add(J, G + 3, FF_ZB * m->bnd[kmax] + 4, -1.0);
-    add(J, G + 3, FF_ZB * m->bnd[kmin] + 4, 1.0);
+    double ylo = x_new[2 * m->bnd[kmin] + 1], yhi = x_new[2 * m->bnd[kmax] + 1];
+    if (!sim->edge.symmetric) {
+        add(J, G + 3, FF_ZB * m->bnd[kmax] + 4, -1.0);
+        add(J, G + 3, FF_ZB * m->bnd[kmin] + 4, 1.0);
+    } else {
+        /* the extreme node's y moves with its y_k and with sigma_y */
+        double sgn = yhi - z[G + 2] > z[G + 2] - ylo ? -1.0 : 1.0;
+        int k = sgn < 0 ? kmax : kmin;
+        add(J, G + 3, FF_ZB * m->bnd[k] + 4, 2.0 * sgn);
+        add(J, G + 3, G + 1, 2.0 * sgn);
+        add(J, G + 3, G + 2, -2.0 * sgn);
+    }
     add(J, G + 3, G + 3, 1.0);
 }
 

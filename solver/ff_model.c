@@ -272,4 +272,5 @@ void ff_edge_init(ff_edge *ed, const ff_scene *s)
     ed->tension = (1.0 - s->lambda) * s->nu;
     ed->traction = s->lambda * ff_scene_F0(s);
     ed->alpha = s->alpha;
+    ed->symmetric = s->extent == FF_EXTENT_SYMMETRIC;
 }

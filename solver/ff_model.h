@@ -102,9 +102,20 @@ typedef struct {
     double tension;  /* (1 - lambda) nu: mean line tension on the edge  */
     double traction; /* lambda F0: mean normal traction on the edge     */
     double alpha;    /* gradient                                        */
+    int symmetric;   /* L_y = 2 max |y - Yc| (else max - min of y)      */
 } ff_edge;
 
 void ff_edge_init(ff_edge *ed, const ff_scene *s);
+
+/* L_y of an edge whose y spans [ymin, ymax], centroid Yc: the span
+ * ymax - ymin, or (symmetric) 2 max(ymax - Yc, Yc - ymin), the span of the
+ * interval symmetric about Yc that holds the edge, so |f| <= |alpha|. */
+static inline double ff_edge_extent(const ff_edge *ed, double ymin,
+                                    double ymax, double Yc)
+{
+    if (!ed->symmetric) return ymax - ymin;
+    return 2.0 * (ymax - Yc > Yc - ymin ? ymax - Yc : Yc - ymin);
+}
 
 /* f(y) = 2 alpha (y - Yc) / Ly */
 static inline double ff_edge_f(const ff_edge *ed, double y, double Yc,

@@ -11,6 +11,8 @@
 #include "ff_err.h"
 
 typedef enum { FF_EDGE_TENSION, FF_EDGE_TRACTION, FF_EDGE_MIXED } ff_edge_kind;
+/* L_y of the activity profile f = 2 alpha (y - Yc) / L_y */
+typedef enum { FF_EXTENT_SPAN, FF_EXTENT_SYMMETRIC } ff_extent_kind;
 typedef enum {
     FF_FRICTION_UNIFORM,
     FF_FRICTION_DENSITY,
@@ -32,6 +34,7 @@ typedef struct {
     double F0;        /* mean peripheral traction F0 / k (mixed: = nu)     */
     double eos_exp;   /* exponent p of g(rho) = 1 - rho^p                  */
     ff_edge_kind edge;
+    ff_extent_kind extent;
     ff_friction_kind friction;
     /* [friction] -- parameters of the non-uniform laws */
     double zeta_stick; /* stick-slip: R0^2 eta1/mu below the threshold     */

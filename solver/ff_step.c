@@ -80,7 +80,8 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
     z[G] = 0.0;
     z[G + 1] = dt * sim->Vf; /* translation guess: the last V */
     z[G + 2] = ctr[1] + z[G + 1];
-    z[G + 3] = ff_mesh_extent_y(m, &ymin, &ymax);
+    ff_mesh_extent_y(m, &ymin, &ymax);
+    z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
     double *z_ok = sim->z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
     int last_refresh = 0, stalled = 0, it_anchor = 0;
     ff_accel_reset(&sim->accel, (int)nz);

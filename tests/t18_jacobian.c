@@ -1,7 +1,8 @@
 /* The coupled step's Jacobian against central differences of its residual,
  * column by column, on the CI mesh (h 0.12, h_edge 0.04), alpha = 1, in a
  * developed flow (20 steps of dt 0.1 from rest), at dt = 16 and dt = 1e3,
- * for uniform, stick-slip and self-propelled friction (v0 on every cell
+ * for uniform friction (L_y the span, and symmetric about Yc), stick-slip
+ * and self-propelled friction (v0 on every cell
  * with the element gradient; v0 in the band with the recovered gradient).  Columns: a sample of velocity, density and position
  * columns of interior and edge nodes, and the four global unknowns
  * (sigma, Yc, Ly).  The largest relative column error
@@ -103,6 +104,7 @@ static void test_jacobian(void **state)
 {
     (void)state;
     const char *uni[] = {NULL};
+    const char *sym[] = {"model.extent=symmetric", NULL};
     const char *ss[] = {"model.friction=stickslip", NULL};
     const char *pr[] = {"model.friction=propelled", "friction.beta=1",
                         "friction.recover=0", "friction.band=1e-6",
@@ -113,6 +115,7 @@ static void test_jacobian(void **state)
     double dts[] = {16, 1e3};
     for (int k = 0; k < 2; k++) {
         assert_true(check("uniform", uni, dts[k], e) < 1e-6);
+        assert_true(check("symmetric", sym, dts[k], e) < 1e-6);
         assert_true(check("stickslip", ss, dts[k], e) < 1e-6);
         assert_true(check("propelled", pr, dts[k], e) < 1e-6);
         /* v0 in the band: chi(d) needs the distance d to the edge, which a
