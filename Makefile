@@ -13,6 +13,12 @@
 #   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
 #   make fuzz       the scene-file fuzz test alone (also in make check)
 #   make clean-tmp  remove temporaries left by killed runs (*.tmp.PID)
+#   make map        the example study beyond the paper: E over zeta x alpha,
+#                   uniform friction (build/figures/map_uniform.{pdf,png})
+#   make slurm-check  the SLURM back end against a single-node SLURM cluster
+#                   started on this machine (tests/slurm.sh; root; in check)
+#   make ... SLURM=1  every solver run an srun task (README "Running on a
+#                   SLURM cluster"; sbatch -n N slurm/make.sbatch TARGET...)
 #   make deps       only the package check / install
 #
 # Everything generated goes under build/.
@@ -34,7 +40,7 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
             plplot-driver-cairo libxml2-dev ffmpeg python3-h5py \
-            python3-paraview xvfb xauth
+            python3-paraview xvfb xauth slurm-wlm munge
 
 LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
@@ -42,9 +48,21 @@ TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
-        claims-fig3a claims-fig3b claims-eos clean stability figures \
+        claims-fig3a claims-fig3b claims-eos clean stability figures map slurm-check \
         convergence bench movies movie-stills robustness readings tail-study \
         sanitize sanitize-quick san-programs san-tests fuzz clean-tmp
+
+# ---- where the solver runs -----------------------------------------------
+# LAUNCH prefixes every solver command (ffsweep per curve, ffsim per movie
+# and per stability row); empty, they run here.  SLURM=1 makes each one
+# SLURM task (slurm/step.sh: srun -n1 -c1 --exact, named after the target,
+# its stderr in $(BUILD)/slurm/JOB.STEP.NAME.err): a job step when make runs
+# inside an allocation (sbatch -n N slurm/make.sbatch TARGET...), a job of
+# its own otherwise.  SRUN_OPTS: more srun options (-t, -p, --mem-per-cpu).
+# Merging and plotting stay with make (seconds).
+SLURM ?=
+SRUN_OPTS ?=
+LAUNCH ?= $(if $(SLURM),sh slurm/step.sh $(BUILD)/slurm $@ $(SRUN_OPTS) --)
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -57,7 +75,7 @@ curves = $(shell sed -n 's/^\[curve \(.*\)\]/\1/p' params/$(1).ini)
 define panel
 $(BUILD)/$(1)/%.h5: params/$(1).ini $(BUILD)/ffsweep
 	@mkdir -p $$(@D)
-	$(BUILD)/ffsweep $$< --curve $$* -o $$@
+	$$(LAUNCH) $(BUILD)/ffsweep $$< --curve $$* -o $$@
 
 $(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5) $(BUILD)/ffxdmf
 	sh figures/merge.sh $$@ $$(filter %.h5,$$^)
@@ -84,6 +102,8 @@ $(eval $(call panel,robust_propelled)) # hard points, counted by
 $(eval $(call panel,robust_uniform))   # make robustness
 $(eval $(call panel,readings_ncc_band))  # issue 11: readings the paper
 $(eval $(call panel,readings_stickslip)) # leaves open (make readings)
+$(eval $(call panel,map_uniform))   # issue 16: a 2-D map (make map)
+$(eval $(call panel,ci_slurm))      # issue 16: make slurm-check's panel
 
 # figure(NAME): build/NAME.h5 -> build/figures/NAME.pdf + .png
 define figure
@@ -99,6 +119,22 @@ figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_n
 $(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
 	    $(LDLIBS) -lplplot -o $@
+# ---- studies beyond the paper -----------------------------------------------
+# A map: a panel whose curves differ in one model number, drawn as heat
+# maps of E and |V| over (swept key) x (that number) by ffheat, with the
+# per-row maximum of E as a table (.txt).  make map: E over zeta x alpha,
+# uniform friction (params/map_uniform.ini): the study to scale up on a
+# cluster (README "Running on a SLURM cluster").
+$(BUILD)/ffheat: figures/ffheat.c figures/plot.c figures/plot.h | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffheat.c figures/plot.c \
+	    $(LDLIBS) -lplplot -o $@
+MAPS := map_uniform
+$(foreach m,$(MAPS),$(BUILD)/figures/$(m).pdf): $(BUILD)/figures/%.pdf: $(BUILD)/%.h5 $(BUILD)/ffheat
+	@mkdir -p $(@D)
+	$(BUILD)/ffheat $< $(BUILD)/figures/$*
+map: deps $(foreach m,$(MAPS),$(BUILD)/figures/$(m).pdf)
+	@for m in $(MAPS); do echo "== $$m"; cat $(BUILD)/figures/$$m.txt; done
+
 # ---- movies --------------------------------------------------------------
 # MOVIES: what `make movies` makes (movie6 uses the self-propelled friction).
 MOVIES := movie1 movie2 movie3 movie4 movie5 movie6
@@ -106,7 +142,7 @@ MOVIES := movie1 movie2 movie3 movie4 movie5 movie6
 # Movie 1 is a transient run writing frames; movies 2-6 are sweep panels
 # (one curve, snapshots = all, no error estimate).
 $(BUILD)/movie1.h5: params/movie1.ini $(BUILD)/ffsim
-	$(BUILD)/ffsim $< -o $@
+	$(LAUNCH) $(BUILD)/ffsim $< -o $@
 $(foreach m,movie2 movie3 movie4 movie5 movie6,$(eval $(call panel,$(m))))
 
 # movie(NAME): build/NAME.h5 -> build/movies/NAME/: frame_KKKK.ppm and .vtu,
@@ -174,6 +210,11 @@ check: deps
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory sanitize-quick
 	@$(MAKE) --no-print-directory -j2 claims
+	@$(MAKE) --no-print-directory slurm-check
+
+# The SLURM back end on a single-node cluster started for the test (root).
+slurm-check: deps $(BUILD)/ffsweep $(BUILD)/ffxdmf
+	@sh tests/slurm.sh $(BUILD)
 
 # Row studies: one ffsim run per row of a table (name, what, overrides of
 # params/stability.ini; figures/stability_row.sh), one make rule each, so
@@ -183,7 +224,7 @@ define row_runs
 $(1)_ROWS := $$(shell sed -n '/^[^\#]/s/\t.*//p' $(2))
 $(BUILD)/$(1)/%.row: $(2) params/stability.ini $(BUILD)/ffsim
 	@mkdir -p $$(@D)
-	@sh figures/stability_row.sh $(BUILD)/ffsim $(2) $$* $$(@D) $(3) > $$@.tmp && mv $$@.tmp $$@
+	@$$(LAUNCH) sh figures/stability_row.sh $(BUILD)/ffsim $(2) $$* $$(@D) $(3) > $$@.tmp && mv $$@.tmp $$@
 	@echo "$(1): $$* done"
 endef
 
