@@ -7,6 +7,7 @@ shift
 tmp="$out.tmp.$$"
 rm -f "$tmp"
 trap 'rm -f "$tmp"' EXIT
+trap 'exit 143' INT TERM HUP   # a killed merge (scancel) runs the EXIT trap too
 for f in "$@"; do
     c=$(basename "$f" .h5)
     h5copy -i "$f" -o "$tmp" -s "/$c" -d "/$c"

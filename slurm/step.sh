@@ -13,6 +13,11 @@
 # the task's, so make stops on a failed, cancelled or timed-out run as on
 # a local one; the run's own temporary-name writes (solver/ff_tmp.h) leave
 # nothing under TARGET then.
+# One writer per target across jobs and nodes: while the task runs, this
+# script holds flock(1) on LOGDIR/NAME.lock; a second make (another job,
+# another node, a re-submission while the first still runs) that reaches
+# the same target stops with exit status 75 before submitting anything.
+# A file system without flock support gets a warning and no lock.
 set -u
 [ $# -ge 3 ] || { echo "usage: step.sh LOGDIR TARGET [SRUN_OPTION...] -- COMMAND..." >&2; exit 2; }
 logdir=$1 target=$2
@@ -26,10 +31,21 @@ done
 shift
 command -v srun >/dev/null 2>&1 ||
     { echo "step.sh: $target: srun not found (SLURM=1 needs SLURM's client commands)" >&2; exit 2; }
-name=${target#build/}
+name=${target#"${logdir%/slurm}"/}   # the target under BUILD (LOGDIR is BUILD/slurm)
 name=${name%.h5}
 name=$(printf '%s' "$name" | tr '/' ':')
 mkdir -p "$logdir" || exit 2
+if command -v flock >/dev/null 2>&1; then
+    lock="$logdir/$name.lock"
+    exec 9>"$lock" || exit 2
+    flock -n -E 75 9
+    case $? in
+    0) ;;
+    75) echo "step.sh: $target: another job is making it ($lock is locked); not starting a second writer" >&2
+        exit 75 ;;
+    *) echo "step.sh: warning: $lock: cannot lock (no flock on this file system?): going on unlocked" >&2 ;;
+    esac
+fi
 # shellcheck disable=SC2086  # $opts: the user's options, one word each
 srun --exact -n1 -c1 -J "$name" -e "$logdir/%j.%s.$name.err" $opts "$@"
 rc=$?

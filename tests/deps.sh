@@ -1,6 +1,11 @@
 #!/bin/sh
 # Install the Debian packages given as arguments when some are missing:
 # directly when run as root, otherwise print the exact command and fail.
+# Not Debian (a cluster's RHEL or SUSE, with its modules): nothing to check.
+if ! command -v dpkg-query >/dev/null 2>&1; then
+    echo "deps: no dpkg-query (not Debian): not checking packages; the build needs:$(printf ' %s' "$@")" >&2
+    exit 0
+fi
 missing=""
 for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||

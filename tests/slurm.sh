@@ -18,7 +18,9 @@
 #      curve equal the plain make's (relative 1e-12, absolute 1e-300);
 #   4. make SLURM=1 outside any allocation (the login-node form): the one
 #      curve removed is recomputed as a job of its own, recorded COMPLETED
-#      under its name, and the panel again equals the reference.
+#      under its name, and the panel again equals the reference;
+#   5. with that curve's lock held (a concurrent writer), make SLURM=1
+#      refuses to start it and submits nothing.
 # The daemons are stopped and the directory removed on every exit
 # (failure, signal); the test's outputs under BUILD are removed too.
 # Needs root (slurmd starts jobs) and the Debian packages slurm-wlm, munge
@@ -85,7 +87,8 @@ cleanup() {
         done
     fi
     rm -rf "$T"
-    rm -rf "$B/$PANEL" "$B/$PANEL.h5" "$B/$PANEL.xdmf" "$B"/slurm/*."$PANEL":*.err
+    rm -rf "$B/$PANEL" "$B/$PANEL.h5" "$B/$PANEL.xdmf" "$B"/slurm/*."$PANEL":*.err \
+        "$B"/slurm/"$PANEL":*.lock
     exit $rc
 }
 trap cleanup EXIT
@@ -308,4 +311,21 @@ for c in $curves; do
 done
 cmp=$(compare_panels "$B/$PANEL.h5" "$T/plain.h5") || fail "SLURM panel differs from plain make's: $cmp"
 say "4. make SLURM=1 (a job per curve): $(echo $rec | tr -s ' ') ; panel = plain make's ($(( $(date +%s) - s )) s)"
+
+# ---- 5. one writer per target -------------------------------------------------
+# another make holding the target's lock (as a concurrent job would): this
+# one must refuse before submitting anything
+rm -f "$B/$PANEL/$redo.h5" "$B/$PANEL/$redo.xdmf" "$B/$PANEL.h5"
+exec 8>"$B/slurm/$PANEL:$redo.lock" || fail "cannot open the lock"
+flock -n 8 || fail "cannot take $B/slurm/$PANEL:$redo.lock"
+n0=$(sacct -c -n -X -o JobID | awk NF | wc -l)
+$MAKE --no-print-directory -s BUILD="$B" SLURM=1 "$B/$PANEL.h5" > "$T/make4.out" 2>&1 &&
+    fail "make SLURM=1 started a second writer of $redo"
+grep -q "another job is making it" "$T/make4.out" ||
+    { cat "$T/make4.out" >&2; fail "the refusal does not say why"; }
+n1=$(sacct -c -n -X -o JobID | awk NF | wc -l)
+[ "$n1" = "$n0" ] || fail "a job was submitted while $redo was locked"
+[ -f "$B/$PANEL/$redo.h5" ] && fail "$redo was written while locked"
+exec 8>&-
+say "5. a second writer of $PANEL/$redo.h5 (its lock held): refused, no job submitted"
 say "PASS ($(( $(date +%s) - t0 )) s)"
