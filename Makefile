@@ -60,9 +60,9 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 # inside an allocation (sbatch -n N slurm/make.sbatch TARGET...), a job of
 # its own otherwise.  SRUN_OPTS: more srun options (-t, -p, --mem-per-cpu).
 # Merging and plotting stay with make (seconds).
-SLURM ?=
-SRUN_OPTS ?=
-LAUNCH ?= $(if $(SLURM),sh slurm/step.sh $(BUILD)/slurm $@ $(SRUN_OPTS) --)
+SLURM =
+SRUN_OPTS =
+LAUNCH = $(if $(SLURM),sh slurm/step.sh $(BUILD)/slurm $@ $(SRUN_OPTS) --)
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -292,12 +292,13 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(TEST_BIN) $(BUILD)/tests/fuzz_scene
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
 	@sh tests/cli.sh $(BUILD)/ffsim
 	@sh tests/viewers.sh $(BUILD)
 	@sh tests/estimate.sh $(BUILD)
 	@sh tests/robust.sh $(BUILD)
+	@sh tests/heat.sh $(BUILD)
 	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
 
 # ---- sanitizers ---------------------------------------------------------

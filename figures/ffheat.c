@@ -10,7 +10,7 @@
  * neighbours, in log10 for a swept range of two decades or more), a white
  * cell with a grey cross where a point did not converge, and on each row
  * the point of largest E among the converged ones (a black dot).  The
- * table OUTBASE.txt (also on stdout): per row, that point, its E with the
+ * table OUTBASE.txt: per row, that point, its E with the
  * error estimate, and how many of the row's points converged.
  *
  * Read with HDF5 directly, any number of curves and points (the study is
