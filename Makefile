@@ -2,7 +2,8 @@
 #
 #   make            build the solver (build/ffsim, build/ffsweep, build/ffxdmf)
 #   make check      install missing Debian packages (as root), build, run the
-#                   unit and physics tests and the paper's claims
+#                   unit and physics tests, the paper's claims and the SLURM
+#                   back end's test (make slurm-check)
 #   make figures    every figure panel: HDF5 under build/, PDF+PNG under
 #                   build/figures/ (parallel: make -j2 figures)
 #   make movies     the paper's movies: HDF5 under build/, frames (PPM), VTK

@@ -230,6 +230,7 @@ submit() { # LOG: sbatch -n NTASKS slurm/make.sbatch PANEL, prints the job id
 s=$(date +%s)
 j1=$(submit "$T/make1.out") || fail "sbatch failed"
 # wait for: one curve committed and another with its first point done
+# and still in its fine pass
 victim=""
 i=0
 while [ -z "$victim" ]; do
@@ -242,7 +243,11 @@ while [ -z "$victim" ]; do
         for c in $curves; do
             [ -f "$B/$PANEL/$c.h5" ] && continue
             ls "$B"/slurm/"$j1".*."$PANEL:$c".err >/dev/null 2>&1 || continue
-            grep -q ': fine 1/' "$B"/slurm/"$j1".*."$PANEL:$c".err && { victim=$c; break; }
+            # in its fine pass: its whole coarse pass (seconds) still to go,
+            # so it cannot commit before the scancel lands
+            log=$(ls "$B"/slurm/"$j1".*."$PANEL:$c".err)
+            grep -q ': fine 1/' "$log" && ! grep -q ': coarse ' "$log" &&
+                { victim=$c; break; }
         done
     fi
     [ -n "$victim" ] || sleep 0.2
@@ -281,16 +286,18 @@ for c in $curves; do
     grep -q "$B/$PANEL/$c.h5: 3 of 3 points converged on both meshes" "$last" ||
         fail "$c: its step log $last does not end with the solver's summary"
 done
-ls "$B"/slurm/"$j2".*."$PANEL:$victim".err >/dev/null 2>&1 ||
-    fail "$victim was not recomputed by job $j2"
-left=$(leftovers +panel $curves)
-[ -z "$left" ] || fail "job $j2 left: $left"
-cmp=$(compare_panels "$B/$PANEL.h5" "$T/plain.h5") || fail "SLURM panel differs from plain make's: $cmp"
-steps=$(ls "$B"/slurm/*."$PANEL":*.err | sed 's|.*/||' | tr '\n' ' ')
 missing=""
 for c in $curves; do
     case " $committed " in *" $c "*) ;; *) missing="$missing $c" ;; esac
 done
+for c in $missing; do
+    ls "$B"/slurm/"$j2".*."$PANEL:$c".err >/dev/null 2>&1 ||
+        fail "$c, missing after job $j1, was not computed by job $j2"
+done
+left=$(leftovers +panel $curves)
+[ -z "$left" ] || fail "job $j2 left: $left"
+cmp=$(compare_panels "$B/$PANEL.h5" "$T/plain.h5") || fail "SLURM panel differs from plain make's: $cmp"
+steps=$(ls "$B"/slurm/*."$PANEL":*.err | sed 's|.*/||' | tr '\n' ' ')
 say "3. resubmitted: job $j2 COMPLETED, computed only the missing:$missing; step logs (JOB.STEP.NAME): $steps"
 say "   panel = plain make's: $cmp ($(( $(date +%s) - s )) s)"
 
