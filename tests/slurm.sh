@@ -20,7 +20,9 @@
 #      curve removed is recomputed as a job of its own, recorded COMPLETED
 #      under its name, and the panel again equals the reference;
 #   5. with that curve's lock held (a concurrent writer), make SLURM=1
-#      refuses to start it and submits nothing.
+#      refuses to start it and submits nothing;
+#   6. slurm/step.sh passes a task's stdout back, puts its stderr in the
+#      step log and returns its exit status.
 # The daemons are stopped and the directory removed on every exit
 # (failure, signal); the test's outputs under BUILD are removed too.
 # Needs root (slurmd starts jobs) and the Debian packages slurm-wlm, munge
@@ -335,4 +337,17 @@ n1=$(sacct -c -n -X -o JobID | awk NF | wc -l)
 [ -f "$B/$PANEL/$redo.h5" ] && fail "$redo was written while locked"
 exec 8>&-
 say "5. a second writer of $PANEL/$redo.h5 (its lock held): refused, no job submitted"
+
+# ---- 6. what step.sh passes back ----------------------------------------------
+# stdout comes back to make (the stability rows read it), stderr goes to
+# the step's log, and a failing task's exit status is step.sh's
+out=$(sh slurm/step.sh "$T/b/slurm" "$T/b/x/probe.h5" -- sh -c 'echo to-stdout; echo to-stderr >&2') ||
+    fail "step.sh with a succeeding task failed"
+[ "$out" = to-stdout ] || fail "step.sh: stdout came back as '$out'"
+grep -qx to-stderr "$T"/b/slurm/*.x:probe.err || fail "step.sh: stderr not in the step log"
+sh slurm/step.sh "$T/b/slurm" "$T/b/x/fail.h5" -- sh -c 'echo broken >&2; exit 3' 2> "$T/step.err"
+rc=$?
+[ $rc -eq 3 ] || fail "step.sh: a task exiting 3 gave $rc"
+grep -q broken "$T/step.err" || fail "step.sh: a failing task's log is not shown"
+say "6. step.sh: stdout passed back, stderr in JOB.STEP.NAME.err, exit status 3 kept"
 say "PASS ($(( $(date +%s) - t0 )) s)"
