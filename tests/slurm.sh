@@ -261,6 +261,8 @@ st=$(job_state "$j1")
 committed=""
 for c in $curves; do [ -f "$B/$PANEL/$c.h5" ] && committed="$committed $c"; done
 [ -f "$B/$PANEL/$victim.h5" ] && fail "$victim (cancelled mid-run) has a result file"
+grep -q 'points converged' "$B"/slurm/"$j1".*."$PANEL:$victim".err &&
+    fail "$victim's step log says it finished: not cancelled mid-run"
 [ -f "$B/$PANEL.h5" ] && fail "the panel exists after the cancelled job"
 left=$(leftovers $committed)
 [ -z "$left" ] || fail "the cancelled job left: $left"
