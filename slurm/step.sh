@@ -46,8 +46,10 @@ if command -v flock >/dev/null 2>&1; then
     *) echo "step.sh: warning: $lock: cannot lock (no flock on this file system?): going on unlocked" >&2 ;;
     esac
 fi
+# stdin: none (the solvers read none, and many sruns of a background make
+# must not compete for a terminal)
 # shellcheck disable=SC2086  # $opts: the user's options, one word each
-srun --exact -n1 -c1 -J "$name" -e "$logdir/%j.%s.$name.err" $opts "$@"
+srun --exact -n1 -c1 -J "$name" -e "$logdir/%j.%s.$name.err" $opts "$@" < /dev/null
 rc=$?
 if [ $rc -ne 0 ]; then
     log=$(ls -t "$logdir"/*."$name".err 2>/dev/null | head -n 1)
