@@ -20,7 +20,8 @@
 #                   started on this machine (tests/slurm.sh; root; in check)
 #   make ... SLURM=1  every solver run an srun task (README "Running on a
 #                   SLURM cluster"; sbatch -n N slurm/make.sbatch TARGET...)
-#   make deps       only the package check / install
+#   make deps       only the package check / install (make deps-slurm: the
+#                   SLURM test's, slurm-wlm and munge)
 #
 # Everything generated goes under build/.
 
@@ -41,7 +42,10 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
             plplot-driver-cairo libxml2-dev ffmpeg python3-h5py \
-            python3-paraview xvfb xauth slurm-wlm munge
+            python3-paraview xvfb xauth
+# and those of the SLURM test only (make slurm-check, make check), kept
+# apart so that make figures never needs a SLURM installation
+DEB_PKGS_SLURM := slurm-wlm munge
 
 LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
@@ -49,7 +53,7 @@ TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
-        claims-fig3a claims-fig3b claims-eos clean stability figures map slurm-check \
+        claims-fig3a claims-fig3b claims-eos clean stability figures map slurm-check deps-slurm \
         convergence bench movies movie-stills robustness readings tail-study \
         sanitize sanitize-quick san-programs san-tests fuzz clean-tmp
 
@@ -177,6 +181,8 @@ all: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf
 
 deps:
 	@sh tests/deps.sh $(DEB_PKGS)
+deps-slurm: deps
+	@sh tests/deps.sh $(DEB_PKGS_SLURM)
 
 $(BUILD)/obj/%.o: solver/%.c $(wildcard solver/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
@@ -207,14 +213,14 @@ $(BUILD)/obj $(BUILD)/tests:
 	mkdir -p $@
 
 # Unit and physics tests (cmocka), then the command-line checks.
-check: deps
+check: deps deps-slurm
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory sanitize-quick
 	@$(MAKE) --no-print-directory -j2 claims
 	@$(MAKE) --no-print-directory slurm-check
 
 # The SLURM back end on a single-node cluster started for the test (root).
-slurm-check: deps $(BUILD)/ffsweep $(BUILD)/ffxdmf
+slurm-check: deps deps-slurm $(BUILD)/ffsweep $(BUILD)/ffxdmf
 	@sh tests/slurm.sh $(BUILD)
 
 # Row studies: one ffsim run per row of a table (name, what, overrides of
