@@ -12,6 +12,7 @@
 #   make robustness the steady driver on the hard points (sweeps)
 #   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
 #   make fuzz       the scene-file fuzz test alone (also in make check)
+#   make figure-layout  the figures' text-overlap check alone (in make check)
 #   make clean-tmp  remove temporaries left by killed runs (*.tmp.PID)
 #   make deps       only the package check / install
 #
@@ -44,7 +45,7 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
         convergence bench movies movie-stills robustness readings tail-study \
-        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp
+        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -96,8 +97,10 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
-$(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
+FFPLOT_SRC := figures/ffplot.c figures/axes.c figures/map.c figures/page.c figures/panel.c \
+              figures/plot.c figures/sample.c
+$(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
 	    $(LDLIBS) -lplplot -o $@
 # ---- movies --------------------------------------------------------------
 # MOVIES: what `make movies` makes (movie6 uses the self-propelled friction).
@@ -131,7 +134,7 @@ movie-stills:
 	@mkdir -p movies/stills
 	@for m in $(MOVIES); do cp $(BUILD)/movies/$$m/$$m.png movies/stills/; done
 
-MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
+MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/map.c figures/panel.c figures/plot.c \
              figures/ppm.c figures/sample.c figures/vtk.c
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
@@ -237,6 +240,13 @@ bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	$(BUILD)/ffconv bench params/convergence.ini
 	@sh figures/bench.sh $(MAKE) $(BUILD) $(FIGURES) fig2c_ncc
 
+# Figure layout (also in make unit): each figure kind drawn from its small
+# fixture tests/data/KIND.h5; no text box may overlap another or a frame,
+# or leave the page (tests/figures.sh, tests/boxes.awk).  The fixtures are
+# made from the CI panels by tests/data/make_fixtures.py.
+figure-layout: $(BUILD)/ffplot
+	@sh tests/figures.sh $(BUILD)
+
 # The paper's claims, tested on the cheap panels.
 claims: claims-fig2a claims-fig2b claims-fig2c claims-fig3a claims-fig3b claims-eos
 claims-fig2a: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
@@ -251,8 +261,9 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(TEST_BIN) $(BUILD)/tests/fuzz_scene
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(TEST_BIN) $(BUILD)/tests/fuzz_scene
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
+	@sh tests/figures.sh $(BUILD)
 	@sh tests/cli.sh $(BUILD)/ffsim
 	@sh tests/viewers.sh $(BUILD)
 	@sh tests/estimate.sh $(BUILD)

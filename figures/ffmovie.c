@@ -37,14 +37,13 @@
 
 #include "movie.h"
 #include "plot.h"
+#include "map.h"
 #include "ppm.h"
-#include "sample.h"
 #include "vtk.h"
 
 #define W 1280
 #define H 720
 #define GRID 19       /* arrows across a map window */
-#define MAXGRID (GRID * GRID)
 #define SUBDIV 3      /* maps: each triangle drawn as SUBDIV^2 pieces */
 
 typedef enum { MAP_NONE, MAP_COEF, MAP_FMAG } map_kind;
@@ -147,29 +146,12 @@ static void map_window(const double box[4], double cx, double cy, double half)
     plwind(cx - half, cx + half, cy - half, cy + half);
 }
 
-/* Arrows of the P1 vector field u (nn x 2) sampled on a regular grid over
- * the window, colour col, longest 0.9 grid spacing; returns max |u| on the
- * grid. */
+/* Arrows of u on the movie's regular grid (map.c) in colour col on a
+ * white halo; returns max |u| on the grid. */
 static double grid_arrows(const snapshot *s, const double *u, double cx, double cy,
                           double half, int col)
 {
-    double p[2 * MAXGRID], uv[2 * MAXGRID];
-    sample_loc loc[MAXGRID];
-    double d = 2 * half / GRID, umax = 0;
-    int n = sample_grid(s->nt, s->tri, s->x, cx - half, cx + half, cy - half, cy + half,
-                        d, MAXGRID, p, loc);
-    sample_eval(n, loc, s->tri, u, 2, uv);
-    for (int i = 0; i < n; i++) umax = fmax(umax, hypot(uv[2 * i], uv[2 * i + 1]));
-    if (umax > 0) { /* a white halo first: arrows stay visible on dark colours */
-        plcol0(COL_BG);
-        plwidth(3.5);
-        plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d, 1);
-        plcol0(col);
-        plwidth(1.6);
-        plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d, 0);
-    }
-    plwidth(1.0);
-    return umax;
+    return map_grid_arrows(s, u, cx, cy, half, GRID, COL_BG, col, 1.6);
 }
 
 static void edge(const snapshot *s)

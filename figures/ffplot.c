@@ -1,16 +1,25 @@
 /* ffplot: render a figure panel from its HDF5 file (headless, PLplot with
- * the cairo drivers: vector PDF and PNG).
+ * the cairo drivers: vector PDF and PNG), sized for print.
  *
- *   ffplot KIND PANEL.h5 OUTBASE      -> OUTBASE.pdf, OUTBASE.png
+ *   ffplot KIND PANEL.h5 OUTBASE [--boxes FILE]
+ *                                     -> OUTBASE.pdf, OUTBASE.png; FILE: the
+ *                                        text and frame boxes (page.h)
  *   ffplot stats PANEL.h5             cost and error estimates per curve
  *
  * Every kind: E (log) and signed V (linear) against the swept parameter,
  * one line per curve with the error estimate as bars, unconverged points
- * as red crosses (never joined), and up to two snapshots: normalised
- * density rho/rho* (white at rho*, blue below, red above) with cluster-
- * frame velocity arrows and, for the friction panels, the tangent friction
- * coefficient (log10, viridis) with the friction traction as blue arrows.
- * The kinds (table kinds[]) differ in the parameter and the maps. */
+ * as crosses (never joined), the legend above; and up to two snapshots,
+ * one per row: the normalised density rho/rho* (white at rho*, blue
+ * below, red above) with cluster-frame velocity arrows and, for the
+ * friction panels, the tangent friction coefficient (log10, viridis; its
+ * magnitude |f_fr| where the coefficient is uniform) with the friction
+ * traction as blue arrows, or the self-propulsion velocity v0 as arrows.
+ * Arrows sit on a regular grid (map.c, as in the movie frames).  A page
+ * with maps is 7 in wide (two columns), one without 3.4 in (one column);
+ * text is 7 pt or more at that size.  Colours: Okabe-Ito's colour-blind
+ * safe set, by nu (or by curve), line style by alpha.
+ * The kinds (table kinds[]) differ in the parameter and the maps.
+ * Outputs are written under temporary names and renamed. */
 #include <hdf5.h>
 #include <hdf5_hl.h>
 #include <math.h>
@@ -21,77 +30,74 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "axes.h"
+#include "map.h"
+#include "page.h"
 #include "panel.h"
 #include "plot.h"
 
 /* What distinguishes the panels: the swept parameter and the maps. */
 typedef struct {
     const char *name;
-    const char *xlabel;  /* PLplot escapes */
-    const char *sym;     /* the parameter in snapshot titles */
+    const char *xsym, *xunit;  /* PLplot escapes */
+    const char *sym;           /* the parameter in snapshot titles */
     int xlog;
     int second_map;      /* 1: friction coefficient with friction arrows;
-                            2: v0 and friction arrows; 0: none */
+                            2: v0 arrows; 0: none */
     int best_only;       /* snapshots: only those at each curve's best E */
     int zeta_V;          /* plot zeta V (and the line -lambda alpha F0) */
 } panel_kind;
 
 static const panel_kind kinds[] = {
-    {"fig2a", "#gz = R#u2#d#gy/#gm", "#gz", 1, 0, 0, 0},
-    {"fig2b", "v#u*#d / (R k/#gm)", "v#u*#d", 1, 1, 1, 0},
-    {"fig2c", "#gy#dp#u/#gy#di#u", "#gy#dp#u/#gy#di#u", 1, 1, 0, 0},
-    {"fig2c_band", "band width / R#d0#u", "band", 0, 0, 0, 0},
-    {"fig3a", "#gl (weight of the edge traction)", "#gl", 0, 1, 0, 1},
-    {"fig3b", "#gb #gr#d0#u#gm/(R#u2#d k)", "#gb", 0, 2, 0, 0},
-    {"eos", "#gz = R#u2#d#gy/#gm", "#gz", 1, 0, 0, 0},
+    {"fig2a", "#gz", "R#u2#d#gy/#gm", "#gz", 1, 0, 0, 0},
+    {"fig2b", "v#u*#d", "R k/#gm", "v#u*#d", 1, 1, 1, 0},
+    {"fig2c", "#gy#dp#u/#gy#di#u", NULL, "#gy#dp#u/#gy#di#u", 1, 1, 0, 0},
+    {"fig2c_band", "band width", "R#d0#u", "band", 0, 0, 0, 0},
+    {"fig3a", "#gl", NULL, "#gl", 0, 1, 0, 1},
+    {"fig3b", "#gb", "R#u2#d k/(#gr#d0#u#gm)", "#gb", 0, 2, 0, 0},
+    {"eos", "#gz", "R#u2#d#gy/#gm", "#gz", 1, 0, 0, 0},
 };
 
-/* Viewport and square world window around the snapshot's cluster; r the
- * half width of the window. */
-static void frame_window(const snapshot *s, double vx0, double vx1, double vy0,
-                         double vy1, double *r)
-{
-    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
-    for (int i = 0; i < s->nn; i++) {
-        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
-        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
-    }
-    double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
-    *r = 0.55 * fmax(xmax - xmin, ymax - ymin);
-    plvpas(vx0, vx1, vy0, vy1, 1.0);
-    plwind(cx - *r, cx + *r, cy - *r, cy + *r);
-}
-
-/* colours of the curves: nu from light to dark blue, alpha variants red */
-/* Curves labelled "nu = A, alpha = B": blue shade by nu, line style by
- * alpha; others (zeta, exponent, transition curves) a distinct colour by
- * their index k. */
-static void curve_style(const curve *c, int k, int *col, int *style)
-{
-    double nu = 0.2, al = 0.5;
-    if (!strncmp(c->label, "reference", 9)) { /* grey, dash-dotted */
-        plscol0(2, 130, 130, 130);
-        *col = 2;
-        *style = 4;
-        return;
-    }
-    if (sscanf(c->label, "nu = %lf, alpha = %lf", &nu, &al) != 2) {
-        static const int pal[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115},
-                                     {204, 121, 167}, {86, 180, 233}, {230, 159, 0}};
-        const int *q = pal[k % 6];
-        plscol0(2, q[0], q[1], q[2]);
-        *col = 2;
-        *style = 1;
-        return;
-    }
-    static const int rgb[][3] = {{120, 170, 230}, {30, 100, 200}, {20, 60, 140}, {0, 20, 70}};
-    int j = nu < 0.15 ? 0 : nu < 0.3 ? 1 : nu < 0.6 ? 2 : 3;
-    plscol0(2, rgb[j][0], rgb[j][1], rgb[j][2]);
-    *col = 2;
-    *style = al < 0.4 ? 2 : al < 0.75 ? 1 : 3; /* dashed, solid, dotted */
-}
+/* cmap0 slots: 0 white, 1 black, then these, then one per curve */
+enum { COL_GREY = 2, COL_FRIC = 3, COL_CURVE = 8 };
 
 #define X(v) (pk->xlog ? log10(v) : (v))
+#define FONT 8.0       /* points: numbers, labels, legend */
+#define FONT_SMALL 7.0 /* points: the lines above the maps */
+#define GRID 15        /* arrows across a map */
+#define SUBDIV 3       /* maps: each triangle drawn as SUBDIV^2 pieces */
+
+/* Colour and line style of curve k.  "nu = A, alpha = B": colour by nu
+ * (Okabe-Ito blue, vermillion, bluish green, reddish purple, sky blue),
+ * line style by alpha (0.25 long dashes, 0.5 solid, 1 short dashes);
+ * "reference: ...": black or grey, dashed differently each; any other
+ * label the next Okabe-Ito colour, solid. */
+static void curve_style(const curve *cs, int k, int *col, int *style)
+{
+    static const int oi[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115},
+                                {204, 121, 167}, {86, 180, 233}, {230, 159, 0}};
+    const curve *c = &cs[k];
+    double nu, al;
+    *col = COL_CURVE + k;
+    if (!strncmp(c->label, "reference", 9)) {
+        int r = 0;
+        for (int j = 0; j < k; j++) r += !strncmp(cs[j].label, "reference", 9);
+        int grey = r % 2 ? 0 : 110;
+        plscol0(*col, grey, grey, grey);
+        *style = r % 2 ? 2 : 4;
+        return;
+    }
+    if (sscanf(c->label, "nu = %lf, alpha = %lf", &nu, &al) == 2) {
+        int j = nu < 0.15 ? 4 : nu < 0.3 ? 0 : nu < 0.6 ? 1 : 2;
+        plscol0(*col, oi[j][0], oi[j][1], oi[j][2]);
+        *style = al < 0.4 ? 3 : al < 0.75 ? 1 : 2;
+        return;
+    }
+    int j = 0;
+    for (int i = 0; i < k; i++) j += strncmp(cs[i].label, "reference", 9) != 0;
+    plscol0(*col, oi[j % 6][0], oi[j % 6][1], oi[j % 6][2]);
+    *style = 1;
+}
 
 /* factor of V on the velocity plot: zeta for the traction-blend panel */
 static double vscale(const panel_kind *pk, const curve *c)
@@ -99,32 +105,49 @@ static double vscale(const panel_kind *pk, const curve *c)
     return pk->zeta_V && isfinite(c->zeta) ? c->zeta : 1.0;
 }
 
-static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which,
-                        double vx0, double vx1, double vy0, double vy1)
+/* Ranges of the swept parameter (world: log10 when logarithmic), of
+ * log10 E and of (zeta) V over all curves, error bars included. */
+static void ranges(const panel_kind *pk, const curve *cs, int nc, double xr[2],
+                   double er[2], double vr[2])
 {
-    double ylo = HUGE_VAL, yhi = -HUGE_VAL, xlo = HUGE_VAL, xhi = -HUGE_VAL;
+    double elo = HUGE_VAL, ehi = -HUGE_VAL;
+    xr[0] = vr[0] = HUGE_VAL;
+    xr[1] = vr[1] = -HUGE_VAL;
     for (int k = 0; k < nc; k++)
         for (int i = 0; i < cs[k].n; i++) {
-            double sc = which ? vscale(pk, &cs[k]) : 1;
-            double y = sc * (which ? cs[k].V[i] : cs[k].E[i]), e = sc * (which ? cs[k].Ve[i] : cs[k].Ee[i]);
-            xlo = fmin(xlo, cs[k].x[i]);
-            xhi = fmax(xhi, cs[k].x[i]);
-            if (which) { ylo = fmin(ylo, y - e); yhi = fmax(yhi, y + e); }
-            else if (y > 0) { ylo = fmin(ylo, y); yhi = fmax(yhi, y + e); }
+            double sc = vscale(pk, &cs[k]), v = sc * cs[k].V[i], e = sc * cs[k].Ve[i];
+            xr[0] = fmin(xr[0], X(cs[k].x[i]));
+            xr[1] = fmax(xr[1], X(cs[k].x[i]));
+            if (!cs[k].conv[i]) continue;
+            vr[0] = fmin(vr[0], v - e);
+            vr[1] = fmax(vr[1], v + e);
+            if (cs[k].E[i] > 0) {
+                elo = fmin(elo, cs[k].E[i]);
+                ehi = fmax(ehi, cs[k].E[i] + cs[k].Ee[i]);
+            }
         }
-    if (which) {
-        yhi = fmax(yhi, 0);
-        double pad = 0.05 * (yhi - ylo);
-        plot_axes(vx0, vx1, vy0, vy1, X(xlo), X(xhi), ylo - pad, yhi + pad, pk->xlog, 0,
-                  pk->xlabel, pk->zeta_V ? "#gz V / (R k/#gm)" : "V / (R k/#gm)", "");
-    } else {
-        plot_axes(vx0, vx1, vy0, vy1, X(xlo), X(xhi), floor(log10(ylo)) - 1.5, /* legend room */
-                  ceil(log10(yhi)), pk->xlog, 1, "", "Lighthill efficiency #fiE", "");
-    }
+    if (!(xr[1] > xr[0])) { xr[0] -= 0.5; xr[1] += 0.5; }
+    if (!(elo < HUGE_VAL)) { elo = 1e-3; ehi = 1; }
+    er[0] = floor(log10(elo));
+    er[1] = ceil(log10(ehi) - 0.02); /* E <= 1: an error bar just above stays out */
+    if (er[1] - er[0] < 1) er[1] = er[0] + 1;
+    if (!(vr[0] < HUGE_VAL)) { vr[0] = -1; vr[1] = 1; }
+    vr[1] = fmax(vr[1], 0);
+    vr[0] = fmin(vr[0], 0);
+    double pad = 0.06 * (vr[1] - vr[0]);
+    if (!(pad > 0)) pad = 1;
+    vr[0] -= pad;
+    vr[1] += pad;
+}
+
+/* The curves of one plot (which: 0 E, 1 V) in the current window. */
+static void draw_curves(const page *pg, const panel_kind *pk, const curve *cs, int nc,
+                        int which, const double xr[2])
+{
     for (int k = 0; k < nc; k++) {
         const curve *c = &cs[k];
         int col, st;
-        curve_style(c, k, &col, &st);
+        curve_style(cs, k, &col, &st);
         PLFLT x[MAXN], y[MAXN], lo[MAXN], hi[MAXN];
         double sc = which ? vscale(pk, c) : 1;
         /* runs of consecutive converged points, each drawn as one line:
@@ -142,10 +165,10 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
             }
             plcol0(col);
             pllsty(st);
-            plwidth(2.0);
+            page_width(pg, 1.2);
             if (m > 1) plline(m, x, y);
             pllsty(1);
-            plwidth(1.0);
+            page_width(pg, 0.6);
             if (m > 0) plerry(m, x, lo, hi);
         }
         if (c->opt[which].found && c->opt[which].converged) {
@@ -153,35 +176,34 @@ static void draw_curves(const panel_kind *pk, const curve *cs, int nc, int which
             PLFLT px = X(c->opt[which].x);
             PLFLT py = which ? sc * c->opt[which].V : log10(c->opt[which].E);
             plcol0(col);
-            plssym(0, 0.8);
-            plpoin(1, &px, &py, 17);
-            plssym(0, 1.0);
+            page_width(pg, 0.8);
             plpoin(1, &px, &py, 4);
-            plssym(0, 1.0);
         }
         for (int i = 0; i < c->n; i++)
-            if (!c->conv[i]) { /* unconverged: red cross, not joined */
-                plcol0(3);
+            if (!c->conv[i]) { /* unconverged: a cross, not joined */
+                plcol0(1);
+                page_width(pg, 0.8);
                 PLFLT px = X(c->x[i]);
                 PLFLT py = which ? sc * c->V[i] : log10(fmax(c->E[i], 1e-300));
                 plpoin(1, &px, &py, 5);
             }
     }
+    page_width(pg, 0.6);
     if (which) { /* zero line */
-        PLFLT zx[2] = {X(xlo), X(xhi)}, zy[2] = {0, 0};
+        PLFLT zx[2] = {xr[0], xr[1]}, zy[2] = {0, 0};
         plcol0(1); pllsty(2); plline(2, zx, zy); pllsty(1);
     }
     if (which && pk->zeta_V && nc > 0 && isfinite(cs[0].alpha) && isfinite(cs[0].F0)) {
         /* small-deformation estimate zeta V = -lambda alpha F0/k (black,
-         * dashed), lambda the swept parameter */
-        PLFLT lx[2] = {xlo, xhi};
-        PLFLT ly[2] = {-xlo * cs[0].alpha * cs[0].F0, -xhi * cs[0].alpha * cs[0].F0};
-        plcol0(1); pllsty(2); plwidth(2.0); plline(2, lx, ly); plwidth(1.0); pllsty(1);
+         * long dashes), lambda the swept parameter (linear axis) */
+        PLFLT lx[2] = {xr[0], xr[1]};
+        PLFLT ly[2] = {-xr[0] * cs[0].alpha * cs[0].F0, -xr[1] * cs[0].alpha * cs[0].F0};
+        plcol0(1); pllsty(3); page_width(pg, 1.0); plline(2, lx, ly); pllsty(1);
+        page_width(pg, 0.6);
     }
 }
 
-/* "nu = 0.2, alpha = 1" -> "#gn=0.2, #ga=1" (PLplot Greek), so the legend
- * fits beside the curves */
+/* "nu = 0.2, alpha = 1" -> "#gn=0.2, #ga=1" (PLplot Greek) */
 static void short_label(const char *in, char *out, size_t n)
 {
     static const char *from[] = {"reference: ", "nu = ", "alpha = ", "zeta = ", "zeta_i = "};
@@ -201,126 +223,220 @@ static void short_label(const char *in, char *out, size_t n)
     out[k] = 0;
 }
 
-static void draw_legend(const curve *cs, int nc)
+/* The legend: one entry per curve, the small-deformation line, the
+ * located maxima and unconverged points when there are any; as many
+ * columns as fit in width w from x0, top at y1.  Returns its height. */
+static double draw_legend(page *pg, const panel_kind *pk, const curve *cs, int nc,
+                          double x0, double w, double y1)
 {
     static char shorts[MAXC][160];
-    PLINT opt[MAXC], lc[MAXC], ls[MAXC], tc[MAXC];
-    PLFLT lw[MAXC];
-    const char *text[MAXC];
+    legend_entry e[MAXC + 3];
+    int n = 0, any_opt = 0, any_bad = 0;
     for (int k = 0; k < nc; k++) {
         int col, st;
-        curve_style(&cs[k], k, &col, &st);
-        PLINT r, g, b; PLFLT a;
-        plgcol0a(2, &r, &g, &b, &a);
-        plscol0(4 + k, r, g, b);
-        opt[k] = PL_LEGEND_LINE;
-        lc[k] = 4 + k;
-        ls[k] = st;
-        lw[k] = 2.0;
-        tc[k] = 1;
+        curve_style(cs, k, &col, &st);
         short_label(cs[k].label, shorts[k], sizeof shorts[k]);
-        text[k] = shorts[k];
+        e[n++] = (legend_entry){col, st, 1.2, 0, shorts[k]};
+        any_opt |= (cs[k].opt[0].found && cs[k].opt[0].converged) ||
+                   (cs[k].opt[1].found && cs[k].opt[1].converged);
+        for (int i = 0; i < cs[k].n; i++) any_bad |= !cs[k].conv[i];
     }
-    PLFLT w, h;
-    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_BOTTOM,
-             0.01, 0.01, 0.04, 0, 1, 1, (nc + 2) / 3, 3, nc, opt, 0.8, 0.55, 1.6, 0.0, tc, text,
-             NULL, NULL, NULL, NULL, lc, ls, lw, NULL, NULL, NULL, NULL);
+    if (pk->zeta_V) e[n++] = (legend_entry){1, 3, 1.0, 0, "-#gl#gaF#d0#u (small #gl)"};
+    if (any_opt) e[n++] = (legend_entry){1, 0, 0.8, 4, "located maximum"};
+    if (any_bad) e[n++] = (legend_entry){1, 0, 0.8, 5, "not converged"};
+    double colw = 0, tw, up, dn;
+    for (int k = 0; k < n; k++) {
+        page_text_extent(pg, e[k].text, &tw, &up, &dn);
+        colw = fmax(colw, tw + 3.6 * pg->text_pt);
+    }
+    int ncol = (int)fmax(1, floor(w / colw));
+    if (ncol > n) ncol = n;
+    colw = fmin(w / ncol, 1.4 * colw);
+    return axes_legend(pg, x0, y1, colw, ncol, n, e);
 }
 
-/* Density rho/rho* (diverging, white at rho*) with cluster-frame velocity
- * arrows. */
-static void draw_density(const panel_kind *pk, const char *label, const snapshot *s,
-                         double vx0, double vx1, double vy0, double vy1, double rlo,
-                         double rhi)
+/* Square world window around the snapshot's cluster in the page box
+ * (points); centre and half width returned. */
+static void map_window(const page *pg, const snapshot *s, const double b[4], double *cx,
+                       double *cy, double *r)
 {
-    double vmax = 0, r;
-    double *rn = malloc((size_t)s->nn * sizeof *rn), *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
+    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
     for (int i = 0; i < s->nn; i++) {
-        rn[i] = s->rho[i] / s->rho_star;
+        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
+        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
+    }
+    *cx = 0.5 * (xmin + xmax);
+    *cy = 0.5 * (ymin + ymax);
+    *r = 0.53 * fmax(xmax - xmin, ymax - ymin);
+    page_viewport(pg, b[0], b[1], b[2], b[3]);
+    plwind(*cx - *r, *cx + *r, *cy - *r, *cy + *r);
+}
+
+static void edge(const page *pg, const snapshot *s)
+{
+    plcol0(1);
+    page_width(pg, 0.8);
+    plot_loop(s->nb, s->bnd, s->x);
+    page_width(pg, 0.6);
+}
+
+/* extent of text below its reference line at the current font */
+static double down_of(const page *pg, const char *t)
+{
+    double w, up, down;
+    page_text_extent(pg, t, &w, &up, &down);
+    return down;
+}
+
+/* One map in the square b: the scalar f on [lo, hi] in the current cmap1
+ * (f NULL: none, white), arrows of u in colour col, and above it the line
+ * "max |name| = ..." (the longest arrow), clear of the frame.  Returns the
+ * top of that line (points). */
+static double draw_map(page *pg, const snapshot *s, const double b[4], const double *f,
+                       double lo, double hi, const double *u, int col, const char *name)
+{
+    double cx, cy, r;
+    map_window(pg, s, b, &cx, &cy, &r);
+    if (f) plot_field_p1(s->nt, s->tri, s->x, f, lo, hi, SUBDIV);
+    edge(pg, s);
+    double um = map_grid_arrows(s, u, cx, cy, r, GRID, 0, col, 0.8 * pg->scale);
+    page_frame(pg, "map");
+    char t[160], num[64];
+    page_number(um, 2, num, sizeof num);
+    snprintf(t, sizeof t, "max |%s| = %s", name, num);
+    plcol0(1);
+    page_font(pg, FONT_SMALL);
+    double w, up, down, h = page_char_height(pg), disp = (down_of(pg, t) + 1) / h;
+    page_text_extent(pg, t, &w, &up, &down);
+    page_mtex(pg, "t", disp, 0.5, 0.5, t);
+    page_font(pg, FONT);
+    return b[3] + disp * h + up;
+}
+
+/* What the maps of a page share: colour ranges and which map is second. */
+typedef struct {
+    double d;          /* density colours: rho/rho* in [1 - d, 1 + d]   */
+    double clo, chi;   /* second map's colours (log10 eta_t or |f_fr|)   */
+    int second;        /* 0 none, 1 log10 eta_t, 2 |f_fr|, 3 v0 arrows   */
+} map_ranges;
+
+static double *density(const snapshot *s)
+{
+    double *rn = malloc((size_t)s->nn * sizeof *rn);
+    if (!rn) { fprintf(stderr, "ffplot: out of memory\n"); exit(3); }
+    for (int i = 0; i < s->nn; i++) rn[i] = s->rho[i] / s->rho_star;
+    return rn;
+}
+
+/* the second map's scalar: log10 eta_t or |f_fr| */
+static double *second_field(const snapshot *s, int which)
+{
+    double *g = malloc((size_t)s->nn * sizeof *g);
+    if (!g) { fprintf(stderr, "ffplot: out of memory\n"); exit(3); }
+    for (int i = 0; i < s->nn; i++)
+        g[i] = which == 1 ? log10(s->eta_t[i]) : hypot(s->f_fr[2 * i], s->f_fr[2 * i + 1]);
+    return g;
+}
+
+static void map_ranges_of(const panel_kind *pk, const snapshot *s, int ns, map_ranges *m)
+{
+    double rlo = HUGE_VAL, rhi = -HUGE_VAL, clo = HUGE_VAL, chi = -HUGE_VAL;
+    int fric = ns > 0, v0 = ns > 0;
+    for (int k = 0; k < ns; k++) {
+        fric &= s[k].eta_t && s[k].f_fr;
+        v0 &= s[k].v0 != NULL;
+        for (int i = 0; i < s[k].nn; i++) {
+            rlo = fmin(rlo, s[k].rho[i] / s[k].rho_star);
+            rhi = fmax(rhi, s[k].rho[i] / s[k].rho_star);
+            if (s[k].eta_t) {
+                clo = fmin(clo, log10(s[k].eta_t[i]));
+                chi = fmax(chi, log10(s[k].eta_t[i]));
+            }
+        }
+    }
+    m->d = fmax(fmax(rhi - 1, 1 - rlo), 1e-6);
+    m->second = pk->second_map == 1 && fric ? 1 : pk->second_map == 2 && v0 ? 3 : 0;
+    m->clo = clo;
+    m->chi = chi;
+    if (m->second == 1 && !(chi - clo > 1e-3)) { /* a uniform coefficient: its traction */
+        m->second = 2;
+        m->clo = 0;
+        m->chi = -HUGE_VAL;
+        for (int k = 0; k < ns; k++) {
+            double *g = second_field(&s[k], 2);
+            for (int i = 0; i < s[k].nn; i++) m->chi = fmax(m->chi, g[i]);
+            free(g);
+        }
+        if (!(m->chi > 0)) m->chi = 1;
+    }
+}
+
+/* Heights (points) a row's title lines take over its maps: one line
+ * (two maps, room for the whole title) or two, and the line of the
+ * arrows' maximum over each map. */
+#define LINE(pt) ((0.47 + 0.61 + 0.75 + 0.61) * (pt) + 1.0) /* super- and subscripts */
+static double row_head(int nm) { return (nm > 1 ? 1 : 2) * LINE(FONT) + LINE(FONT_SMALL) + 1; }
+
+/* Title lines centred on mid, the lowest clear above y (points). */
+static void title_lines(page *pg, double mid, double y, int n, const char *const *t)
+{
+    for (int k = n - 1; k >= 0; k--) {
+        double w, up, down;
+        page_text_extent(pg, t[k], &w, &up, &down);
+        page_text(pg, mid, y + down + 1, 0.5, t[k]);
+        y += down + 1 + up;
+    }
+}
+
+/* The maps of one snapshot in the row above y0 (points), map columns of
+ * size msz from x0 with gap between, their title above. */
+static void draw_row(page *pg, const panel_kind *pk, const char *label, const snapshot *s,
+                     const map_ranges *m, double x0, double msz, double gap, double y0)
+{
+    int nm = m->second ? 2 : 1;
+    double b[4] = {x0, x0 + msz, y0, y0 + msz};
+    double *rn = density(s), *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
+    if (!vc) { fprintf(stderr, "ffplot: out of memory\n"); exit(3); }
+    for (int i = 0; i < s->nn; i++) { /* velocity in the cluster's frame */
         vc[2 * i] = s->v[2 * i];
         vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
-        vmax = fmax(vmax, hypot(vc[2 * i], vc[2 * i + 1]));
     }
-    char title[320], head[160];
-    short_label(label, head, sizeof head);
-    snprintf(title, sizeof title, "%s = %.3g, #fiE#fn = %.2g, max|v#dc#u| = %.2e",
-             pk->sym, s->value, s->E, vmax);
-    frame_window(s, vx0, vx1, vy0, vy1, &r);
     plot_diverging();
-    plot_field(s->nt, s->tri, s->x, rn, rlo, rhi);
+    double top = draw_map(pg, s, b, rn, 1 - m->d, 1 + m->d, vc, 1, "v#dc#u");
+    if (m->second) {
+        b[0] += msz + gap;
+        b[1] += msz + gap;
+        if (m->second == 3) {
+            top = fmax(top, draw_map(pg, s, b, NULL, 0, 0, s->v0, 1, "v#d0#u"));
+        } else {
+            double *g = second_field(s, m->second);
+            plot_viridis();
+            plscol0(COL_FRIC, 30, 80, 255);
+            top = fmax(top, draw_map(pg, s, b, g, m->clo, m->chi, s->f_fr, COL_FRIC, "f#dfr#u"));
+            free(g);
+        }
+    }
+    /* the curve and the point: one line over two maps, else two */
+    char head[160], pt[200], one[400], v[64], e[64];
+    short_label(label, head, sizeof head);
+    page_number(s->value, 3, v, sizeof v);
+    page_number(s->E, 2, e, sizeof e);
+    snprintf(pt, sizeof pt, "%s = %s, #fiE#fn = %s", pk->sym, v, e);
+    snprintf(one, sizeof one, "%s: %s", head, pt);
+    double mid = x0 + 0.5 * (nm * msz + (nm - 1) * gap);
+    const char *lines[2] = {head, pt}, *single[1] = {one};
     plcol0(1);
-    plot_loop(s->nb, s->bnd, s->x);
-    plot_arrows(s->nn, s->x, vc, vmax > 0 ? 0.12 * r / vmax : 0, 3, 0.025 * r);
-    plcol0(1);
-    plmtex("t", 2.4, 0.5, 0.5, head);
-    plmtex("t", 1.0, 0.5, 0.5, title);
-    plot_colorbar(rlo, rhi, "#gr/#gr#u*#d");
+    if (nm > 1) title_lines(pg, mid, top, 1, single);
+    else title_lines(pg, mid, top, 2, lines);
     free(rn);
     free(vc);
 }
 
-/* log10 of the tangent friction coefficient (viridis) with the friction
- * traction f_fr as blue arrows. */
-static void draw_coef(const snapshot *s, double vx0, double vx1, double vy0,
-                      double vy1, double clo, double chi)
-{
-    double fm = 0, r;
-    double *lc = malloc((size_t)s->nn * sizeof *lc);
-    for (int i = 0; i < s->nn; i++) {
-        lc[i] = log10(s->eta_t[i]);
-        fm = fmax(fm, hypot(s->f_fr[2 * i], s->f_fr[2 * i + 1]));
-    }
-    frame_window(s, vx0, vx1, vy0, vy1, &r);
-    plot_viridis();
-    plot_field(s->nt, s->tri, s->x, lc, clo, chi);
-    plcol0(1);
-    plot_loop(s->nb, s->bnd, s->x);
-    plscol0(5, 40, 90, 255);
-    plcol0(5);
-    plot_arrows(s->nn, s->x, s->f_fr, fm > 0 ? 0.12 * r / fm : 0, 3, 0.025 * r);
-    plcol0(1);
-    char title[96];
-    snprintf(title, sizeof title, "friction: max|f#dfr#u| = %.2e", fm);
-    plmtex("t", 1.0, 0.5, 0.5, title);
-    plot_colorbar(clo, chi, "log#d10#u #gy#dt#u R#u2#d/#gm");
-    free(lc);
-}
-
-/* Self-propulsion v0 (black) and friction traction (blue) arrows on the
- * white cluster. */
-static void draw_v0(const snapshot *s, double vx0, double vx1, double vy0, double vy1)
-{
-    double fm = 0, vm = 0, r;
-    for (int i = 0; i < s->nn; i++) {
-        fm = fmax(fm, hypot(s->f_fr[2 * i], s->f_fr[2 * i + 1]));
-        vm = fmax(vm, hypot(s->v0[2 * i], s->v0[2 * i + 1]));
-    }
-    frame_window(s, vx0, vx1, vy0, vy1, &r);
-    plcol0(1);
-    plot_loop(s->nb, s->bnd, s->x);
-    plot_arrows(s->nn, s->x, s->v0, vm > 0 ? 0.12 * r / vm : 0, 3, 0.025 * r);
-    plscol0(5, 40, 90, 255);
-    plcol0(5);
-    plot_arrows(s->nn, s->x, s->f_fr, fm > 0 ? 0.12 * r / fm : 0, 3, 0.025 * r);
-    plcol0(1);
-    char t1[64], t2[64];
-    snprintf(t1, sizeof t1, "v#d0#u (black): max %.2e", vm);
-    snprintf(t2, sizeof t2, "f#dfr#u (blue): max %.2e", fm);
-    plmtex("t", 2.4, 0.5, 0.5, t1);
-    plmtex("t", 1.0, 0.5, 0.5, t2);
-}
-
-static void render(const panel_kind *pk, hid_t f, const char *file, const char *dev,
-                   const char *out)
+static int render(const panel_kind *pk, hid_t f, const char *file, const char *dev,
+                  const char *out, FILE *boxes, int show)
 {
     static curve cs[MAXC];
     int nc = panel_curves(f, file, cs);
-    plot_open(dev, out, 1400, 800, NULL);
-    plschr(0, 0.65);
-    plscol0(3, 220, 20, 20);
-    draw_curves(pk, cs, nc, 0, 0.10, 0.50, 0.56, 0.95);
-    draw_legend(cs, nc); /* small, in the empty low-E corner */
-    draw_curves(pk, cs, nc, 1, 0.10, 0.50, 0.10, 0.47);
     /* at most two snapshots, one per row */
     snapshot s[2];
     const char *lab[2];
@@ -332,32 +448,61 @@ static void render(const panel_kind *pk, hid_t f, const char *file, const char *
             if (pk->best_only && !s[ns].best) panel_snapshot_free(&s[ns]);
             else ns++;
         }
-    double rlo = HUGE_VAL, rhi = -HUGE_VAL, clo = HUGE_VAL, chi = -HUGE_VAL;
-    for (int k = 0; k < ns; k++)
-        for (int i = 0; i < s[k].nn; i++) {
-            rlo = fmin(rlo, s[k].rho[i] / s[k].rho_star);
-            rhi = fmax(rhi, s[k].rho[i] / s[k].rho_star);
-            if (s[k].eta_t) {
-                clo = fmin(clo, log10(s[k].eta_t[i]));
-                chi = fmax(chi, log10(s[k].eta_t[i]));
-            }
-        }
-    if (chi - clo < 1e-3) { clo -= 0.5; chi += 0.5; } /* uniform coefficient */
-    double d = fmax(rhi - 1, 1 - rlo); /* white-centred range around rho* */
+    map_ranges mr;
+    map_ranges_of(pk, s, ns, &mr);
+    int nm = ns ? (mr.second ? 2 : 1) : 0;
+    /* page (points): curves on the left, maps on the right, one row per
+     * snapshot under its title lines, colour bars at the bottom */
+    double W = ns ? 504 : 245, H = ns ? 302 : 300, top = 3, gap = 14, bars = 44;
+    double rowhead = row_head(nm);
+    double msz = ns ? fmin((H - top - bars - ns * rowhead - (ns - 1) * 4) / ns, 118) : 0;
+    /* a single map column is at least as wide as its title lines */
+    double colw = nm == 1 ? fmax(msz, 112) : msz;
+    double right = ns ? nm * colw + (nm - 1) * gap + 22 : 0;
+    page pg;
+    page_open(&pg, dev, out, W / 72, H / 72, 200, boxes);
+    pg.show = show;
+    plscmap0n(COL_CURVE + MAXC + 1);
+    plscol0(0, 255, 255, 255);
+    plscol0(1, 0, 0, 0);
+    page_font(&pg, FONT);
+    /* curves: legend on top, E above V sharing the parameter axis; room
+     * for half a tick label between the frames and the legend */
+    double lx0 = 4, lx1 = W - right - 6;
+    double lh = draw_legend(&pg, pk, cs, nc, lx0, lx1 - lx0, H - top);
+    double fx0 = lx0 + 46, fx1 = lx1 - 6, fy0 = 38, fy1 = H - top - lh - 9;
+    double fh = 0.5 * (fy1 - fy0 - 14);
+    double xr[2], er[2], vr[2];
+    ranges(pk, cs, nc, xr, er, vr);
+    axis ax = {xr[0], xr[1], pk->xlog, pk->xsym, pk->xunit, 1};
+    axis ax_top = ax;
+    ax_top.labels = 0;
+    axis ae = {er[0], er[1], 1, "Lighthill efficiency #fiE#fn", NULL, 1};
+    axis av = {vr[0], vr[1], 0, pk->zeta_V ? "#gzV" : "V", pk->zeta_V ? "k R/#gm" : "R k/#gm", 1};
+    axes_draw(&pg, fx0, fx1, fy1 - fh, fy1, &ax_top, &ae);
+    draw_curves(&pg, pk, cs, nc, 0, xr);
+    axes_draw(&pg, fx0, fx1, fy0, fy0 + fh, &ax, &av);
+    draw_curves(&pg, pk, cs, nc, 1, xr);
+    /* maps */
+    double mx0 = W - right + 10 + 0.5 * (colw - msz);
     for (int k = 0; k < ns; k++) {
-        double y0 = k ? 0.08 : 0.53, y1 = k ? 0.46 : 0.91;
-        if (pk->second_map == 1 && s[k].eta_t && s[k].f_fr) {
-            draw_density(pk, lab[k], &s[k], 0.55, 0.72, y0, y1, 1 - d, 1 + d);
-            draw_coef(&s[k], 0.80, 0.95, y0, y1, clo, chi);
-        } else if (pk->second_map == 2 && s[k].v0 && s[k].f_fr) {
-            draw_density(pk, lab[k], &s[k], 0.55, 0.72, y0, y1, 1 - d, 1 + d);
-            draw_v0(&s[k], 0.81, 0.97, y0, y1);
-        } else {
-            draw_density(pk, lab[k], &s[k], 0.58, 0.90, y0, y1, 1 - d, 1 + d);
-        }
-        panel_snapshot_free(&s[k]);
+        double y1 = H - top - k * (msz + rowhead + 4);
+        draw_row(&pg, pk, lab[k], &s[k], &mr, mx0, msz, gap, y1 - rowhead - msz);
     }
-    plot_close();
+    if (ns) { /* colour bars under the map columns (shared by the rows) */
+        double by0 = 34, by1 = 39;
+        plot_diverging();
+        axes_colorbar(&pg, mx0 + 0.1 * msz, mx0 + 0.9 * msz, by0, by1, 1 - mr.d, 1 + mr.d,
+                      "#gr/#gr#u*#d");
+        if (mr.second == 1 || mr.second == 2) {
+            plot_viridis();
+            double bx = mx0 + msz + gap;
+            axes_colorbar(&pg, bx + 0.1 * msz, bx + 0.9 * msz, by0, by1, mr.clo, mr.chi,
+                          mr.second == 1 ? "log#d10#u(#gy#dt#u R#u2#d/#gm)" : "|f#dfr#u|");
+        }
+    }
+    for (int k = 0; k < ns; k++) panel_snapshot_free(&s[k]);
+    return page_close(&pg);
 }
 
 /* Cost and accuracy of a panel: per curve, points converged, mean steps
@@ -402,10 +547,18 @@ int main(int argc, char **argv)
 {
     if (argc == 3 && !strcmp(argv[1], "stats")) return stats(argv[2]);
     const panel_kind *pk = NULL;
-    for (size_t k = 0; argc == 4 && k < sizeof kinds / sizeof kinds[0]; k++)
+    const char *boxes = NULL;
+    int show = 0, ok = argc >= 4;
+    for (int a = 4; a < argc; a++) {
+        if (!strcmp(argv[a], "--boxes") && a + 1 < argc) boxes = argv[++a];
+        else if (!strcmp(argv[a], "--show-boxes")) show = 1;
+        else ok = 0;
+    }
+    for (size_t k = 0; ok && k < sizeof kinds / sizeof kinds[0]; k++)
         if (!strcmp(argv[1], kinds[k].name)) pk = &kinds[k];
     if (!pk) {
-        fprintf(stderr, "usage: ffplot KIND PANEL.h5 OUTBASE | ffplot stats PANEL.h5\n"
+        fprintf(stderr, "usage: ffplot KIND PANEL.h5 OUTBASE [--boxes FILE] [--show-boxes]\n"
+                        "       ffplot stats PANEL.h5\n"
                         "  KIND: fig2a fig2b fig2c fig2c_band fig3a fig3b eos\n");
         return 2;
     }
@@ -420,15 +573,24 @@ int main(int argc, char **argv)
         return 2;
     }
     hid_t f = panel_open(argv[2]);
-    char pdf[512], png[512], tmp[540];
+    char pdf[512], png[512], tmp[540], btmp[540];
     snprintf(pdf, sizeof pdf, "%s.pdf", argv[3]);
     snprintf(png, sizeof png, "%s.png", argv[3]);
     const char *devs[2] = {"pdfcairo", "pngcairo"}, *outs[2] = {pdf, png};
+    FILE *bf = NULL;
+    if (boxes) { /* the record of the PDF page (the PNG's layout is the same) */
+        snprintf(btmp, sizeof btmp, "%s.tmp", boxes);
+        if (!(bf = fopen(btmp, "w"))) { perror(btmp); return 3; }
+    }
     for (int k = 0; k < 2; k++) {
         snprintf(tmp, sizeof tmp, "%s.tmp", outs[k]);
-        render(pk, f, argv[2], devs[k], tmp);
+        if (render(pk, f, argv[2], devs[k], tmp, k ? NULL : bf, show)) {
+            fprintf(stderr, "ffplot: %s: cannot write\n", boxes);
+            return 3;
+        }
         if (rename(tmp, outs[k])) { perror(outs[k]); return 3; }
     }
+    if (bf && (fclose(bf) || rename(btmp, boxes))) { perror(boxes); return 3; }
     H5Fclose(f);
     return 0;
 }

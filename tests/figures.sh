@@ -1,0 +1,40 @@
+#!/bin/sh
+# Figure layout check (make figure-layout, part of make unit): every figure
+# kind rendered from its small fixture (tests/data/KIND.h5, made by
+# tests/data/make_fixtures.py from the CI panels) must give a PDF and a PNG,
+# and its record of text and frame boxes (ffplot --boxes, figures/page.h)
+# must show no text overlapping another text or a frame and nothing off
+# the page (tests/boxes.awk).  fig2c_band has no fixture of its own: it is
+# drawn from the EoS fixture (the same curves-only layout, a linear axis).
+#   sh tests/figures.sh BUILD
+set -u
+build=${1:-build}
+out=$build/figure_layout
+mkdir -p "$out"
+fail=0
+# the checker itself: an overlap and a box off the page must be found
+printf 'P 0 0 0 100 100 page\nT 0 10 10 50 20 a\nT 0 40 15 60 25 b\n' > "$out/self.boxes"
+printf 'P 0 0 0 100 100 page\nT 0 90 10 105 20 a\n' > "$out/self2.boxes"
+if awk -f tests/boxes.awk "$out/self.boxes" >/dev/null ||
+   awk -f tests/boxes.awk "$out/self2.boxes" >/dev/null; then
+    echo "figures: tests/boxes.awk misses an overlap or a box off the page"; fail=1
+fi
+for spec in fig2a:fig2a fig2b:fig2b fig2c:fig2c fig3a:fig3a fig3b:fig3b eos:eos \
+            fig2c_band:eos; do
+    kind=${spec%%:*}
+    data=tests/data/${spec#*:}.h5
+    if ! "$build/ffplot" "$kind" "$data" "$out/$kind" --boxes "$out/$kind.boxes"; then
+        echo "figures: $kind: ffplot failed"; fail=1; continue
+    fi
+    for e in pdf png; do
+        [ -s "$out/$kind.$e" ] || { echo "figures: $kind: no $e"; fail=1; }
+    done
+    n=$(grep -c '^T' "$out/$kind.boxes")
+    if awk -f tests/boxes.awk "$out/$kind.boxes"; then
+        echo "figures: $kind: $n text boxes, no overlap, all on the page"
+    else
+        fail=1
+    fi
+done
+[ $fail = 0 ] && echo "figures: layout OK" || echo "figures: layout FAILED"
+exit $fail
