@@ -15,6 +15,10 @@
 #   make figure-layout  the figures' text-overlap check alone (in make check)
 #   make clean-tmp  remove temporaries left by killed runs (*.tmp.PID)
 #   make deps       only the package check / install
+#   make paper      the reproduction report build/paper/reproduction.pdf (and
+#                   its pages as PNG) from the panels built (full ones where
+#                   present, else CI; PANELS=ci: CI only); after make figures
+#   make paper-deps only the report's packages (LaTeX)
 #
 # Everything generated goes under build/.
 
@@ -37,6 +41,11 @@ DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             plplot-driver-cairo libxml2-dev ffmpeg python3-h5py \
             python3-paraview xvfb xauth
 
+# Debian packages `make paper` needs beyond those (LaTeX, pdftoppm); not
+# needed by make check.
+PAPER_PKGS := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
+              lmodern poppler-utils python3-h5py
+
 LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
@@ -45,7 +54,7 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures \
         convergence bench movies movie-stills robustness readings tail-study \
-        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout
+        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each
@@ -288,6 +297,28 @@ sanitize-quick: deps
 	@sh tests/sanitize.sh $(SAN_BUILD) quick
 san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
 san-tests: $(TEST_BIN)
+
+# ---- the reproduction report ---------------------------------------------
+# paper/gen.py writes every number, table and figure of the report under
+# build/paper/gen/ from the panels (HDF5) and the claims programs' output;
+# paper/reproduction.tex (prose only) inputs them.  The PDF is typeset
+# under a temporary job name and renamed; its pages are also written as
+# PNG (build/paper/pages/page-N.png, 80 dpi) to look at.
+PANELS ?= full
+CLAIM_PROGS := $(foreach k,fig2a fig2b fig2c fig3a fig3b eos,$(BUILD)/claims_$(k))
+paper-deps:
+	@sh tests/deps.sh $(PAPER_PKGS)
+paper: paper-deps $(BUILD)/ffplot $(CLAIM_PROGS)
+	@mkdir -p $(BUILD)/paper/pages
+	/usr/bin/python3 paper/gen.py $(BUILD) $(PANELS) $(BUILD)/paper/gen
+	cp paper/reproduction.tex $(BUILD)/paper/reproduction.tex
+	@cd $(BUILD)/paper && for pass in 1 2; do \
+	    pdflatex -interaction=nonstopmode -halt-on-error -jobname=reproduction.tmp \
+	        reproduction.tex > latex.log 2>&1 || { tail -30 latex.log; exit 1; }; done
+	mv $(BUILD)/paper/reproduction.tmp.pdf $(BUILD)/paper/reproduction.pdf
+	rm -f $(BUILD)/paper/pages/page-*.png
+	pdftoppm -png -r 80 $(BUILD)/paper/reproduction.pdf $(BUILD)/paper/pages/page
+	@echo "paper: $(BUILD)/paper/reproduction.pdf ($$(ls $(BUILD)/paper/pages | wc -l) pages)"
 
 # ---- scene-file fuzzing ----------------------------------------------------
 # Mutated copies of the committed params files (seeded, deterministic),
