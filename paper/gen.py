@@ -194,13 +194,13 @@ def disagreements(rows):
 
 def claims_table(kind, got):
     txt = claims_text(kind)
-    out = [r"\begin{longtable}{p{0.19\linewidth}p{0.47\linewidth}rrl}", r"\toprule",
+    out = [r"\setlength{\tabcolsep}{4pt}\begin{longtable}{p{0.17\linewidth}p{0.44\linewidth}rrl}", r"\toprule",
            r"claim & the paper says (our words) & measured & tolerance & verdict \\",
            r"\midrule", r"\endhead"]
     for cid, meas, tol, verdict in got:
         where, claim = txt.get(cid, ["", ""])[:2]
         v = r"\textbf{%s}" % verdict if verdict != "PASS" else verdict
-        out.append(r"\texttt{%s} & %s (%s) & %s & %s & %s \\" % (
+        out.append(r"{\footnotesize\texttt{%s}} & %s (%s) & %s & %s & %s \\" % (
             tex(cid), tex(claim), tex(where), num(meas, 4), num(tol, 3), v))
     out += [r"\bottomrule", r"\end{longtable}"]
     return "\n".join(out)
@@ -304,33 +304,45 @@ def open_choices(build):
     return "\\begin{itemize}\n" + "\n".join(parts) + "\n\\end{itemize}"
 
 
-def md_table(path, keep):
-    """A markdown table's columns keep as a LaTeX longtable."""
-    lines = [l for l in open(path) if l.startswith("|")]
-    if len(lines) < 3:
-        return r"\emph{(no table in %s)}" % tex(path)
-    head = [c.strip() for c in lines[0].strip().strip("|").split("|")]
-    idx = [head.index(k) for k in keep if k in head]
-    out = [r"\begin{longtable}{%s}" % ("l" * len(idx)), r"\toprule",
-           " & ".join(tex(head[i]) for i in idx) + r" \\", r"\midrule", r"\endhead"]
-    for l in lines[2:]:
-        c = [x.strip() for x in l.strip().strip("|").split("|")]
-        cells = []
-        for i in idx:
-            v = c[i] if i < len(c) else ""
-            try:
+def md_tables(path, keep):
+    """Each markdown table of path as a LaTeX longtable: its columns named
+    in keep (all of them when it has fewer than three of those)."""
+    lines = [l.rstrip("\n") for l in open(path)]
+    out = []
+    i = 0
+    while i + 1 < len(lines):
+        if not (lines[i].startswith("|") and re.match(r"^\|[-| :]+\|?$", lines[i + 1])):
+            i += 1
+            continue
+        head = [c.strip() for c in lines[i].strip().strip("|").split("|")]
+        idx = [head.index(k) for k in keep if k in head]
+        if len(idx) < 3:
+            idx = list(range(len(head)))
+        i += 2
+        body = []
+        while i < len(lines) and lines[i].startswith("|"):
+            body.append([x.strip() for x in lines[i].strip().strip("|").split("|")])
+            i += 1
+        # the first two columns (name, what) wrap; the numbers do not
+        spec = "".join(("p{0.14\\linewidth}", "p{0.22\\linewidth}")[j] if j < 2 else "r"
+                       for j in range(len(idx)))
+        t = [r"\setlength{\tabcolsep}{3pt}\begin{longtable}{%s}" % spec, r"\toprule",
+             " & ".join(tex(head[j]) for j in idx) + r" \\", r"\midrule", r"\endhead"]
+        for c in body:
+            cells = []
+            for j in idx:
+                v = c[j] if j < len(c) else ""
                 cells.append(num(float(v), 3) if re.match(r"^-?[0-9.]+e[-+]?\d+$", v) else tex(v))
-            except ValueError:
-                cells.append(tex(v))
-        out.append(" & ".join(cells) + r" \\")
-    out += [r"\bottomrule", r"\end{longtable}"]
-    return "\n".join(out)
+            t.append(" & ".join(cells) + r" \\")
+        t += [r"\bottomrule", r"\end{longtable}"]
+        out.append("\n".join(t))
+    return "\n\n".join(out) if out else r"\emph{(no table in %s)}" % tex(path)
 
 
 def stability(build):
     built = "%s/stability.md" % build
     src = built if os.path.exists(built) else "paper/stability.md"
-    t = md_table(src, ["case", "extreme", "exit", "converged", "steps", "N drift", "wall s", "V", "E"])
+    t = md_tables(src, ["case", "extreme", "exit", "converged", "steps", "N drift", "wall s", "V", "E"])
     return (r"From \texttt{%s}%s." % (tex(src), "" if src == built else
             r" (the committed table; \texttt{make stability} regenerates it as "
             r"\texttt{build/stability.md}, which the report then uses)") + "\n{\\small\n" + t + "\n}")
