@@ -290,20 +290,24 @@ static double down_of(const page *pg, const char *t)
 
 /* One map in the square b: the scalar f on [lo, hi] in the current cmap1
  * (f NULL: none, white), arrows of u in colour col, and above it the line
- * "max |name| = ..." (the longest arrow), clear of the frame.  Returns the
- * top of that line (points). */
+ * "max |name| = ..." (the longest arrow), clear of the frame.  A field
+ * below floor everywhere (roundoff of a rigid motion) gets no arrows,
+ * which normalised to the grid would show noise as flow.  Returns the top
+ * of that line (points). */
 static double draw_map(page *pg, const snapshot *s, const double b[4], const double *f,
-                       double lo, double hi, const double *u, int col, const char *name)
+                       double lo, double hi, const double *u, int col, const char *name,
+                       double floor_u)
 {
-    double cx, cy, r;
+    double cx, cy, r, um = 0;
     map_window(pg, s, b, &cx, &cy, &r);
     if (f) plot_field_p1(s->nt, s->tri, s->x, f, lo, hi, SUBDIV);
     edge(pg, s);
-    double um = map_grid_arrows(s, u, cx, cy, r, GRID, 0, col, 0.8 * pg->scale);
+    for (int i = 0; i < s->nn; i++) um = fmax(um, hypot(u[2 * i], u[2 * i + 1]));
+    if (um > floor_u) um = map_grid_arrows(s, u, cx, cy, r, GRID, 0, col, 0.8 * pg->scale);
     page_frame(pg, "map");
     char t[160], num[64];
-    page_number(um, 2, num, sizeof num);
-    snprintf(t, sizeof t, "max |%s| = %s", name, num);
+    page_number(um > floor_u ? um : floor_u, 2, num, sizeof num);
+    snprintf(t, sizeof t, um > floor_u ? "max |%s| = %s" : "|%s| < %s: no arrows", name, num);
     plcol0(1);
     page_font(pg, FONT_SMALL);
     double w, up, down, h = page_char_height(pg), disp = (down_of(pg, t) + 1) / h;
@@ -402,17 +406,19 @@ static void draw_row(page *pg, const panel_kind *pk, const char *label, const sn
         vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
     }
     plot_diverging();
-    double top = draw_map(pg, s, b, rn, 1 - m->d, 1 + m->d, vc, 1, "v#dc#u");
+    /* cluster-frame speeds below 10^-6 |V|: a rigid translation */
+    double top = draw_map(pg, s, b, rn, 1 - m->d, 1 + m->d, vc, 1, "v#dc#u", 1e-6 * fabs(s->V));
     if (m->second) {
         b[0] += msz + gap;
         b[1] += msz + gap;
         if (m->second == 3) {
-            top = fmax(top, draw_map(pg, s, b, NULL, 0, 0, s->v0, 1, "v#d0#u"));
+            top = fmax(top, draw_map(pg, s, b, NULL, 0, 0, s->v0, 1, "v#d0#u", 0));
         } else {
             double *g = second_field(s, m->second);
             plot_viridis();
             plscol0(COL_FRIC, 30, 80, 255);
-            top = fmax(top, draw_map(pg, s, b, g, m->clo, m->chi, s->f_fr, COL_FRIC, "f#dfr#u"));
+            top = fmax(top, draw_map(pg, s, b, g, m->clo, m->chi, s->f_fr, COL_FRIC, "f#dfr#u",
+                                     0));
             free(g);
         }
     }
