@@ -52,9 +52,10 @@ static void make_ticks(const axis *a, int nint, ticks *t)
 static void axis_label(const axis *a, const ticks *t, char *buf, size_t n)
 {
     const char *u = a->unit ? a->unit : "";
+    int simple = !strpbrk(u, " /"); /* one symbol: no parentheses */
     if (t->p && *u) snprintf(buf, n, "%s / (10#u%d#d %s)", a->sym, t->p, u);
     else if (t->p) snprintf(buf, n, "%s / 10#u%d#d", a->sym, t->p);
-    else if (*u) snprintf(buf, n, "%s / (%s)", a->sym, u);
+    else if (*u) snprintf(buf, n, simple ? "%s / %s" : "%s / (%s)", a->sym, u);
     else snprintf(buf, n, "%s", a->sym);
 }
 

@@ -591,8 +591,10 @@ int main(int argc, char **argv)
     for (int k = 0; k < 2; k++) {
         snprintf(tmp, sizeof tmp, "%s.tmp", outs[k]);
         if (render(pk, f, argv[2], devs[k], tmp, k ? NULL : bf, show)) {
-            fprintf(stderr, "ffplot: %s: cannot write\n", boxes);
-            return 3;
+            fprintf(stderr, "ffplot: %s.tmp: cannot write\n", boxes); /* only the record fails */
+            remove(tmp);
+            remove(btmp);
+            return 6;
         }
         if (rename(tmp, outs[k])) { perror(outs[k]); return 3; }
     }
