@@ -164,7 +164,7 @@ def run_claims(build, kind, paths):
         m = re.match(r"^(\S+)\s+(\S+)\s+(\S+)\s+(PASS|DISAGREES|FAIL.*)$", line)
         if m and m.group(1) != "claim":
             got.append(m.groups())
-    return got, r.returncode
+    return got, r.returncode, r.stderr.strip().splitlines()[:3]
 
 
 def claims_text(kind):
@@ -228,7 +228,7 @@ def figure_section(build, kind, panels, out, summary, disagree):
         p, _ = choose(build, e, panels)
         if p:
             extra.append(p)
-    got, rc = run_claims(build, kind, [path] + extra)
+    got, rc, err = run_claims(build, kind, [path] + extra)
     npass = sum(1 for g in got if g[3] == "PASS")
     ndis = sum(1 for g in got if g[3] == "DISAGREES")
     nfail = len(got) - npass - ndis
@@ -249,6 +249,9 @@ def figure_section(build, kind, panels, out, summary, disagree):
              " with " + ", ".join(r"\texttt{%s}" % tex(os.path.basename(p)) for p in extra)
              if extra else "", npass, ndis, ", %d FAIL" % nfail if nfail else ""),
          r"{\small", claims_table(kind, got), r"}"]
+    if not got:  # the program could not judge this panel: say why
+        s.append(r"\emph{The claims program gave no verdict (exit status %d): %s}" % (
+            rc, tex(" ".join(err)) or "no message"))
     return "\n".join(s)
 
 
@@ -287,9 +290,16 @@ def summary_table(summary):
     return "\n".join(out), tot
 
 
-def open_choices(build):
-    """Panels measuring the choices the paper leaves open, where built."""
-    parts = []
+def open_choices(build, out):
+    """Panels measuring the choices the paper leaves open, where built (the
+    band-width panel also drawn)."""
+    parts, fig = [], ""
+    band = "%s/fig2c_band.h5" % build
+    if os.path.exists(band):
+        pdf = render(build, "fig2c_band", band, out)
+        fig = (r"\begin{figure}[!ht]\centering\includegraphics{%s}\caption{Patterned "
+               r"friction against the width of the peripheral band "
+               r"(\texttt{fig2c\_band.h5}).}\end{figure}" % os.path.relpath(pdf, out + "/.."))
     for name in OPEN_PANELS:
         p = "%s/%s.h5" % (build, name)
         if not os.path.exists(p):
@@ -301,7 +311,7 @@ def open_choices(build):
         cells = "; ".join(r"%s: $E_{\max}=$%s, $V$ up to %s" % (r["label"], num(r["Emax"], 3),
                                                                num(r["Vext"], 2)) for r in rows)
         parts.append(r"\item \texttt{%s} (%s): %s.\par" % (tex(name), PARAM.get(name, ""), cells))
-    return "\\begin{itemize}\n" + "\n".join(parts) + "\n\\end{itemize}"
+    return fig + "\\begin{itemize}\n" + "\n".join(parts) + "\n\\end{itemize}"
 
 
 def md_tables(path, keep):
@@ -420,7 +430,7 @@ def main():
     write("%s/disagrees.tex" % out, disagreements(disagree))
     st, tot = summary_table(summary)
     write("%s/summary.tex" % out, st)
-    write("%s/open.tex" % out, open_choices(build))
+    write("%s/open.tex" % out, open_choices(build, out))
     write("%s/stability.tex" % out, stability(build))
     write("%s/convergence.tex" % out, convergence(build))
     ct, total = cost(build, panels)
