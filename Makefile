@@ -143,7 +143,7 @@ movie-stills:
 	@mkdir -p movies/stills
 	@for m in $(MOVIES); do cp $(BUILD)/movies/$$m/$$m.png movies/stills/; done
 
-MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/map.c figures/panel.c figures/plot.c \
+MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/map.c figures/page.c figures/panel.c figures/plot.c \
              figures/ppm.c figures/sample.c figures/vtk.c
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@

@@ -38,6 +38,7 @@
 #include "movie.h"
 #include "plot.h"
 #include "map.h"
+#include "page.h"
 #include "ppm.h"
 #include "vtk.h"
 
@@ -124,12 +125,17 @@ static void heading(const movie_kind *mk, const movie *m, int k, const snapshot 
     plptex(0.015, 0.955, 1, 0, 0, mk->title);
     plschr(0, 0.85);
     plptex(0.985, 0.955, 1, 0, 1.0, line);
+    char v[64], e[64], p[64]; /* numbers as 1.8x10^-3 (page.c) */
+    page_number(s->V, 4, v, sizeof v);
+    page_number(s->E, 4, e, sizeof e);
     if (mk->transient)
-        snprintf(line, sizeof line, "t = %.1f #gm/k      V = %.4e R#d0#uk/#gm      "
-                 "#fiE#fn = %.3e", s->t, s->V, s->E);
-    else
-        snprintf(line, sizeof line, "%s = %.3g      V = %.3e R#d0#uk/#gm      "
-                 "#fiE#fn = %.3e", mk->sym, s->value, s->V, s->E);
+        snprintf(line, sizeof line, "t = %.1f #gm/k      V = %s R#d0#uk/#gm      "
+                 "#fiE#fn = %s", s->t, v, e);
+    else {
+        page_number(s->value, 3, p, sizeof p);
+        snprintf(line, sizeof line, "%s = %s      V = %s R#d0#uk/#gm      "
+                 "#fiE#fn = %s", mk->sym, p, v, e);
+    }
     plschr(0, 0.9);
     plptex(0.015, 0.905, 1, 0, 0, line);
     snprintf(line, sizeof line, "frame %d of %d", k + 1, m->n);
@@ -177,7 +183,9 @@ static void panel_density(const movie *m, const snapshot *s, const double *vc,
     edge(s);
     double vmax = grid_arrows(s, vc, cx, cy, half, COL_FG);
     char t[128];
-    snprintf(t, sizeof t, "arrows: max |v - V e#dy#u| = %.2e", vmax);
+    char num[64];
+    page_number(vmax, 3, num, sizeof num);
+    snprintf(t, sizeof t, "arrows: max |v - V e#dy#u| = %s", num);
     plcol0(COL_FG);
     plschr(0, 0.75);
     plmtex("t", 2.3, 0.5, 0.5, "density, cluster-frame velocity");
@@ -198,7 +206,9 @@ static void panel_map(const snapshot *s, const double *f, double lo, double hi,
     edge(s);
     double umax = grid_arrows(s, u, cx, cy, half, col);
     char t[160];
-    snprintf(t, sizeof t, "arrows: max %.2e", umax);
+    char num[64];
+    page_number(umax, 3, num, sizeof num);
+    snprintf(t, sizeof t, "arrows: max %s", num);
     plcol0(COL_FG);
     plschr(0, 0.75);
     plmtex("t", 2.3, 0.5, 0.5, what);
