@@ -107,7 +107,7 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
 FFPLOT_SRC := figures/ffplot.c figures/axes.c figures/map.c figures/page.c figures/panel.c \
-              figures/plot.c figures/sample.c
+              figures/plot.c figures/sample.c figures/workprec.c
 $(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
 	    $(LDLIBS) -lplplot -o $@
@@ -237,13 +237,13 @@ readings: deps $(foreach r,$(READINGS),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 	@for r in $(READINGS); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
 
 # Work-precision diagram, and the benchmark (see README).
-$(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffconv.c figures/plot.c \
-	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
+$(BUILD)/ffconv: figures/ffconv.c $(BUILD)/libff.a
+	$(CC) $(ALL_CFLAGS) -Ifigures figures/ffconv.c $(BUILD)/libff.a $(LDLIBS) -o $@
 
-convergence: deps $(BUILD)/ffconv
+convergence: deps $(BUILD)/ffconv $(BUILD)/ffplot
 	@mkdir -p $(BUILD)/figures
 	$(BUILD)/ffconv convergence params/convergence.ini $(BUILD)/figures/convergence
+	$(BUILD)/ffplot convergence $(BUILD)/figures/convergence.h5 $(BUILD)/figures/convergence
 
 bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	$(BUILD)/ffconv bench params/convergence.ini

@@ -95,7 +95,18 @@ void axes_draw(page *pg, double x0, double x1, double y0, double y1, const axis 
     }
     if (y->labels) {
         for (int i = 0; i < ty.n; i++) {
-            page_mtex(pg, "lv", 0.5, (ty.at[i] - y->lo) / (y->hi - y->lo), 1.0, ty.text[i]);
+            /* a number at the corner that would touch the x axis's first
+             * number is left out (the other one marks the corner) */
+            double pos = (ty.at[i] - y->lo) / (y->hi - y->lo), b[4], c[4];
+            page_mtex_box(pg, "lv", 0.5, pos, 1.0, ty.text[i], b);
+            int clash = 0;
+            for (int j = 0; x->labels && j < tx.n && !clash; j++) {
+                page_mtex_box(pg, "b", dx, (tx.at[j] - x->lo) / (x->hi - x->lo), 0.5,
+                              tx.text[j], c);
+                clash = b[0] < c[2] && c[0] < b[2] && b[1] < c[3] && c[1] < b[3];
+            }
+            if (clash) continue;
+            page_mtex(pg, "lv", 0.5, pos, 1.0, ty.text[i]);
             page_text_extent(pg, ty.text[i], &w, &up, &down);
             wmax = fmax(wmax, w);
         }

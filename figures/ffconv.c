@@ -1,7 +1,8 @@
 /* ffconv: error against run time, and the benchmark.
  *
  *   ffconv convergence SCENE.ini OUTBASE   levels 0..4 at zeta = 0.01, 1,
- *                                          100: OUTBASE.h5, .pdf, .png
+ *                                          100: OUTBASE.h5 (the diagram:
+ *                                          ffplot convergence)
  *   ffconv bench SCENE.ini                 the three scenes at level 4
  *
  * Level l refines mesh and steady tolerance together: h = 0.16 / 2^(l/4),
@@ -13,7 +14,6 @@
 #include <hdf5.h>
 #include <hdf5_hl.h>
 #include <math.h>
-#include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,7 +22,6 @@
 #include "ff_scene.h"
 #include "ff_sim.h"
 #include "ff_steady.h"
-#include "plot.h"
 
 #define NL 5
 #define NZ 3
@@ -141,46 +140,7 @@ static int convergence(const char *path, const char *out)
     }
     H5Fclose(f);
     if (rename(tmp, h5)) { perror(h5); return 1; }
-    /* work-precision plot: errors of the levels below the finest */
-    const char *devs[2] = {"pdfcairo", "pngcairo"}, *ext[2] = {"pdf", "png"};
-    for (int k = 0; k < 2; k++) {
-        char file[512], ftmp[540];
-        snprintf(file, sizeof file, "%s.%s", out, ext[k]);
-        snprintf(ftmp, sizeof ftmp, "%s.tmp", file);
-        plot_open(devs[k], ftmp, 900, 650, NULL);
-        plschr(0, 0.8);
-        double wlo = 1e300, whi = 0, elo = 1e300, ehi = 0;
-        for (int z = 0; z < NZ; z++)
-            for (int l = 0; l < NL - 1; l++) {
-                wlo = fmin(wlo, wall[z][l]); whi = fmax(whi, wall[z][l]);
-                double e = fmin(ev[z][l], ee[z][l]), E2 = fmax(ev[z][l], ee[z][l]);
-                if (e > 0) elo = fmin(elo, e);
-                ehi = fmax(ehi, E2);
-            }
-        plot_axes(0.12, 0.95, 0.12, 0.92, floor(log10(wlo)), ceil(log10(whi)),
-                  floor(log10(elo)), ceil(log10(ehi)), 1, 1, "wall time per steady state (s)",
-                  "relative error vs finest level", "nu = 0.2, alpha = 1: V (solid), E (dashed)");
-        static const int rgb[NZ][3] = {{30, 100, 200}, {20, 150, 60}, {200, 40, 40}};
-        for (int z = 0; z < NZ; z++) {
-            PLFLT x[NL], yv[NL], ye[NL];
-            for (int l = 0; l < NL - 1; l++) {
-                x[l] = log10(wall[z][l]);
-                yv[l] = log10(fmax(ev[z][l], 1e-16));
-                ye[l] = log10(fmax(ee[z][l], 1e-16));
-            }
-            plscol0(2 + z, rgb[z][0], rgb[z][1], rgb[z][2]);
-            plcol0(2 + z);
-            plwidth(2);
-            pllsty(1); plline(NL - 1, x, yv); plpoin(NL - 1, x, yv, 17);
-            pllsty(2); plline(NL - 1, x, ye); plpoin(NL - 1, x, ye, 17);
-            pllsty(1);
-            char lab[32];
-            snprintf(lab, sizeof lab, "#gz = %g", zetas[z]);
-            plptex(x[0], yv[0] + 0.15, 1, 0, 0, lab);
-        }
-        plot_close();
-        if (rename(ftmp, file)) { perror(file); return 1; }
-    }
+    /* the diagram: ffplot convergence OUT.h5 OUT (workprec.c; make convergence) */
     return 0;
 }
 

@@ -4,6 +4,8 @@
  *   ffplot KIND PANEL.h5 OUTBASE [--boxes FILE]
  *                                     -> OUTBASE.pdf, OUTBASE.png; FILE: the
  *                                        text and frame boxes (page.h)
+ *   ffplot convergence STUDY.h5 OUTBASE [--boxes FILE]
+ *                                     the work-precision diagram (workprec.c)
  *   ffplot stats PANEL.h5             cost and error estimates per curve
  *
  * Every kind: E (log) and signed V (linear) against the swept parameter,
@@ -35,6 +37,7 @@
 #include "page.h"
 #include "panel.h"
 #include "plot.h"
+#include "workprec.h"
 
 /* What distinguishes the panels: the swept parameter and the maps. */
 typedef struct {
@@ -549,9 +552,39 @@ static int stats(const char *file)
     return 0;
 }
 
+/* ffplot convergence STUDY.h5 OUTBASE [--boxes FILE]: the work-precision
+ * diagram (workprec.c) as PDF and PNG. */
+static int convergence(int argc, char **argv)
+{
+    const char *boxes = NULL;
+    int show = 0;
+    for (int a = 4; a < argc; a++) {
+        if (!strcmp(argv[a], "--boxes") && a + 1 < argc) boxes = argv[++a];
+        else if (!strcmp(argv[a], "--show-boxes")) show = 1;
+        else { fprintf(stderr, "ffplot convergence: unknown option %s\n", argv[a]); return 2; }
+    }
+    char out[512], tmp[540], btmp[540];
+    const char *devs[2] = {"pdfcairo", "pngcairo"}, *ext[2] = {"pdf", "png"};
+    FILE *bf = NULL;
+    if (boxes) {
+        snprintf(btmp, sizeof btmp, "%s.tmp", boxes);
+        if (!(bf = fopen(btmp, "w"))) { perror(btmp); return 6; }
+    }
+    for (int k = 0; k < 2; k++) {
+        snprintf(out, sizeof out, "%s.%s", argv[3], ext[k]);
+        snprintf(tmp, sizeof tmp, "%s.tmp", out);
+        int rc = workprec_render(argv[2], devs[k], tmp, k ? NULL : bf, show);
+        if (rc) { remove(tmp); if (bf) remove(btmp); return rc; }
+        if (rename(tmp, out)) { perror(out); return 6; }
+    }
+    if (bf && (fclose(bf) || rename(btmp, boxes))) { perror(boxes); return 6; }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 3 && !strcmp(argv[1], "stats")) return stats(argv[2]);
+    if (argc >= 4 && !strcmp(argv[1], "convergence")) return convergence(argc, argv);
     const panel_kind *pk = NULL;
     const char *boxes = NULL;
     int show = 0, ok = argc >= 4;
@@ -564,6 +597,7 @@ int main(int argc, char **argv)
         if (!strcmp(argv[1], kinds[k].name)) pk = &kinds[k];
     if (!pk) {
         fprintf(stderr, "usage: ffplot KIND PANEL.h5 OUTBASE [--boxes FILE] [--show-boxes]\n"
+                        "       ffplot convergence STUDY.h5 OUTBASE [--boxes FILE]\n"
                         "       ffplot stats PANEL.h5\n"
                         "  KIND: fig2a fig2b fig2c fig2c_band fig3a fig3b eos\n");
         return 2;

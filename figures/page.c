@@ -175,10 +175,10 @@ static void box_at(const page *pg, double x, double y, double just, int vertical
     }
 }
 
-void page_mtex(page *pg, const char *side, double disp, double pos, double just,
-               const char *text)
+void page_mtex_box(const page *pg, const char *side, double disp, double pos, double just,
+                   const char *text, double b[4])
 {
-    double x0, x1, y0, y1, h = page_char_height(pg), b[4];
+    double x0, x1, y0, y1, h = page_char_height(pg);
     viewport_pt(pg, &x0, &x1, &y0, &y1);
     /* PLplot puts the reference line of text parallel to an edge at disp
      * character heights outside it; horizontal text on a vertical edge
@@ -191,6 +191,13 @@ void page_mtex(page *pg, const char *side, double disp, double pos, double just,
     else { /* "r": PLplot writes it reading upwards too, its top towards -x */
         box_at(pg, x1 + disp * h, y0 + pos * (y1 - y0), just, 1, text, b);
     }
+}
+
+void page_mtex(page *pg, const char *side, double disp, double pos, double just,
+               const char *text)
+{
+    double b[4];
+    page_mtex_box(pg, side, disp, pos, just, text, b);
     plmtex(side, disp, pos, just, text);
     record(pg, 'T', b[0], b[1], b[2], b[3], text);
 }

@@ -65,6 +65,9 @@ void page_frame(page *pg, const char *what);
  * left, 0.5 centre, 1 right), recorded. */
 void page_mtex(page *pg, const char *side, double disp, double pos, double just,
                const char *text);
+/* The box page_mtex would record (x0, y0, x1, y1), nothing drawn. */
+void page_mtex_box(const page *pg, const char *side, double disp, double pos, double just,
+                   const char *text, double b[4]);
 /* Horizontal text at page point (x, y) (points; y the middle of a
  * capital), justified by just, recorded. */
 void page_text(page *pg, double x, double y, double just, const char *text);

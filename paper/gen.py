@@ -358,14 +358,17 @@ def stability(build):
             r"\texttt{build/stability.md}, which the report then uses)") + "\n{\\small\n" + t + "\n}")
 
 
-def convergence(build):
+def convergence(build, outdir):
     p = "%s/figures/convergence.h5" % build
     if not os.path.exists(p):
         return (r"\emph{The work-precision study was not run for this build (\texttt{make "
                 r"convergence} writes \texttt{build/figures/convergence.h5} and the diagram; "
                 r"about ten minutes on two cores).}")
-    out = [r"\begin{center}\includegraphics[width=0.6\linewidth]{%s}\end{center}" %
-           os.path.abspath("%s/figures/convergence.pdf" % build),
+    os.makedirs(outdir + "/fig", exist_ok=True)
+    subprocess.run(["%s/ffplot" % build, "convergence", p, outdir + "/fig/convergence"],
+                   check=True)
+    out = [r"\begin{center}\includegraphics{%s}\end{center}" %
+           os.path.relpath(outdir + "/fig/convergence.pdf", outdir + "/.."),
            r"{\small\begin{longtable}{rrrrrr}", r"\toprule",
            r"$\zeta$ & level & nodes & wall s & $|V-V_{\rm fine}|/|V_{\rm fine}|$ & "
            r"$|E-E_{\rm fine}|/E_{\rm fine}$ \\", r"\midrule", r"\endhead"]
@@ -432,7 +435,7 @@ def main():
     write("%s/summary.tex" % out, st)
     write("%s/open.tex" % out, open_choices(build, out))
     write("%s/stability.tex" % out, stability(build))
-    write("%s/convergence.tex" % out, convergence(build))
+    write("%s/convergence.tex" % out, convergence(build, out))
     ct, total = cost(build, panels)
     write("%s/cost.tex" % out, ct)
     write("%s/stills.tex" % out, stills())

@@ -5,7 +5,8 @@
 # and its record of text and frame boxes (ffplot --boxes, figures/page.h)
 # must show no text overlapping another text or a frame and nothing off
 # the page (tests/boxes.awk).  fig2c_band has no fixture of its own: it is
-# drawn from the EoS fixture (the same curves-only layout, a linear axis).
+# drawn from the EoS fixture (the same curves-only layout, a linear axis);
+# the work-precision diagram from tests/data/convergence.h5.
 #   sh tests/figures.sh BUILD
 set -u
 build=${1:-build}
@@ -36,5 +37,12 @@ for spec in fig2a:fig2a fig2b:fig2b fig2c:fig2c fig3a:fig3a fig3b:fig3b eos:eos 
         fail=1
     fi
 done
+# the work-precision diagram, from a layout-only stand-in of the study
+if "$build/ffplot" convergence tests/data/convergence.h5 "$out/convergence" \
+        --boxes "$out/convergence.boxes" && awk -f tests/boxes.awk "$out/convergence.boxes"; then
+    echo "figures: convergence: $(grep -c '^T' "$out/convergence.boxes") text boxes, no overlap, all on the page"
+else
+    echo "figures: convergence: failed"; fail=1
+fi
 [ $fail = 0 ] && echo "figures: layout OK" || echo "figures: layout FAILED"
 exit $fail

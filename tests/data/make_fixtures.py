@@ -5,7 +5,9 @@ snapshot groups are named snap_KKKK, the current layout (solver/ff_names.h).
 
     /usr/bin/python3 tests/data/make_fixtures.py BUILD_DIR OUT_DIR
 
-reads BUILD_DIR/ci_KIND.h5 for each figure kind and writes OUT_DIR/KIND.h5."""
+reads BUILD_DIR/ci_KIND.h5 for each figure kind and writes OUT_DIR/KIND.h5,
+and OUT_DIR/convergence.h5, a layout-only stand-in for the work-precision
+study (convergence_fixture)."""
 import os
 import re
 import subprocess
@@ -82,7 +84,28 @@ def reduce(src_path, dst_path, fields):
     os.replace(dst_path + ".tmp2", dst_path)
 
 
+def convergence_fixture(path):
+    """A layout fixture for the work-precision diagram (ffplot
+    convergence), NOT a result: the layout of ffconv's OUT.h5 with wall
+    times and errors of the magnitudes README.md reports (levels 0, 2, 3;
+    level 1 between them; the finest level has error 0)."""
+    rows = {0.01: ([2.0, 3.0, 5.0, 10.0, 20.0], [5.3e-4, 5.0e-4, 4.7e-4, 3.9e-4, 0],
+                   [1.1e-2, 5.0e-3, 2.3e-3, 9.0e-4, 0]),
+            1.0: ([1.5, 2.5, 4.0, 8.0, 16.0], [1.4e-3, 5.0e-4, 2.0e-4, 3.6e-4, 0],
+                  [1.1e-2, 5.0e-3, 2.5e-3, 8.4e-4, 0]),
+            100.0: ([3.0, 5.0, 9.0, 25.0, 48.0], [2.1e-2, 1.1e-2, 6.1e-3, 2.3e-3, 0],
+                    [4.5e-2, 2.8e-2, 1.7e-2, 1.3e-3, 0])}
+    with h5py.File(path + ".tmp", "w", libver="latest") as f:
+        for z, (wall, ev, ee) in rows.items():
+            g = f.create_group("zeta_%g" % z)
+            g["wall"], g["err_V"], g["err_E"] = wall, ev, ee
+            g["nodes"] = [436, 600, 762, 1042, 1398]
+            g["V"] = g["E"] = np.zeros(5)
+    os.replace(path + ".tmp", path)
+
+
 if __name__ == "__main__":
     build, out = sys.argv[1], sys.argv[2]
     for kind, fields in KINDS.items():
         reduce("%s/ci_%s.h5" % (build, kind), "%s/%s.h5" % (out, kind), fields)
+    convergence_fixture("%s/convergence.h5" % out)
