@@ -107,7 +107,7 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
 FFPLOT_SRC := figures/ffplot.c figures/axes.c figures/map.c figures/page.c figures/panel.c \
-              figures/plot.c figures/sample.c figures/workprec.c
+              figures/plot.c figures/sample.c figures/snapmaps.c figures/workprec.c
 $(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
 	    $(LDLIBS) -lplplot -o $@
