@@ -308,7 +308,7 @@ PANELS ?= full
 CLAIM_PROGS := $(foreach k,fig2a fig2b fig2c fig3a fig3b eos,$(BUILD)/claims_$(k))
 paper-deps:
 	@sh tests/deps.sh $(PAPER_PKGS)
-paper: paper-deps $(BUILD)/ffplot $(CLAIM_PROGS)
+paper: deps paper-deps $(BUILD)/ffplot $(CLAIM_PROGS)
 	@mkdir -p $(BUILD)/paper/pages
 	/usr/bin/python3 paper/gen.py $(BUILD) $(PANELS) $(BUILD)/paper/gen
 	cp paper/reproduction.tex $(BUILD)/paper/reproduction.tex
