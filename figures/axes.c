@@ -152,17 +152,24 @@ void axes_colorbar(page *pg, double x0, double x1, double y0, double y1, double 
 double axes_legend(page *pg, double x0, double y1, double colw, int ncol, int n,
                    const legend_entry *e)
 {
-    double P = pg->text_pt, row = 1.35 * P, sample = 2.2 * P;
+    /* rows as tall as the tallest entry (sub- and superscripts included) */
+    double P = pg->text_pt, sample = 2.2 * P, up = 0, down = 0, w, u, d;
+    for (int k = 0; k < n; k++) {
+        page_text_extent(pg, e[k].text, &w, &u, &d);
+        up = fmax(up, u);
+        down = fmax(down, d);
+    }
+    double row = up + down + 0.1 * P, pad = 0.15 * P;
     int rows = (n + ncol - 1) / ncol;
-    double hgt = rows * row + 0.4 * P;
+    double hgt = rows * row + 2 * pad;
     pg->group = 1;
     page_viewport(pg, x0, x0 + ncol * colw, y1 - hgt, y1);
     page_frame(pg, "legend");
-    plwind(0, pg->w, 0, pg->h); /* world = page points for the samples */
     for (int k = 0; k < n; k++) {
-        double x = x0 + (k / rows) * colw + 0.3 * P, y = y1 - 0.2 * P - (k % rows + 0.5) * row;
+        double x = x0 + (k / rows) * colw + 0.3 * P;
+        double y = y1 - pad - (k % rows) * row - up; /* the entry's reference line */
         plvpor(0, 1, 0, 1);
-        plwind(0, pg->w, 0, pg->h);
+        plwind(0, pg->w, 0, pg->h); /* world = page points for the samples */
         plcol0(e[k].col);
         page_width(pg, e[k].width);
         if (e[k].style) {

@@ -393,7 +393,7 @@ def cost(build, panels):
         p = "%s/%s.h5" % (build, n)
         try:
             rows = panel_stats(p)
-        except (KeyError, OSError):
+        except (KeyError, OSError, TypeError, ValueError, AttributeError):
             continue  # not a sweep panel (a movie run, a checkpoint)
         w = sum(r["wall"] for r in rows)
         total += w

@@ -1,7 +1,7 @@
 # Check a box record of ffplot (figures/page.h): every box on the page, no
 # two text boxes overlapping, no text box inside or across a frame unless
-# both belong to the same group (a legend's entries in its box), no two
-# frames overlapping.  Prints each fault; exit status 1 if any.
+# both belong to the same group (a legend's entries in its box), and then
+# wholly inside it, no two frames overlapping.  Prints each fault; exit status 1 if any.
 # Boxes touching along an edge (overlap < TOL points) do not count.
 BEGIN { TOL = 0.05; bad = 0; n = 0 }
 $1 == "P" { W = $5; H = $6; next }
@@ -19,6 +19,16 @@ END {
         if (x0[a] < -TOL || y0[a] < -TOL || x1[a] > W + TOL || y1[a] > H + TOL) {
             printf "%s: off the page: %s %s [%g %g %g %g]\n", FILENAME, k[a], what[a], x0[a], y0[a], x1[a], y1[a]
             bad = 1
+        }
+        if (k[a] == "T" && g[a] != 0) { # inside its group's frame
+            inside = 0
+            for (b = 1; b <= n; b++)
+                if (k[b] == "F" && g[b] == g[a] && x0[a] >= x0[b] - TOL && x1[a] <= x1[b] + TOL &&
+                    y0[a] >= y0[b] - TOL && y1[a] <= y1[b] + TOL) inside = 1
+            if (!inside) {
+                printf "%s: outside its frame: %s [%g %g %g %g]\n", FILENAME, what[a], x0[a], y0[a], x1[a], y1[a]
+                bad = 1
+            }
         }
         for (b = a + 1; b <= n; b++) {
             if (!overlap(a, b)) continue
