@@ -6,6 +6,8 @@
  *                                        text and frame boxes (page.h)
  *   ffplot convergence STUDY.h5 OUTBASE [--boxes FILE]
  *                                     the work-precision diagram (workprec.c)
+ *   ffplot ink KIND PANEL.h5          check that the drawn text lies in the
+ *                                     recorded boxes (ink())
  *   ffplot stats PANEL.h5             cost and error estimates per curve
  *
  * Every kind: E (log) and signed V (linear) against the swept parameter,
@@ -256,8 +258,19 @@ static double draw_legend(page *pg, const panel_kind *pk, const curve *cs, int n
     return axes_legend(pg, x0, y1, colw, ncol, n, e);
 }
 
-static int render(const panel_kind *pk, hid_t f, const char *file, const char *dev,
-                  const char *out, FILE *boxes, int show)
+/* How a page is drawn: to a file (dev, out) or into memory (mem, cap
+ * bytes; its pixel size returned in wpx, hpx), with the box record, the
+ * outlines of the boxes, without its text. */
+typedef struct {
+    const char *dev, *out;
+    unsigned char *mem;
+    size_t cap;
+    int wpx, hpx;
+    FILE *boxes;
+    int show, no_text;
+} render_opts;
+
+static int render(const panel_kind *pk, hid_t f, const char *file, render_opts *o)
 {
     static curve cs[MAXC];
     int nc = panel_curves(f, file, cs);
@@ -284,8 +297,14 @@ static int render(const panel_kind *pk, hid_t f, const char *file, const char *d
     double colw = nm == 1 ? fmax(msz, 112) : msz;
     double right = ns ? nm * colw + (nm - 1) * gap + 22 : 0;
     page pg;
-    page_open(&pg, dev, out, W / 72, H / 72, 200, boxes);
-    pg.show = show;
+    if (!o->mem) page_open(&pg, o->dev, o->out, W / 72, H / 72, 200, o->boxes);
+    else if (page_open_mem(&pg, W / 72, H / 72, 200, o->mem, o->cap, &o->wpx, &o->hpx,
+                           o->boxes)) {
+        fprintf(stderr, "ffplot: the page does not fit the ink check's buffer\n");
+        exit(3);
+    }
+    pg.show = o->show;
+    pg.no_text = o->no_text;
     plscmap0n(COL_CURVE + MAXC + 1);
     plscol0(0, 255, 255, 255);
     plscol0(1, 0, 0, 0);
@@ -361,6 +380,62 @@ static int stats(const char *file)
     return 0;
 }
 
+/* ffplot ink KIND PANEL.h5: the page drawn in memory twice, with and
+ * without its text; every pixel that differs is text ink, and must lie in
+ * a recorded text box (within 0.5 pt): the estimated boxes the layout
+ * check relies on hold the text actually drawn.  Prints the count of ink
+ * pixels and of those outside every box; exit 1 if any is outside. */
+static int ink(const panel_kind *pk, const char *file)
+{
+    size_t cap = (size_t)1600 * 1000 * 3; /* 8 x 5 in at 200 dpi */
+    unsigned char *a = malloc(cap), *b = malloc(cap);
+    FILE *bx = tmpfile();
+    if (!a || !b || !bx) { fprintf(stderr, "ffplot: out of memory\n"); return 3; }
+    hid_t f = panel_open(file);
+    render_opts with = {NULL, NULL, a, cap, 0, 0, bx, 0, 0};
+    render_opts without = {NULL, NULL, b, cap, 0, 0, NULL, 0, 1};
+    if (render(pk, f, file, &with) || render(pk, f, file, &without)) return 3;
+    H5Fclose(f);
+    /* the text boxes, points from the lower left */
+    static double box[4096][4];
+    int nb = 0;
+    double W = 0, H = 0;
+    char line[1024];
+    rewind(bx);
+    while (fgets(line, sizeof line, bx)) {
+        char k;
+        int g;
+        double q[4];
+        if (sscanf(line, "%c %d %lf %lf %lf %lf", &k, &g, &q[0], &q[1], &q[2], &q[3]) != 6) continue;
+        if (k == 'P') { W = q[2]; H = q[3]; }
+        if (k == 'T' && nb < 4096) memcpy(box[nb++], q, sizeof q);
+    }
+    fclose(bx);
+    double sc = with.wpx / W, tol = 0.5;
+    long inked = 0, outside = 0;
+    double worst[2] = {0, 0};
+    for (int j = 0; j < with.hpx; j++)
+        for (int i = 0; i < with.wpx; i++) {
+            const unsigned char *p = a + 3 * ((size_t)j * with.wpx + i);
+            const unsigned char *q = b + 3 * ((size_t)j * with.wpx + i);
+            int d = abs(p[0] - q[0]) + abs(p[1] - q[1]) + abs(p[2] - q[2]);
+            if (d < 96) continue; /* faint anti-aliasing fringes do not count */
+            inked++;
+            double x = (i + 0.5) / sc, y = H - (j + 0.5) / sc;
+            int in = 0;
+            for (int k = 0; k < nb && !in; k++)
+                in = x >= box[k][0] - tol && x <= box[k][2] + tol && y >= box[k][1] - tol &&
+                     y <= box[k][3] + tol;
+            if (!in && outside++ == 0) { worst[0] = x; worst[1] = y; }
+        }
+    printf("ink %s: %ld text pixels, %ld outside the text boxes", pk->name, inked, outside);
+    if (outside) printf(" (first at %.1f, %.1f pt)", worst[0], worst[1]);
+    printf("\n");
+    free(a);
+    free(b);
+    return outside ? 1 : 0;
+}
+
 /* ffplot convergence STUDY.h5 OUTBASE [--boxes FILE]: the work-precision
  * diagram (workprec.c) as PDF and PNG. */
 static int convergence(int argc, char **argv)
@@ -394,6 +469,9 @@ int main(int argc, char **argv)
 {
     if (argc == 3 && !strcmp(argv[1], "stats")) return stats(argv[2]);
     if (argc >= 4 && !strcmp(argv[1], "convergence")) return convergence(argc, argv);
+    if (argc == 4 && !strcmp(argv[1], "ink"))
+        for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
+            if (!strcmp(argv[2], kinds[k].name)) return ink(&kinds[k], argv[3]);
     const panel_kind *pk = NULL;
     const char *boxes = NULL;
     int show = 0, ok = argc >= 4;
@@ -407,6 +485,7 @@ int main(int argc, char **argv)
     if (!pk) {
         fprintf(stderr, "usage: ffplot KIND PANEL.h5 OUTBASE [--boxes FILE] [--show-boxes]\n"
                         "       ffplot convergence STUDY.h5 OUTBASE [--boxes FILE]\n"
+                        "       ffplot ink KIND PANEL.h5   (text ink inside its boxes)\n"
                         "       ffplot stats PANEL.h5\n"
                         "  KIND: fig2a fig2b fig2c fig2c_band fig3a fig3b eos\n");
         return 2;
@@ -433,7 +512,8 @@ int main(int argc, char **argv)
     }
     for (int k = 0; k < 2; k++) {
         snprintf(tmp, sizeof tmp, "%s.tmp", outs[k]);
-        if (render(pk, f, argv[2], devs[k], tmp, k ? NULL : bf, show)) {
+        render_opts o = {devs[k], tmp, NULL, 0, 0, 0, k ? NULL : bf, show, 0};
+        if (render(pk, f, argv[2], &o)) {
             fprintf(stderr, "ffplot: %s.tmp: cannot write\n", boxes); /* only the record fails */
             remove(tmp);
             remove(btmp);

@@ -25,27 +25,48 @@
 /* a margin on the advance widths below (measured ink is within them) */
 #define WIDTH_MARGIN 1.05
 
-void page_open(page *pg, const char *dev, const char *file, double w_in, double h_in,
-               double dpi, FILE *boxes)
+/* the common part of page_open and page_open_mem; mem: memcairo's buffer */
+static void open_page(page *pg, const char *dev, const char *file, double w_in, double h_in,
+                      double dpi, unsigned char *mem, FILE *boxes)
 {
     memset(pg, 0, sizeof *pg);
     pg->w = 72 * w_in;
     pg->h = 72 * h_in;
     pg->scale = strcmp(dev, "pdfcairo") ? dpi / 72 : 1.0;
     pg->boxes = boxes;
+    int wpx = (int)lround(pg->w * pg->scale), hpx = (int)lround(pg->h * pg->scale);
     char geom[64];
-    snprintf(geom, sizeof geom, "%dx%d", (int)lround(pg->w * pg->scale),
-             (int)lround(pg->h * pg->scale));
+    snprintf(geom, sizeof geom, "%dx%d", wpx, hpx);
     plsdev(dev);
-    plsfnam(file);
+    if (file) plsfnam(file);
     plsetopt("geometry", geom);
     plscolbg(255, 255, 255);
+    if (mem) { /* memcairo draws over the buffer's content: a white page */
+        memset(mem, 255, (size_t)wpx * (size_t)hpx * 3);
+        plsmem(wpx, hpx, mem);
+    }
     plinit();
     plfontld(1);
     pladv(0);
     plscol0(1, 0, 0, 0);
     page_font(pg, 8);
     if (boxes && fprintf(boxes, "P 0 0 0 %.2f %.2f page\n", pg->w, pg->h) < 0) pg->failed = 1;
+}
+
+void page_open(page *pg, const char *dev, const char *file, double w_in, double h_in,
+               double dpi, FILE *boxes)
+{
+    open_page(pg, dev, file, w_in, h_in, dpi, NULL, boxes);
+}
+
+int page_open_mem(page *pg, double w_in, double h_in, double dpi, unsigned char *mem,
+                  size_t cap, int *wpx, int *hpx, FILE *boxes)
+{
+    *wpx = (int)lround(72 * w_in * dpi / 72);
+    *hpx = (int)lround(72 * h_in * dpi / 72);
+    if ((size_t)*wpx * (size_t)*hpx * 3 > cap) return -1;
+    open_page(pg, "memcairo", NULL, w_in, h_in, dpi, mem, boxes);
+    return 0;
 }
 
 int page_close(page *pg)
@@ -198,7 +219,7 @@ void page_mtex(page *pg, const char *side, double disp, double pos, double just,
 {
     double b[4];
     page_mtex_box(pg, side, disp, pos, just, text, b);
-    plmtex(side, disp, pos, just, text);
+    if (!pg->no_text) plmtex(side, disp, pos, just, text);
     record(pg, 'T', b[0], b[1], b[2], b[3], text);
 }
 
@@ -212,7 +233,7 @@ void page_text(page *pg, double x, double y, double just, const char *text)
     plgvpw(&wa, &wc, &wd, &we);
     plvpor(0, 1, 0, 1);
     plwind(0, pg->w, 0, pg->h);
-    plptex(x, y, 1, 0, just, text);
+    if (!pg->no_text) plptex(x, y, 1, 0, just, text);
     if (c > a && e > d) plvpor(a, c, d, e);
     if (wc != wa && we != wd) plwind(wa, wc, wd, we); /* none set yet: leave it */
     record(pg, 'T', b[0], b[1], b[2], b[3], text);

@@ -35,6 +35,8 @@ typedef struct {
     int group;       /* group of the items drawn now (0: none)           */
     int failed;      /* a write to the record failed                     */
     int show;        /* 1: outline every recorded box (to check them)    */
+    int no_text;     /* 1: record text boxes but draw no text (the ink
+                        check: a page with and one without its text)    */
 } page;
 
 /* Open a page of w x h inches on device dev ("pdfcairo" or "pngcairo")
@@ -42,6 +44,11 @@ typedef struct {
  * receives the record.  Colour 0 white (background), 1 black. */
 void page_open(page *pg, const char *dev, const char *file, double w_in, double h_in,
                double dpi, FILE *boxes);
+/* The same page drawn into memory (PLplot's memcairo): mem holds cap
+ * bytes, RGB rows from the top, at dpi pixels per inch; the page's pixel
+ * size is *wpx x *hpx.  Returns -1 (nothing opened) when mem is too small. */
+int page_open_mem(page *pg, double w_in, double h_in, double dpi, unsigned char *mem,
+                  size_t cap, int *wpx, int *hpx, FILE *boxes);
 /* Finish the page; returns 0, or -1 when writing the record failed. */
 int page_close(page *pg);
 

@@ -4,7 +4,9 @@
 # tests/data/make_fixtures.py from the CI panels) must give a PDF and a PNG,
 # and its record of text and frame boxes (ffplot --boxes, figures/page.h)
 # must show no text overlapping another text or a frame and nothing off
-# the page (tests/boxes.awk).  fig2c_band has no fixture of its own: it is
+# the page (tests/boxes.awk), and every pixel of drawn text must lie in a
+# recorded text box (ffplot ink: the page drawn with and without its text).
+# fig2c_band has no fixture of its own: it is
 # drawn from the EoS fixture (the same curves-only layout, a linear axis);
 # the work-precision diagram from tests/data/convergence.h5.
 #   sh tests/figures.sh BUILD
@@ -36,6 +38,10 @@ for spec in fig2a:fig2a fig2b:fig2b fig2c:fig2c fig3a:fig3a fig3b:fig3b eos:eos 
     else
         fail=1
     fi
+    # the boxes are estimates: the text actually drawn must lie inside them
+    r=$("$build/ffplot" ink "$kind" "$data"); st=$?
+    echo "figures: $r"
+    [ $st = 0 ] || fail=1
 done
 # the work-precision diagram, from a layout-only stand-in of the study
 if "$build/ffplot" convergence tests/data/convergence.h5 "$out/convergence" \
