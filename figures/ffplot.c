@@ -147,10 +147,14 @@ static void ranges(const panel_kind *pk, const curve *cs, int nc, double xr[2],
 static void draw_curves(const page *pg, const panel_kind *pk, const curve *cs, int nc,
                         int which, const double xr[2])
 {
+    /* solid curves first, dashed and dotted ones over them: a dashed curve
+     * that coincides with a solid one stays visible */
+    for (int pass = 0; pass < 2; pass++)
     for (int k = 0; k < nc; k++) {
         const curve *c = &cs[k];
         int col, st;
         curve_style(cs, k, &col, &st);
+        if ((st != 1) != pass) continue;
         PLFLT x[MAXN], y[MAXN], lo[MAXN], hi[MAXN];
         double sc = which ? vscale(pk, c) : 1;
         /* runs of consecutive converged points, each drawn as one line:
