@@ -142,14 +142,16 @@ def panel_stats(path):
 
 def stats_table(path, kind):
     rows = panel_stats(path)
-    out = [r"\begin{tabular}{lrrrrrl}", r"\toprule",
-           r"curve & points & converged & solver s & max $\delta E/E$ & max $\delta V/V$ & "
-           r"located max of $E$ \\", r"\midrule"]
+    opt = any(r["opt"] for r in rows)  # the column only where a maximum was located
+    out = [r"\begin{tabular}{lrrrrr%s}" % ("l" if opt else ""), r"\toprule",
+           r"curve & points & converged & solver s & max $\delta E/E$ & max $\delta V/V$%s \\"
+           % (r" & located max of $E$" if opt else ""), r"\midrule"]
     for r in rows:
         o = ("%s at %s $=$ %s" % (num(r["opt"][1], 4), PARAM.get(kind, "x"), num(r["opt"][0], 4))
              if r["opt"] else "")
-        out.append(r"%s & %d & %d & %s & %s & %s & %s \\" % (
-            r["label"], r["n"], r["conv"], num(r["wall"], 3), num(r["rE"], 2), num(r["rV"], 2), o))
+        out.append(r"%s & %d & %d & %s & %s & %s%s \\" % (
+            r["label"], r["n"], r["conv"], num(r["wall"], 3), num(r["rE"], 2), num(r["rV"], 2),
+            " & " + o if opt else ""))
     out += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(out), rows
 
