@@ -13,6 +13,7 @@
 #   make robustness the steady driver on the hard points (sweeps)
 #   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
 #   make fuzz       the scene-file fuzz test alone (also in make check)
+#   make figure-layout  the figures' text-overlap check alone (in make check)
 #   make clean-tmp  remove temporaries left by killed runs (*.tmp.PID)
 #   make map        the example study beyond the paper: E over zeta x alpha,
 #                   uniform friction (build/figures/map_uniform.{pdf,png})
@@ -22,6 +23,10 @@
 #                   SLURM cluster"; sbatch -n N slurm/make.sbatch TARGET...)
 #   make deps       only the package check / install (make deps-slurm: the
 #                   SLURM test's, slurm-wlm and munge)
+#   make paper      the reproduction report build/paper/reproduction.pdf (and
+#                   its pages as PNG) from the panels built (full ones where
+#                   present, else CI; PANELS=ci: CI only); after make figures
+#   make paper-deps only the report's packages (LaTeX)
 #
 # Everything generated goes under build/.
 
@@ -47,6 +52,11 @@ DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
 # apart so that make figures never needs a SLURM installation
 DEB_PKGS_SLURM := slurm-wlm munge
 
+# Debian packages `make paper` needs beyond those (LaTeX, pdftoppm); not
+# needed by make check.
+PAPER_PKGS := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
+              lmodern poppler-utils python3-h5py
+
 LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
@@ -55,7 +65,7 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures map slurm-check deps-slurm \
         convergence bench movies movie-stills robustness readings tail-study \
-        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp
+        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
 
 # ---- where the solver runs -----------------------------------------------
 # LAUNCH prefixes every solver command (ffsweep per curve, ffsim per movie
@@ -121,8 +131,10 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
-$(BUILD)/ffplot: figures/ffplot.c figures/plot.c figures/plot.h figures/panel.c figures/panel.h | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffplot.c figures/plot.c figures/panel.c \
+FFPLOT_SRC := figures/ffplot.c figures/axes.c figures/map.c figures/page.c figures/panel.c \
+              figures/plot.c figures/sample.c figures/snapmaps.c figures/workprec.c
+$(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
 	    $(LDLIBS) -lplplot -o $@
 # ---- studies beyond the paper -----------------------------------------------
 # A map: a panel whose curves differ in one model number, drawn as heat
@@ -172,7 +184,7 @@ movie-stills:
 	@mkdir -p movies/stills
 	@for m in $(MOVIES); do cp $(BUILD)/movies/$$m/$$m.png movies/stills/; done
 
-MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/panel.c figures/plot.c \
+MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/map.c figures/page.c figures/panel.c figures/plot.c \
              figures/ppm.c figures/sample.c figures/vtk.c
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
@@ -273,17 +285,24 @@ readings: deps $(foreach r,$(READINGS),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 	@for r in $(READINGS); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
 
 # Work-precision diagram, and the benchmark (see README).
-$(BUILD)/ffconv: figures/ffconv.c figures/plot.c figures/plot.h $(BUILD)/libff.a
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffconv.c figures/plot.c \
-	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
+$(BUILD)/ffconv: figures/ffconv.c $(BUILD)/libff.a
+	$(CC) $(ALL_CFLAGS) -Ifigures figures/ffconv.c $(BUILD)/libff.a $(LDLIBS) -o $@
 
-convergence: deps $(BUILD)/ffconv
+convergence: deps $(BUILD)/ffconv $(BUILD)/ffplot
 	@mkdir -p $(BUILD)/figures
 	$(BUILD)/ffconv convergence params/convergence.ini $(BUILD)/figures/convergence
+	$(BUILD)/ffplot convergence $(BUILD)/figures/convergence.h5 $(BUILD)/figures/convergence
 
 bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	$(BUILD)/ffconv bench params/convergence.ini
 	@sh figures/bench.sh $(MAKE) $(BUILD) $(FIGURES) fig2c_ncc
+
+# Figure layout (also in make unit): each figure kind drawn from its small
+# fixture tests/data/KIND.h5; no text box may overlap another or a frame,
+# or leave the page (tests/figures.sh, tests/boxes.awk).  The fixtures are
+# made from the CI panels by tests/data/make_fixtures.py.
+figure-layout: $(BUILD)/ffplot
+	@sh tests/figures.sh $(BUILD)
 
 # The paper's claims, tested on the cheap panels.
 claims: claims-fig2a claims-fig2b claims-fig2c claims-fig3a claims-fig3b claims-eos
@@ -299,8 +318,9 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
+	@sh tests/figures.sh $(BUILD)
 	@sh tests/cli.sh $(BUILD)/ffsim
 	@sh tests/viewers.sh $(BUILD)
 	@sh tests/estimate.sh $(BUILD)
@@ -326,6 +346,28 @@ sanitize-quick: deps
 	@sh tests/sanitize.sh $(SAN_BUILD) quick
 san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
 san-tests: $(TEST_BIN)
+
+# ---- the reproduction report ---------------------------------------------
+# paper/gen.py writes every number, table and figure of the report under
+# build/paper/gen/ from the panels (HDF5) and the claims programs' output;
+# paper/reproduction.tex (prose only) inputs them.  The PDF is typeset
+# under a temporary job name and renamed; its pages are also written as
+# PNG (build/paper/pages/page-N.png, 80 dpi) to look at.
+PANELS ?= full
+CLAIM_PROGS := $(foreach k,fig2a fig2b fig2c fig3a fig3b eos,$(BUILD)/claims_$(k))
+paper-deps:
+	@sh tests/deps.sh $(PAPER_PKGS)
+paper: deps paper-deps $(BUILD)/ffplot $(CLAIM_PROGS)
+	@mkdir -p $(BUILD)/paper/pages
+	/usr/bin/python3 paper/gen.py $(BUILD) $(PANELS) $(BUILD)/paper/gen
+	cp paper/reproduction.tex $(BUILD)/paper/reproduction.tex
+	@cd $(BUILD)/paper && for pass in 1 2; do \
+	    pdflatex -interaction=nonstopmode -halt-on-error -jobname=reproduction.tmp \
+	        reproduction.tex > latex.log 2>&1 || { tail -30 latex.log; exit 1; }; done
+	mv $(BUILD)/paper/reproduction.tmp.pdf $(BUILD)/paper/reproduction.pdf
+	rm -f $(BUILD)/paper/pages/page-*.png
+	pdftoppm -png -r 80 $(BUILD)/paper/reproduction.pdf $(BUILD)/paper/pages/page
+	@echo "paper: $(BUILD)/paper/reproduction.pdf ($$(ls $(BUILD)/paper/pages | wc -l) pages)"
 
 # ---- scene-file fuzzing ----------------------------------------------------
 # Mutated copies of the committed params files (seeded, deterministic),

@@ -37,14 +37,14 @@
 
 #include "movie.h"
 #include "plot.h"
+#include "map.h"
+#include "page.h"
 #include "ppm.h"
-#include "sample.h"
 #include "vtk.h"
 
 #define W 1280
 #define H 720
 #define GRID 19       /* arrows across a map window */
-#define MAXGRID (GRID * GRID)
 #define SUBDIV 3      /* maps: each triangle drawn as SUBDIV^2 pieces */
 
 typedef enum { MAP_NONE, MAP_COEF, MAP_FMAG } map_kind;
@@ -125,12 +125,17 @@ static void heading(const movie_kind *mk, const movie *m, int k, const snapshot 
     plptex(0.015, 0.955, 1, 0, 0, mk->title);
     plschr(0, 0.85);
     plptex(0.985, 0.955, 1, 0, 1.0, line);
+    char v[64], e[64], p[64]; /* numbers as 1.8x10^-3 (page.c) */
+    page_number(s->V, 4, v, sizeof v);
+    page_number(s->E, 4, e, sizeof e);
     if (mk->transient)
-        snprintf(line, sizeof line, "t = %.1f #gm/k      V = %.4e R#d0#uk/#gm      "
-                 "#fiE#fn = %.3e", s->t, s->V, s->E);
-    else
-        snprintf(line, sizeof line, "%s = %.3g      V = %.3e R#d0#uk/#gm      "
-                 "#fiE#fn = %.3e", mk->sym, s->value, s->V, s->E);
+        snprintf(line, sizeof line, "t = %.1f #gm/k      V = %s R#d0#uk/#gm      "
+                 "#fiE#fn = %s", s->t, v, e);
+    else {
+        page_number(s->value, 3, p, sizeof p);
+        snprintf(line, sizeof line, "%s = %s      V = %s R#d0#uk/#gm      "
+                 "#fiE#fn = %s", mk->sym, p, v, e);
+    }
     plschr(0, 0.9);
     plptex(0.015, 0.905, 1, 0, 0, line);
     snprintf(line, sizeof line, "frame %d of %d", k + 1, m->n);
@@ -147,29 +152,12 @@ static void map_window(const double box[4], double cx, double cy, double half)
     plwind(cx - half, cx + half, cy - half, cy + half);
 }
 
-/* Arrows of the P1 vector field u (nn x 2) sampled on a regular grid over
- * the window, colour col, longest 0.9 grid spacing; returns max |u| on the
- * grid. */
+/* Arrows of u on the movie's regular grid (map.c) in colour col on a
+ * white halo; returns max |u| on the grid. */
 static double grid_arrows(const snapshot *s, const double *u, double cx, double cy,
                           double half, int col)
 {
-    double p[2 * MAXGRID], uv[2 * MAXGRID];
-    sample_loc loc[MAXGRID];
-    double d = 2 * half / GRID, umax = 0;
-    int n = sample_grid(s->nt, s->tri, s->x, cx - half, cx + half, cy - half, cy + half,
-                        d, MAXGRID, p, loc);
-    sample_eval(n, loc, s->tri, u, 2, uv);
-    for (int i = 0; i < n; i++) umax = fmax(umax, hypot(uv[2 * i], uv[2 * i + 1]));
-    if (umax > 0) { /* a white halo first: arrows stay visible on dark colours */
-        plcol0(COL_BG);
-        plwidth(3.5);
-        plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d, 1);
-        plcol0(col);
-        plwidth(1.6);
-        plot_quiver(n, p, uv, 0.9 * d / umax, 0.32 * d, 0);
-    }
-    plwidth(1.0);
-    return umax;
+    return map_grid_arrows(s, u, cx, cy, half, GRID, COL_BG, col, 1.6);
 }
 
 static void edge(const snapshot *s)
@@ -195,7 +183,9 @@ static void panel_density(const movie *m, const snapshot *s, const double *vc,
     edge(s);
     double vmax = grid_arrows(s, vc, cx, cy, half, COL_FG);
     char t[128];
-    snprintf(t, sizeof t, "arrows: max |v - V e#dy#u| = %.2e", vmax);
+    char num[64];
+    page_number(vmax, 3, num, sizeof num);
+    snprintf(t, sizeof t, "arrows: max |v - V e#dy#u| = %s", num);
     plcol0(COL_FG);
     plschr(0, 0.75);
     plmtex("t", 2.3, 0.5, 0.5, "density, cluster-frame velocity");
@@ -216,7 +206,9 @@ static void panel_map(const snapshot *s, const double *f, double lo, double hi,
     edge(s);
     double umax = grid_arrows(s, u, cx, cy, half, col);
     char t[160];
-    snprintf(t, sizeof t, "arrows: max %.2e", umax);
+    char num[64];
+    page_number(umax, 3, num, sizeof num);
+    snprintf(t, sizeof t, "arrows: max %s", num);
     plcol0(COL_FG);
     plschr(0, 0.75);
     plmtex("t", 2.3, 0.5, 0.5, what);
