@@ -51,11 +51,12 @@ static const key_def keys[] = {
      "friction R0^2 eta/mu"},
     {"model", "edge", FF_KEY_CHOICE, OFF(edge), 0, FF_EDGE_TENSION, 0, 0, 0, 0,
      edge_names, "edge condition: tension, traction or mixed"},
-    {"model", "extent", FF_KEY_CHOICE, OFF(extent), 0, FF_EXTENT_SPAN, 0, 0, 0,
-     0, extent_names, "L_y of the activity profile f = 2 alpha (y - Yc)/L_y: "
-     "span (max - min of the edge's y) or symmetric (2 max |y - Yc|, so "
-     "that |f| <= |alpha| on every shape: with span, a rear farther than "
-     "L_y/2 from Yc has f < -alpha, negative tension at alpha = 1)"},
+    {"model", "extent", FF_KEY_CHOICE, OFF(extent), 0, FF_EXTENT_SYMMETRIC, 0,
+     0, 0, 0, extent_names, "L_y of the activity profile f = 2 alpha "
+     "(y - Yc)/L_y: symmetric (2 max |y - Yc|, so that |f| <= |alpha| and "
+     "gamma >= 0 for |alpha| <= 1 on every shape) or span (max - min of the "
+     "edge's y: a rear farther than L_y/2 from Yc has f < -alpha, negative "
+     "tension at alpha = 1, an ill-posed edge)"},
     {"model", "lambda", FF_KEY_REAL, OFF(lambda), 0, 0, 0, 1, 0, 0, NULL,
      "weight of the traction edge: (1-lambda) tension + lambda traction"},
     {"model", "F0", FF_KEY_REAL, OFF(F0), 0, -1, -INF, INF, 0, 0, NULL,
