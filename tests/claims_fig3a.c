@@ -15,10 +15,12 @@
 static curve cs[MAXC];
 static int nc, kz[3];
 static snapshot s0, s1;
+static int symmetric; /* the run's L_y: 2 max |y - Yc| (model.extent) */
 
 /* V of a rigid translation under the traction edge alone:
  * (1/(eta A)) sum_e n_y,e int_e F ds, F = lambda F0 [1 - 2 alpha (y - Yc)/Ly]
- * linear along each edge (trapezoid exact), Yc the area centroid. */
+ * linear along each edge (trapezoid exact), Yc the area centroid, Ly as
+ * the run defined it (the span, or 2 max |y - Yc|). */
 static double V_rigid(const snapshot *s, double lambda, double F0, double alpha, double eta)
 {
     double A = 0, Ay = 0, ymin = HUGE_VAL, ymax = -HUGE_VAL;
@@ -35,6 +37,7 @@ static double V_rigid(const snapshot *s, double lambda, double F0, double alpha,
         ymax = fmax(ymax, y);
     }
     double Yc = Ay / A, Ly = ymax - ymin, Fy = 0;
+    if (symmetric) Ly = 2 * fmax(ymax - Yc, Yc - ymin);
     for (int k = 0; k < s->nb; k++) {
         const double *a = s->x + 2 * s->bnd[k], *b = s->x + 2 * s->bnd[(k + 1) % s->nb];
         double Fa = lambda * F0 * (1 - 2 * alpha * (a[1] - Yc) / Ly);
@@ -115,6 +118,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "claims_fig3a: %s: curve z1 needs snapshots at lambda 0 and 1\n", argv[2]);
         return 1;
     }
+    /* the curve's scene; files from before model.extent existed: span */
+    char scene[96], ext[32];
+    snprintf(scene, sizeof scene, "/%s/scene", cs[kz[1]].name);
+    symmetric = panel_attr_str(f, scene, "model.extent", ext, sizeof ext) == 0 &&
+                !strcmp(ext, "symmetric");
     panel_snapshot(f, argv[2], cs[kz[1]].name, 0, &s0);
     panel_snapshot(f, argv[2], cs[kz[1]].name, 1, &s1);
     int unconverged = claims_unconverged_all(cs, nc);
