@@ -20,7 +20,7 @@
 #   make slurm-check  the SLURM back end against a single-node SLURM cluster
 #                   started on this machine (tests/slurm.sh; root; in check)
 #   make ... SLURM=1  every solver run an srun task (README "Running on a
-#                   SLURM cluster"; sbatch -n N slurm/make.sbatch TARGET...)
+#                   SLURM cluster"; sbatch -n N figures/make.sbatch TARGET...)
 #   make deps       only the package check / install (make deps-slurm: the
 #                   SLURM test's, slurm-wlm and munge)
 #   make paper      the reproduction report build/paper/reproduction.pdf (and
@@ -70,14 +70,14 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 # ---- where the solver runs -----------------------------------------------
 # LAUNCH prefixes every solver command (ffsweep per curve, ffsim per movie
 # and per stability row); empty, they run here.  SLURM=1 makes each one
-# SLURM task (slurm/step.sh: srun -n1 -c1 --exact, named after the target,
+# SLURM task (figures/slurm_step.sh: srun -n1 -c1 --exact, named after the target,
 # its stderr in $(BUILD)/slurm/JOB.STEP.NAME.err): a job step when make runs
-# inside an allocation (sbatch -n N slurm/make.sbatch TARGET...), a job of
+# inside an allocation (sbatch -n N figures/make.sbatch TARGET...), a job of
 # its own otherwise.  SRUN_OPTS: more srun options (-t, -p, --mem-per-cpu).
 # Merging and plotting stay with make (seconds).
 SLURM =
 SRUN_OPTS =
-LAUNCH = $(if $(SLURM),sh slurm/step.sh $(BUILD)/slurm $@ $(SRUN_OPTS) --)
+LAUNCH = $(if $(SLURM),sh figures/slurm_step.sh $(BUILD)/slurm $@ $(SRUN_OPTS) --)
 
 # ---- figure panels -------------------------------------------------------
 # A panel file params/NAME.ini lists its curves as [curve ID] sections; each

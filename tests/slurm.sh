@@ -1,13 +1,13 @@
 #!/bin/sh
 # tests/slurm.sh [BUILD]  (make slurm-check; part of make check)
 #
-# The SLURM back end (SLURM=1, slurm/step.sh, slurm/make.sbatch) against a
+# The SLURM back end (SLURM=1, figures/slurm_step.sh, figures/make.sbatch) against a
 # real single-node SLURM cluster started here: munged with its own key,
 # slurmctld and slurmd (2 CPUs, jobs recorded by jobcomp/filetxt, which
 # sacct -c reads), every file of theirs in one temporary directory, their
 # ports chosen free.  On the panel params/ci_slurm.ini (3 curves):
 #   1. plain make (no SLURM) makes the reference panel;
-#   2. sbatch -n 2 slurm/make.sbatch makes it again, each curve a job step;
+#   2. sbatch -n 2 figures/make.sbatch makes it again, each curve a job step;
 #      once a curve has been committed and another is mid-run, the whole
 #      job is cancelled (scancel, as a time limit would end it): the job
 #      is CANCELLED, no panel, no temporary, no file of the cancelled curve;
@@ -21,7 +21,7 @@
 #      under its name, and the panel again equals the reference;
 #   5. with that curve's lock held (a concurrent writer), make SLURM=1
 #      refuses to start it and submits nothing;
-#   6. slurm/step.sh passes a task's stdout back, puts its stderr in the
+#   6. figures/slurm_step.sh passes a task's stdout back, puts its stderr in the
 #      step log and returns its exit status.
 # The daemons are stopped and the directory removed on every exit
 # (failure, signal); the test's outputs under BUILD are removed too.
@@ -226,8 +226,8 @@ say "1. plain make: $B/$PANEL.h5, $ncurves curves ($(( $(date +%s) - s )) s)"
 clean_outputs
 
 # ---- 2. through SLURM, cancelled mid-run ------------------------------------
-submit() { # LOG: sbatch -n NTASKS slurm/make.sbatch PANEL, prints the job id
-    sbatch --parsable -n $NTASKS -o "$1" slurm/make.sbatch BUILD="$B" "$B/$PANEL.h5"
+submit() { # LOG: sbatch -n NTASKS figures/make.sbatch PANEL, prints the job id
+    sbatch --parsable -n $NTASKS -o "$1" figures/make.sbatch BUILD="$B" "$B/$PANEL.h5"
 }
 s=$(date +%s)
 j1=$(submit "$T/make1.out") || fail "sbatch failed"
@@ -269,7 +269,7 @@ left=$(leftovers $committed)
 for c in $committed; do
     eval "stamp_$(echo "$c" | tr -c 'A-Za-z0-9\n' _)='$(stamp "$B/$PANEL/$c.h5")'"
 done
-say "2. sbatch -n $NTASKS slurm/make.sbatch: job $j1 cancelled while $victim ran (committed:$committed): CANCELLED, no partial file ($(( $(date +%s) - s )) s)"
+say "2. sbatch -n $NTASKS figures/make.sbatch: job $j1 cancelled while $victim ran (committed:$committed): CANCELLED, no partial file ($(( $(date +%s) - s )) s)"
 
 # ---- 3. the same submission again -------------------------------------------
 s=$(date +%s)
@@ -343,11 +343,11 @@ say "5. a second writer of $PANEL/$redo.h5 (its lock held): refused, no job subm
 # ---- 6. what step.sh passes back ----------------------------------------------
 # stdout comes back to make (the stability rows read it), stderr goes to
 # the step's log, and a failing task's exit status is step.sh's
-out=$(sh slurm/step.sh "$T/b/slurm" "$T/b/x/probe.h5" -- sh -c 'echo to-stdout; echo to-stderr >&2') ||
+out=$(sh figures/slurm_step.sh "$T/b/slurm" "$T/b/x/probe.h5" -- sh -c 'echo to-stdout; echo to-stderr >&2') ||
     fail "step.sh with a succeeding task failed"
 [ "$out" = to-stdout ] || fail "step.sh: stdout came back as '$out'"
 grep -qx to-stderr "$T"/b/slurm/*.x:probe.err || fail "step.sh: stderr not in the step log"
-sh slurm/step.sh "$T/b/slurm" "$T/b/x/fail.h5" -- sh -c 'echo broken >&2; exit 3' 2> "$T/step.err"
+sh figures/slurm_step.sh "$T/b/slurm" "$T/b/x/fail.h5" -- sh -c 'echo broken >&2; exit 3' 2> "$T/step.err"
 rc=$?
 [ $rc -eq 3 ] || fail "step.sh: a task exiting 3 gave $rc"
 grep -q broken "$T/step.err" || fail "step.sh: a failing task's log is not shown"

@@ -1,5 +1,5 @@
 #!/bin/sh
-# sbatch [SBATCH_OPTION...] slurm/make.sbatch [MAKE_ARG...]   (default: figures)
+# sbatch [SBATCH_OPTION...] figures/make.sbatch [MAKE_ARG...]   (default: figures)
 #
 # The pipeline on a SLURM cluster: one batch job holding N tasks (sbatch
 # -n N) runs make -j N in the directory it was submitted from, and every
@@ -14,7 +14,7 @@
 #SBATCH --job-name=ffmake
 #SBATCH --mem-per-cpu=1G
 cd "${SLURM_SUBMIT_DIR:-.}" || exit 2
-[ -f Makefile ] && [ -f slurm/step.sh ] ||
+[ -f Makefile ] && [ -f figures/slurm_step.sh ] ||
     { echo "make.sbatch: submit from the repository's top directory ($(pwd) is not)" >&2; exit 2; }
 n=${SLURM_NTASKS:-1}
 [ $# -gt 0 ] || set -- figures
