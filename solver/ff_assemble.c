@@ -28,96 +28,10 @@
 #include <math.h>
 #include <string.h>
 
+#include "ff_geom.h"
+#include "ff_p1.h"
 #include "ff_quad.h"
 #include "ff_sim.h"
-
-double ff_p1_gradients(const double *x0, const double *x1, const double *x2,
-                       double g[3][2])
-{
-    double a2 = (x1[0] - x0[0]) * (x2[1] - x0[1]) -
-                (x2[0] - x0[0]) * (x1[1] - x0[1]);
-    double s = 1.0 / a2;
-    g[0][0] = (x1[1] - x2[1]) * s;
-    g[0][1] = (x2[0] - x1[0]) * s;
-    g[1][0] = (x2[1] - x0[1]) * s;
-    g[1][1] = (x0[0] - x2[0]) * s;
-    g[2][0] = (x0[1] - x1[1]) * s;
-    g[2][1] = (x1[0] - x0[0]) * s;
-    return 0.5 * a2;
-}
-
-/* int_T 2 eps(phi_a e_c) : eps(phi_b e_d) = |T| (delta_cd g_a.g_b + g_a,d g_b,c) */
-void ff_p1_viscous(double area, double g[3][2], double Ke[6][6])
-{
-    for (int a = 0; a < 3; a++)
-        for (int c = 0; c < 2; c++)
-            for (int b = 0; b < 3; b++)
-                for (int d = 0; d < 2; d++) {
-                    double dot = g[a][0] * g[b][0] + g[a][1] * g[b][1];
-                    Ke[2 * a + c][2 * b + d] =
-                        area * ((c == d ? dot : 0.0) + g[a][d] * g[b][c]);
-                }
-}
-
-void ff_recover_gradient(const ff_mesh *m, const double *x, const double *rho,
-                         double *G, double *wsum)
-{
-    memset(G, 0, 2 * (size_t)m->nn * sizeof *G);
-    memset(wsum, 0, (size_t)m->nn * sizeof *wsum);
-    for (int t = 0; t < m->nt; t++) {
-        const int *tn = m->tri + 3 * t;
-        double g[3][2];
-        double A = ff_p1_gradients(x + 2 * tn[0], x + 2 * tn[1], x + 2 * tn[2], g);
-        double gr[2] = {0, 0};
-        for (int a = 0; a < 3; a++) {
-            gr[0] += rho[tn[a]] * g[a][0];
-            gr[1] += rho[tn[a]] * g[a][1];
-        }
-        for (int a = 0; a < 3; a++) {
-            G[2 * tn[a]] += A * gr[0];
-            G[2 * tn[a] + 1] += A * gr[1];
-            wsum[tn[a]] += A;
-        }
-    }
-    for (int i = 0; i < m->nn; i++) {
-        G[2 * i] /= wsum[i];
-        G[2 * i + 1] /= wsum[i];
-    }
-}
-
-void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,
-                  const int *tn, const double l[3], ff_fpoint *p)
-{
-    const ff_friction *fr = &sim->friction;
-    memset(p, 0, sizeof *p);
-    for (int a = 0; a < 3; a++) {
-        p->x += l[a] * x[2 * tn[a]];
-        p->y += l[a] * x[2 * tn[a] + 1];
-        if (rho) p->rho += l[a] * rho[tn[a]];
-        if (fr->uses_distance) p->d += l[a] * sim->dist[tn[a]];
-        if (fr->uses_gradient && fr->recover) {
-            p->grho[0] += l[a] * sim->grho[2 * tn[a]];
-            p->grho[1] += l[a] * sim->grho[2 * tn[a] + 1];
-        }
-    }
-    if (fr->uses_gradient && !fr->recover && rho) {
-        double g[3][2];
-        ff_p1_gradients(x + 2 * tn[0], x + 2 * tn[1], x + 2 * tn[2], g);
-        for (int a = 0; a < 3; a++) {
-            p->grho[0] += rho[tn[a]] * g[a][0];
-            p->grho[1] += rho[tn[a]] * g[a][1];
-        }
-    }
-}
-
-void ff_friction_prepare(ff_sim *sim, const double *x, const double *rho)
-{
-    ff_mesh mx = sim->mesh;
-    mx.x = (double *)x;
-    if (sim->friction.uses_distance) ff_mesh_edge_distance(&mx, sim->dist);
-    if (sim->friction.uses_gradient && sim->friction.recover)
-        ff_recover_gradient(&mx, x, rho, sim->grho, sim->grho + 2 * mx.nn);
-}
 
 /* Friction on one triangle with the degree-4 rule: adds the tangent
  * int K phi_a phi_b to Ke and, if re is not NULL, -int f(v) . w to re;
@@ -167,9 +81,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
                          const double *load_new, double *R, int with_matrix,
                          ff_err *err)
 {
-    ff_mesh mx = sim->mesh;
-    mx.x = (double *)x;
-    const ff_mesh *m = &mx;
+    const ff_mesh *m = &sim->mesh;
     const double theta = sim->scene->implicit;
     if (with_matrix) ff_csc_zero(&sim->K);
     for (int i = 0; i < 2 * m->nn; i++) R[i] = load_new[i];
@@ -178,8 +90,8 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2], Ke[6][6], ve[6];
-        double area = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
-                                      m->x + 2 * tn[2], g);
+        double area = ff_p1_gradients(x + 2 * tn[0], x + 2 * tn[1],
+                                      x + 2 * tn[2], g);
         if (!(area > 0))
             return ff_err_set(err, FF_ENUM, "triangle %d inverted (area %g)",
                               t, area);
@@ -205,7 +117,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
             for (int j = 0; j < 6; j++) Ke[i][j] += kd * gi * g[j / 2][j % 2];
         }
         /* friction: -int f(v) . w and its tangent int K phi_a phi_b */
-        friction_element(sim, m->x, tn, area, ve, rho, Ke, re);
+        friction_element(sim, x, tn, area, ve, rho, Ke, re);
         for (int a = 0; a < 3; a++) {
             R[2 * tn[a]] += re[2 * a];
             R[2 * tn[a] + 1] += re[2 * a + 1];
@@ -216,14 +128,14 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
     /* implicit tension on each edge: theta dt gamma_e/|e| n_e n_e^T on the
      * jump of v across the edge */
     double Yc, Ly, ymin, ymax, ctr[2];
-    ff_mesh_area(m, ctr);
+    ff_geom_area(m, x, ctr);
     Yc = ctr[1];
-    ff_mesh_extent_y(m, &ymin, &ymax);
+    ff_geom_extent_y(m, x, &ymin, &ymax);
     Ly = ff_edge_extent(&sim->edge, ymin, ymax, Yc);
     if (with_matrix && sim->edge.tension > 0 && theta > 0) {
         for (int k = 0; k < m->nb; k++) {
             int e[2] = {m->bnd[k], m->bnd[(k + 1) % m->nb]};
-            const double *xa = m->x + 2 * e[0], *xb = m->x + 2 * e[1];
+            const double *xa = x + 2 * e[0], *xb = x + 2 * e[1];
             double d[2] = {xb[0] - xa[0], xb[1] - xa[1]};
             double L = hypot(d[0], d[1]);
             double nx = d[1] / L, ny = -d[0] / L;
@@ -249,11 +161,9 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
 
 void ff_edge_load(const ff_sim *sim, const double *x, double *load)
 {
-    ff_mesh mx = sim->mesh;
-    mx.x = (double *)x;
     double ctr[2], ymin, ymax;
-    ff_mesh_area(&mx, ctr);
-    ff_mesh_extent_y(&mx, &ymin, &ymax);
+    ff_geom_area(&sim->mesh, x, ctr);
+    ff_geom_extent_y(&sim->mesh, x, &ymin, &ymax);
     ff_edge_load_at(sim, x, ctr[1], ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]),
                     load);
 }
@@ -261,13 +171,11 @@ void ff_edge_load(const ff_sim *sim, const double *x, double *load)
 void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
                      double *load)
 {
-    ff_mesh mx = sim->mesh;
-    mx.x = (double *)x;
-    const ff_mesh *m = &mx;
+    const ff_mesh *m = &sim->mesh;
     memset(load, 0, sizeof *load * 2 * (size_t)m->nn);
     for (int k = 0; k < m->nb; k++) {
         int a = m->bnd[k], b = m->bnd[(k + 1) % m->nb];
-        const double *xa = m->x + 2 * a, *xb = m->x + 2 * b;
+        const double *xa = x + 2 * a, *xb = x + 2 * b;
         double d[2] = {xb[0] - xa[0], xb[1] - xa[1]};
         double L = hypot(d[0], d[1]);
         double t[2] = {d[0] / L, d[1] / L}, n[2] = {t[1], -t[0]};
@@ -355,10 +263,8 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err)
 {
-    const double *x_old = sim->mesh.x;
-    ff_mesh mx = sim->mesh;
-    mx.x = (double *)x_new;
-    const ff_mesh *m = &mx;
+    const ff_mesh *m = &sim->mesh;
+    const double *x_old = m->x;
     const ff_friction *fr = &sim->friction;
     ff_csc *J = &sim->J;
     ff_csc_zero(J);
@@ -367,8 +273,8 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2], Ke[6][6], ve[6], r[3], gp[3];
-        double area = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
-                                      m->x + 2 * tn[2], g);
+        double area = ff_p1_gradients(x_new + 2 * tn[0], x_new + 2 * tn[1],
+                                      x_new + 2 * tn[2], g);
         if (!(area > 0))
             return ff_err_set(err, FF_ENUM, "triangle %d inverted (area %g)", t, area);
         for (int a = 0; a < 3; a++) {
@@ -378,7 +284,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
             gp[a] = ff_eos_dg(&sim->eos, r[a]);
         }
         ff_p1_viscous(area, g, Ke);
-        friction_element(sim, m->x, tn, area, ve, rho, Ke, NULL);
+        friction_element(sim, x_new, tn, area, ve, rho, Ke, NULL);
         /* d(-int f . phi_a e_c)/d rho_b, f depending on rho at the point
          * (l_b) and on grad rho (g_b): one-sided differences per point */
         double Kr[6][3] = {{0}};
@@ -387,7 +293,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                 const double *l = q->l[k];
                 double wq = q->w[k] * area, vq[2] = {0, 0}, f0[2], f1[2], Kq[4];
                 ff_fpoint p, pp;
-                ff_fpoint_at(sim, m->x, rho, tn, l, &p);
+                ff_fpoint_at(sim, x_new, rho, tn, l, &p);
                 for (int a = 0; a < 3; a++) {
                     vq[0] += l[a] * ve[2 * a];
                     vq[1] += l[a] * ve[2 * a + 1];

@@ -41,6 +41,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ff_p1.h"
 #include "ff_sim.h"
 
 /* Area centroid of the edge polygon of positions x, the shoelace sums

@@ -5,6 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "ff_geom.h"
+#include "ff_p1.h"
 #include "ff_quad.h"
 #include "ff_sim.h"
 
@@ -89,18 +91,18 @@ void ff_diag_compute(ff_sim *sim, const double *rho_old, double dt)
     d->E = den != 0 ? num / den : 0.0;
     d->force_ratio = Fabs > 0 ? hypot(F[0], F[1]) / Fabs : 0.0;
 
-    d->area = ff_mesh_area(m, ctr);
+    d->area = ff_geom_area(m, m->x, ctr);
     d->Xc = ctr[0];
     d->Yc = ctr[1];
     d->radius = sqrt(d->area / M_PI);
-    d->quality = ff_mesh_quality_min(m);
+    d->quality = ff_geom_quality_min(m, m->x);
     double N = 0, one[3] = {1, 1, 1}, rmean;
     d->rho_min = HUGE_VAL;
     d->rho_max = -HUGE_VAL;
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double r[3] = {sim->rho[tn[0]], sim->rho[tn[1]], sim->rho[tn[2]]};
-        N += p1_dot(ff_mesh_tri_area(m, t), r, one);
+        N += p1_dot(ff_geom_tri_area(m, m->x, t), r, one);
     }
     d->N = N;
     rmean = N / d->area;
@@ -116,7 +118,7 @@ void ff_diag_compute(ff_sim *sim, const double *rho_old, double dt)
                               fabs(sim->rho[i] - rho_old[i]) / (dt * rmean));
     }
     d->res_shape = 0;
-    ff_vertex_normals(m, sim->nrm);
+    ff_geom_vertex_normals(m, m->x, sim->nrm);
     for (int k = 0; k < m->nb; k++) {
         const double *vi = sim->v + 2 * m->bnd[k], *n = sim->nrm + 2 * k;
         d->res_shape = fmax(d->res_shape,

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ff_gmsh.h"
 #include "ff_sim.h"
 #include "ff_state.h"
 
@@ -82,9 +83,9 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
     double R = rest ? sim->R_star : 1.0;
     if (st && isfinite(st->R_ref) && st->R_ref > 0) R = st->R_ref;
     sim->R_ref = R;
-    ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed, s->mirror};
+    ff_gmsh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed, s->mirror};
     FF_TRY(ff_scene_check_mesh_size(s, R, err)); /* before gmsh allocates */
-    FF_TRY(ff_mesh_disk(&spec, &sim->mesh, err));
+    FF_TRY(ff_gmsh_disk(&spec, &sim->mesh, err));
     FF_TRY(ff_mesh_copy(&sim->mesh, &sim->ref, err));
 
     size_t nn = (size_t)sim->mesh.nn, nb = (size_t)sim->mesh.nb;

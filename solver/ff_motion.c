@@ -18,19 +18,9 @@
 #include <math.h>
 #include <string.h>
 
+#include "ff_geom.h"
+#include "ff_p1.h"
 #include "ff_sim.h"
-
-void ff_vertex_normals(const ff_mesh *m, double *nrm)
-{
-    for (int k = 0; k < m->nb; k++) {
-        const double *xp = m->x + 2 * m->bnd[(k + m->nb - 1) % m->nb];
-        const double *xn = m->x + 2 * m->bnd[(k + 1) % m->nb];
-        double d[2] = {xn[0] - xp[0], xn[1] - xp[1]};
-        double L = hypot(d[0], d[1]);
-        nrm[2 * k] = d[1] / L;
-        nrm[2 * k + 1] = -d[0] / L;
-    }
-}
 
 /* Tangential speeds tau_k that move each edge node a fraction `rate` of the
  * way to equal arc-length spacing within one step, with no net slide
@@ -116,7 +106,7 @@ int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
 {
     const ff_mesh *m = &sim->mesh;
     double Vf = sim->Vf, *db = sim->rays.db;
-    ff_vertex_normals(m, sim->nrm);
+    ff_geom_vertex_normals(m, m->x, sim->nrm);
     redistribution(m, sim->scene->redist, dt, sim->tau);
     for (int k = 0; k < m->nb; k++) {
         int i = m->bnd[k];

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ff_p1.h"
 #include "ff_quad.h"
 
 #define ARMIJO 1e-4

@@ -1,7 +1,7 @@
 /* ff_scene: scene files.  One table lists every key; inih tokenises the file
  * and this module types, range-checks and records each value. */
 #include "ff_scene.h"
-#include "ff_mesh.h"
+#include "ff_gmsh.h"
 
 #include <errno.h>
 #include <float.h>
@@ -526,9 +526,9 @@ int ff_scene_check(ff_scene *s, ff_err *err)
 int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err)
 {
     char w[600], o[64];
-    ff_mesh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed,
+    ff_gmsh_spec spec = {R, s->h, s->h_edge, s->layer, 6, s->mesh_seed,
                          s->mirror};
-    double n = ff_mesh_node_estimate(&spec);
+    double n = ff_gmsh_node_estimate(&spec);
     if (!(n <= s->max_nodes))
         return ff_err_set(err, FF_EINPUT, "%s: about %.3g nodes expected "
                           "(h = %g, h_edge = %g, layer = %g, radius %g), more "

@@ -143,7 +143,7 @@ int ff_scene_set_at(ff_scene *s, const char *assignment, const char *file,
 int ff_scene_check(ff_scene *s, ff_err *err);
 
 /* FF_EINPUT, naming mesh.h, when the disk of radius R meshed with the
- * scene's sizes is expected (ff_mesh_node_estimate) to have more than
+ * scene's sizes is expected (ff_gmsh_node_estimate) to have more than
  * mesh.max_nodes nodes: gmsh's memory grows without bound and a failed
  * allocation aborts the program.  ff_scene_check runs it with R = 1. */
 int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err);

@@ -1,6 +1,8 @@
 /* ff_sim: one simulation -- the model built from a scene, the moving mesh
  * and its fields, and the solver workspace.  The time step is in ff_step.c,
- * the weak forms in ff_assemble.c, the mesh motion in ff_motion.c. */
+ * the weak forms in ff_assemble.c, the friction point data in ff_fpoint.c,
+ * the mesh motion in ff_motion.c; all of them measure the mesh with
+ * ff_geom.h and ff_p1.h. */
 #ifndef FF_SIM_H
 #define FF_SIM_H
 
@@ -212,12 +214,11 @@ int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
 int ff_motion_init(ff_sim *sim, ff_err *err);
 /* Harmonic extension dx (2 nn) of edge displacements db (2 nb). */
 int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err);
-/* Outward unit vertex normals of the edge loop (2 nb). */
-void ff_vertex_normals(const ff_mesh *m, double *nrm);
 
 /* What the friction law needs of the positions x and nodal density rho
- * before it is evaluated: the nodal distance to the edge (patterned,
- * propelled) and the recovered nodal density gradient (propelled). */
+ * before it is evaluated (ff_fpoint.c): the nodal distance to the edge
+ * (patterned, propelled) and the recovered nodal density gradient
+ * (propelled). */
 void ff_friction_prepare(ff_sim *sim, const double *x, const double *rho);
 
 /* The friction law's data at barycentric coordinates l of triangle tn
@@ -226,16 +227,5 @@ void ff_friction_prepare(ff_sim *sim, const double *x, const double *rho);
  * element's. */
 void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,
                   const int *tn, const double l[3], ff_fpoint *p);
-
-/* Recovered nodal gradient of the P1 field rho on positions x:
- * G_i = sum_{T ni i} |T| grad rho|_T / sum_{T ni i} |T| (2 nn). */
-void ff_recover_gradient(const ff_mesh *m, const double *x, const double *rho,
-                         double *G, double *wsum);
-
-/* Element kernels (ff_assemble.c): gradients of the P1 basis, returns the
- * signed area; 6x6 viscous matrix int 2 eps(u):eps(w). */
-double ff_p1_gradients(const double *x0, const double *x1, const double *x2,
-                       double g[3][2]);
-void ff_p1_viscous(double area, double g[3][2], double Ke[6][6]);
 
 #endif

@@ -4,6 +4,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "ff_geom.h"
+
 /* The law evaluated pointwise at the nodes: f_i = f_fr(v_i; x_i, rho_i,
  * d_i, grad rho_i) and eta_t,i = d|f|/d|v| there, and the self-propulsion
  * velocity v0_i of laws that have one (not a quadrature: pictures only;
@@ -12,8 +14,8 @@ void ff_snap_friction(ff_sim *sim, double *f, double *eta_t, double *v0)
 {
     ff_friction_prepare(sim, sim->mesh.x, sim->rho);
     if (sim->friction.uses_gradient && !sim->friction.recover)
-        ff_recover_gradient(&sim->mesh, sim->mesh.x, sim->rho, sim->grho,
-                            sim->grho + 2 * sim->mesh.nn);
+        ff_geom_recover_gradient(&sim->mesh, sim->mesh.x, sim->rho, sim->grho,
+                                 sim->grho + 2 * sim->mesh.nn);
     for (int i = 0; i < sim->mesh.nn; i++) {
         ff_fpoint p = {sim->mesh.x[2 * i], sim->mesh.x[2 * i + 1], sim->rho[i],
                        sim->dist[i], {sim->grho[2 * i], sim->grho[2 * i + 1]}};

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "ff_clock.h"
+#include "ff_geom.h"
 #include "ff_sim.h"
 
 #define BACKTRACK_MAX 12
@@ -30,12 +31,10 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
     if (z) {
         FF_TRY(ff_coupled_place(sim, dt, z, sim->x_new, sim->u, err));
     } else {
-        ff_mesh mk = *m;
-        mk.x = sim->x_new;
         FF_TRY(ff_mesh_velocity(sim, dt, v, sim->u, err));
         for (int i = 0; i < 2 * m->nn; i++) sim->x_new[i] = m->x[i] + dt * sim->u[i];
         for (int t = 0; t < m->nt; t++)
-            if (!(ff_mesh_tri_area(&mk, t) > 0))
+            if (!(ff_geom_tri_area(m, sim->x_new, t) > 0))
                 return ff_err_set(err, FF_ENUM, "triangle %d inverted by the "
                                   "mesh motion", t);
     }
@@ -76,11 +75,11 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         z[FF_ZB * i + 2] = sim->rho[i];
         z[FF_ZB * i + 3] = z[FF_ZB * i + 4] = 0.0;
     }
-    ff_mesh_area(m, ctr);
+    ff_geom_area(m, m->x, ctr);
     z[G] = 0.0;
     z[G + 1] = dt * sim->Vf; /* translation guess: the last V */
     z[G + 2] = ctr[1] + z[G + 1];
-    ff_mesh_extent_y(m, &ymin, &ymax);
+    ff_geom_extent_y(m, m->x, &ymin, &ymax);
     z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
     double *z_ok = sim->z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
     int last_refresh = 0, stalled = 0, it_anchor = 0;
@@ -265,7 +264,7 @@ void ff_sim_recentre(ff_sim *sim)
 {
     ff_mesh *m = &sim->mesh;
     double ctr[2];
-    ff_mesh_area(m, ctr);
+    ff_geom_area(m, m->x, ctr);
     for (int i = 0; i < m->nn; i++)
         for (int c = 0; c < 2; c++) {
             m->x[2 * i + c] -= ctr[c];

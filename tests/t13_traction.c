@@ -18,7 +18,7 @@ static void test_traction(void **state)
     ff_edge_load(&sim, sim.mesh.x, load);
     double Fny = 0;
     for (int i = 0; i < sim.mesh.nn; i++) Fny -= load[2 * i + 1];
-    double ctr[2], A = ff_mesh_area(&sim.mesh, ctr);
+    double ctr[2], A = ff_geom_area(&sim.mesh, sim.mesh.x, ctr);
     double eta = s.zeta, V = sim.diag.V;
     double V_shape = Fny / (eta * A);
     double R = sqrt(A / M_PI), V_disk = -s.alpha * ff_scene_F0(&s) / (eta * R);

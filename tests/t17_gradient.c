@@ -1,5 +1,5 @@
 /* Density gradient for self-propulsion: the recovered nodal gradient
- * (area-weighted average of the element gradients, ff_recover_gradient)
+ * (area-weighted average of the element gradients, ff_geom_recover_gradient)
  * against the piecewise-constant element gradient, for the smooth field
  * rho = 1 + 0.1 sin(2x) cos(y) + 0.05 y on disk meshes h = 0.2, 0.1, 0.05.
  * Both errors are the L2 norm over the disk of the difference to the exact
@@ -32,7 +32,7 @@ static void errors(double h, double *e_elem, double *e_rec)
         double x = m->x[2 * i], y = m->x[2 * i + 1];
         rho[i] = 1 + 0.1 * sin(2 * x) * cos(y) + 0.05 * y;
     }
-    ff_recover_gradient(m, m->x, rho, G, G + 2 * m->nn);
+    ff_geom_recover_gradient(m, m->x, rho, G, G + 2 * m->nn);
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     double se = 0, sr = 0;
     for (int t = 0; t < m->nt; t++) {

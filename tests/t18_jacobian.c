@@ -49,11 +49,11 @@ static double check(const char *law, const char *const *over, double dt,
         z[FF_ZB * i + 4] = 1e-3 * cos(2.0 * sim.mesh.x[2 * i]);
     }
     double ctr[2], ymin, ymax;
-    ff_mesh_area(&sim.mesh, ctr);
+    ff_geom_area(&sim.mesh, sim.mesh.x, ctr);
     z[FF_ZB * nn] = 0;
     z[FF_ZB * nn + 1] = dt * sim.Vf;
     z[FF_ZB * nn + 2] = ctr[1] + dt * sim.Vf;
-    z[FF_ZB * nn + 3] = ff_mesh_extent_y(&sim.mesh, &ymin, &ymax);
+    z[FF_ZB * nn + 3] = ff_geom_extent_y(&sim.mesh, sim.mesh.x, &ymin, &ymax);
     if (ff_coupled_residual(&sim, dt, z, F, &err)) fail_msg("%s", err.msg);
     if (ff_coupled_jacobian(&sim, dt, z, &err)) fail_msg("%s", err.msg);
     ff_csc J = sim.J; /* the residual calls below do not touch J */

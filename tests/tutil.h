@@ -16,6 +16,8 @@
 #include <cmocka.h>
 
 #include "ff_scene.h"
+#include "ff_geom.h"
+#include "ff_p1.h"
 #include "ff_sim.h"
 
 /* Load a scene from INI text plus "section.key=value" overrides (NULL-
@@ -65,7 +67,7 @@ static inline double tu_order(double e_coarse, double e_fine, double h_coarse,
 static inline double tu_hedge(const ff_sim *sim)
 {
     double hm, hx;
-    ff_mesh_edge_lengths(&sim->mesh, &hm, &hx);
+    ff_geom_edge_lengths(&sim->mesh, sim->mesh.x, &hm, &hx);
     return hm;
 }
 
