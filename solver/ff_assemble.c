@@ -85,7 +85,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
     const double theta = sim->scene->implicit;
     if (with_matrix) ff_csc_zero(&sim->K);
     for (int i = 0; i < 2 * m->nn; i++) R[i] = load_new[i];
-    ff_friction_prepare(sim, x, rho);
+    ff_fpoint_prepare(sim, x, rho);
 
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
@@ -268,7 +268,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     const ff_friction *fr = &sim->friction;
     ff_csc *J = &sim->J;
     ff_csc_zero(J);
-    ff_friction_prepare(sim, x_new, rho);
+    ff_fpoint_prepare(sim, x_new, rho);
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;

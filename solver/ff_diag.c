@@ -50,7 +50,7 @@ static void friction_integrals(const ff_sim *sim, const double *x,
     const ff_mesh *m = &sim->mesh;
     const ff_quad_tri *q = ff_quad_tri_rule(4);
     *num = *den = *Fabs = F[0] = F[1] = 0;
-    ff_friction_prepare((ff_sim *)sim, x, rho);
+    ff_fpoint_prepare((ff_sim *)sim, x, rho);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2];

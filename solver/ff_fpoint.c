@@ -3,7 +3,7 @@
  * density gradient, interpolated from nodal values with the point's
  * barycentric coordinates l: p = sum_a l_a p_a.  The nodal distance and
  * the recovered gradient are computed once per set of positions
- * (ff_friction_prepare); the element gradient (recover = 0) is the
+ * (ff_fpoint_prepare); the element gradient (recover = 0) is the
  * constant sum_a rho_a grad phi_a of the triangle. */
 #include <string.h>
 
@@ -36,7 +36,7 @@ void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,
     }
 }
 
-void ff_friction_prepare(ff_sim *sim, const double *x, const double *rho)
+void ff_fpoint_prepare(ff_sim *sim, const double *x, const double *rho)
 {
     const ff_mesh *m = &sim->mesh;
     if (sim->friction.uses_distance) ff_geom_edge_distance(m, x, sim->dist);

@@ -101,8 +101,8 @@ int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err)
     return FF_OK;
 }
 
-int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
-                     ff_err *err)
+int ff_motion_velocity(ff_sim *sim, double dt, const double *v, double *u,
+                       ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
     double Vf = sim->Vf, *db = sim->rays.db;

@@ -12,7 +12,7 @@
 #define HALVINGS_MAX 40
 
 /* Pi(v) = sum_T [ 1/2 v_T^T K_T v_T + |T| gbar div v + sum_q w_q phi(v_q) ]
- *         + L . v,  with the friction law prepared for x (ff_friction_prepare),
+ *         + L . v,  with the friction law prepared for x (ff_fpoint_prepare),
  * viscous part exact (constant strain), phi by the degree-4 rule used for
  * the friction residual. */
 double ff_newton_energy(ff_sim *sim, const double *x, const double *g,
@@ -67,7 +67,7 @@ int ff_newton_velocity(ff_sim *sim, const double *x, const double *rho,
     if (rho != sim->rho_new) memcpy(sim->rho_new, rho, n / 2 * sizeof *rho);
     /* x and rho are frozen: what the law needs of them is computed once
      * (ff_assemble_velocity below recomputes the same) */
-    ff_friction_prepare(sim, x, sim->rho_new);
+    ff_fpoint_prepare(sim, x, sim->rho_new);
     double Pi = ff_newton_energy(sim, x, g, load, v);
     for (int it = 0; it < s->iter_max; it++) {
         FF_TRY(ff_assemble_velocity(sim, x, rho, 0.0, v, g, load, R, 1, err));

@@ -26,7 +26,7 @@ typedef struct {
 } ff_newton_report;
 
 /* Pi(v) on positions x with nodal pressure g and edge load load, the
- * friction law prepared for x and sim->rho_new (ff_friction_prepare). */
+ * friction law prepared for x and sim->rho_new (ff_fpoint_prepare). */
 double ff_newton_energy(ff_sim *sim, const double *x, const double *g,
                         const double *load, const double *v);
 

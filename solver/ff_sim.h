@@ -61,7 +61,7 @@ typedef struct {
     double *klap;    /* 9 nt: element stiffness int grad phi_a . grad phi_b
                         on the reference mesh, row a zeroed where node a is
                         on the edge (the harmonic-extension rows)          */
-    double *db;      /* 2 nb scratch (ff_mesh_velocity)                    */
+    double *db;      /* 2 nb scratch (ff_motion_velocity)                  */
 } ff_rays;
 
 typedef struct {
@@ -93,7 +93,7 @@ typedef struct {
     ff_csc Lap;              /* reference Laplacian on interior nodes      */
     ff_chol lap_chol;
     ff_rays rays;            /* coupled step: rays and colouring           */
-    double *work;            /* scratch of ff_mesh_velocity, 3 nn          */
+    double *work;            /* scratch of ff_motion_velocity, 3 nn        */
     double *v_it, *g_it, *dz;/* FF_ZB nn + 4: iterate, G(iterate), update  */
     double *v_step;          /* 2 nn: the step's velocity                  */
     double *R_rho;           /* nn: density residual                       */
@@ -109,7 +109,7 @@ typedef struct {
     double *u;               /* 2 nn mesh velocity                         */
     double *dist;            /* nn distance to the edge (friction laws with
                                 uses_distance), of the positions last
-                                passed to ff_friction_prepare               */
+                                passed to ff_fpoint_prepare                 */
     double *grho;            /* 2 nn recovered density gradient (propelled)
                                 and nn of scratch, likewise                 */
     double *nrm;             /* 2 nb vertex normals                        */
@@ -208,9 +208,9 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
                          const double *rho_old, double *b);
 
 /* Mesh velocity u (2 nn) for the velocity v (ff_motion.c). */
-int ff_mesh_velocity(ff_sim *sim, double dt, const double *v, double *u,
-                     ff_err *err);
-/* Factorise the reference Laplacian used by ff_mesh_velocity. */
+int ff_motion_velocity(ff_sim *sim, double dt, const double *v, double *u,
+                       ff_err *err);
+/* Factorise the reference Laplacian used by ff_motion_velocity. */
 int ff_motion_init(ff_sim *sim, ff_err *err);
 /* Harmonic extension dx (2 nn) of edge displacements db (2 nb). */
 int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err);
@@ -219,10 +219,10 @@ int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err);
  * before it is evaluated (ff_fpoint.c): the nodal distance to the edge
  * (patterned, propelled) and the recovered nodal density gradient
  * (propelled). */
-void ff_friction_prepare(ff_sim *sim, const double *x, const double *rho);
+void ff_fpoint_prepare(ff_sim *sim, const double *x, const double *rho);
 
 /* The friction law's data at barycentric coordinates l of triangle tn
- * (node positions x, nodal density rho), after ff_friction_prepare: the
+ * (node positions x, nodal density rho), after ff_fpoint_prepare: the
  * density gradient is the recovered field's or, for recover = 0, the
  * element's. */
 void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,

@@ -12,7 +12,7 @@
  * grad rho is the recovered nodal field). */
 void ff_snap_friction(ff_sim *sim, double *f, double *eta_t, double *v0)
 {
-    ff_friction_prepare(sim, sim->mesh.x, sim->rho);
+    ff_fpoint_prepare(sim, sim->mesh.x, sim->rho);
     if (sim->friction.uses_gradient && !sim->friction.recover)
         ff_geom_recover_gradient(&sim->mesh, sim->mesh.x, sim->rho, sim->grho,
                                  sim->grho + 2 * sim->mesh.nn);

@@ -7,7 +7,7 @@
  * (kinematic condition on the new edge), so it is stable for large dt and
  * its steady states do not depend on dt.  SPD step (time.solver = spd):
  * a velocity-only iteration with the SPD matrix of ff_assemble_velocity,
- * the mesh moved by ff_mesh_velocity.  A step that does not converge,
+ * the mesh moved by ff_motion_velocity.  A step that does not converge,
  * inverts a triangle or makes the density non-positive is rejected and the
  * state left as before. */
 #include <float.h>
@@ -22,7 +22,7 @@
 #define REFRESH_RATE 0.5
 
 /* x_new and rho_new that follow from the velocity v over dt: with the
- * positions of the coupled iterate z, or with ff_mesh_velocity (z NULL). */
+ * positions of the coupled iterate z, or with ff_motion_velocity (z NULL). */
 static int advance_state(ff_sim *sim, double dt, const double *v,
                          const double *z, ff_err *err)
 {
@@ -31,7 +31,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
     if (z) {
         FF_TRY(ff_coupled_place(sim, dt, z, sim->x_new, sim->u, err));
     } else {
-        FF_TRY(ff_mesh_velocity(sim, dt, v, sim->u, err));
+        FF_TRY(ff_motion_velocity(sim, dt, v, sim->u, err));
         for (int i = 0; i < 2 * m->nn; i++) sim->x_new[i] = m->x[i] + dt * sim->u[i];
         for (int t = 0; t < m->nt; t++)
             if (!(ff_geom_tri_area(m, sim->x_new, t) > 0))
