@@ -7,7 +7,7 @@
  * (kinematic condition on the new edge), so it is stable for large dt and
  * its steady states do not depend on dt.  SPD step (time.solver = spd):
  * a velocity-only iteration with the SPD matrix of ff_assemble_velocity,
- * the mesh moved by ff_mesh_velocity.  A step that does not converge,
+ * the mesh moved by ff_motion_velocity.  A step that does not converge,
  * inverts a triangle or makes the density non-positive is rejected and the
  * state left as before. */
 #include <float.h>
@@ -15,13 +15,14 @@
 #include <string.h>
 
 #include "ff_clock.h"
+#include "ff_geom.h"
 #include "ff_sim.h"
 
 #define BACKTRACK_MAX 12
 #define REFRESH_RATE 0.5
 
 /* x_new and rho_new that follow from the velocity v over dt: with the
- * positions of the coupled iterate z, or with ff_mesh_velocity (z NULL). */
+ * positions of the coupled iterate z, or with ff_motion_velocity (z NULL). */
 static int advance_state(ff_sim *sim, double dt, const double *v,
                          const double *z, ff_err *err)
 {
@@ -30,12 +31,10 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
     if (z) {
         FF_TRY(ff_coupled_place(sim, dt, z, sim->x_new, sim->u, err));
     } else {
-        ff_mesh mk = *m;
-        mk.x = sim->x_new;
-        FF_TRY(ff_mesh_velocity(sim, dt, v, sim->u, err));
+        FF_TRY(ff_motion_velocity(sim, dt, v, sim->u, err));
         for (int i = 0; i < 2 * m->nn; i++) sim->x_new[i] = m->x[i] + dt * sim->u[i];
         for (int t = 0; t < m->nt; t++)
-            if (!(ff_mesh_tri_area(&mk, t) > 0))
+            if (!(ff_geom_tri_area(m, sim->x_new, t) > 0))
                 return ff_err_set(err, FF_ENUM, "triangle %d inverted by the "
                                   "mesh motion", t);
     }
@@ -76,11 +75,11 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         z[FF_ZB * i + 2] = sim->rho[i];
         z[FF_ZB * i + 3] = z[FF_ZB * i + 4] = 0.0;
     }
-    ff_mesh_area(m, ctr);
+    ff_geom_area(m, m->x, ctr);
     z[G] = 0.0;
     z[G + 1] = dt * sim->Vf; /* translation guess: the last V */
     z[G + 2] = ctr[1] + z[G + 1];
-    ff_mesh_extent_y(m, &ymin, &ymax);
+    ff_geom_extent_y(m, m->x, &ymin, &ymax);
     z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
     double *z_ok = sim->z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
     int last_refresh = 0, stalled = 0, it_anchor = 0;
@@ -265,7 +264,7 @@ void ff_sim_recentre(ff_sim *sim)
 {
     ff_mesh *m = &sim->mesh;
     double ctr[2];
-    ff_mesh_area(m, ctr);
+    ff_geom_area(m, m->x, ctr);
     for (int i = 0; i < m->nn; i++)
         for (int c = 0; c < 2; c++) {
             m->x[2 * i + c] -= ctr[c];
