@@ -173,6 +173,14 @@ static int on_foreign(void *ctx, const char *section, const char *name,
         if (!strcmp(name, "label"))
             return copy_field(cv->label, sizeof cv->label, value, file, line,
                               "label", err);
+        if (!strcmp(name, "order")) {
+            double x = 0;
+            if (ff_parse_real(value, &x) || !(x > 0))
+                return ff_err_set(err, FF_EINPUT, "%s:%d: %s.order: '%s' must "
+                                  "be a number > 0", file, line, section, value);
+            cv->order = x;
+            return FF_OK;
+        }
         if (!strcmp(name, "snapshots")) {
             char buf[2048], *word;
             snprintf(buf, sizeof buf, "%s", value);
@@ -194,7 +202,7 @@ static int on_foreign(void *ctx, const char *section, const char *name,
         }
         if (!strchr(name, '.') || cv->n_over >= FF_SWEEP_MAX_OVER)
             return ff_err_set(err, FF_EINPUT, "%s:%d: %s.%s: expected "
-                              "section.key = value, label or snapshots", file,
+                              "section.key = value, label, order or snapshots", file,
                               line, section, name);
         if (snprintf(cv->over[cv->n_over], sizeof cv->over[0], "%s=%s", name,
                      value) >= (int)sizeof cv->over[0])

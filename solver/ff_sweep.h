@@ -16,6 +16,8 @@
  *                  max_added = points refinement, and each search, may add
  *                  (ff_adapt.h for the algorithm)
  *   [curve NAME]   section.key = value overrides for one curve; label;
+ *                  order = the convergence order of this curve's error
+ *                  estimate, where it differs from sweep.order;
  *                  snapshots = values whose fields are written (at most
  *                  FF_SWEEP_MAX_SNAP), and/or the word best: the converged
  *                  point of largest E, and/or the word all: every value
@@ -43,6 +45,7 @@ typedef struct {
     int n_snap;
     int snap_best; /* also write the converged point of largest E */
     int snap_all;  /* write every point of the sweep (movies)     */
+    double order;  /* order of its error estimate; 0: sweep.order */
 } ff_curve;
 
 typedef struct {

@@ -245,7 +245,8 @@ static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
     static double col[NCOL][FF_ADAPT_MAX + 1], Vc[FF_ADAPT_MAX + 1];
     static double Ec[FF_ADAPT_MAX + 1], wc[FF_ADAPT_MAX + 1], fc[FF_ADAPT_MAX + 1];
     static double Verr[FF_ADAPT_MAX + 1], Eerr[FF_ADAPT_MAX + 1];
-    double f = pow(w->coarsen, w->order) - 1.0;
+    double order = cv->order > 0 ? cv->order : w->order;
+    double f = pow(w->coarsen, order) - 1.0;
     curve_order(r, perm);
     for (int j = 0; j < n; j++) {
         int k = perm[j], have = est && j < nc;
@@ -313,7 +314,7 @@ static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
     FF_TRY(ff_h5_attr_real(h, g, "F0", r->F0, err));
     FF_TRY(ff_h5_attr_str(h, g, "param", w->param, err));
     FF_TRY(ff_h5_attr_real(h, g, "coarsen", w->coarsen, err));
-    FF_TRY(ff_h5_attr_real(h, g, "order", w->order, err));
+    FF_TRY(ff_h5_attr_real(h, g, "order", order, err));
     FF_TRY(ff_h5_attr_str(h, g, "reasons", r->reasons, err));
     FF_TRY(ff_h5_attr_int(h, g, "complete", complete, err));
     FF_TRY(ff_h5_attr_int(h, g, "points_fine", fp->pts.n, err));

@@ -1,43 +1,49 @@
 #!/bin/sh
-# The panels' error estimate against a finer solve at a stiff point
-# (issue 11, item 5): uniform friction, nu 0.2, alpha 0.5, zeta 100
-# (friction length 0.1 R0), steady states on the Fig. 2(a) mesh (h 0.08,
-# h_edge 0.025), on the sweeps' coarse twin (sizes x sqrt(2)) and on the
-# mesh finer by 2.  The estimate ffsweep writes,
-#     err(Q) = |Q_h - Q_{c h}| / (c^p - 1),   c = sqrt(2), p = 2,
+# The panels' error estimate against a finer solve at two stiff points
+# (issue 11, item 5): uniform friction, nu 0.2, zeta 100 (friction length
+# 0.1 R0), alpha 0.5 with the panels' order p = 2 and alpha 1 with the
+# order p = 1 that the alpha = 1 curves use; steady states on the
+# Fig. 2(a) mesh (h 0.08, h_edge 0.025), on the sweeps' coarse twin (sizes
+# x sqrt(2)) and on the mesh finer by 2.  The estimate ffsweep writes,
+#     err(Q) = |Q_h - Q_{c h}| / (c^p - 1),   c = sqrt(2),
 # must be at least |Q_h - Q_{h/2}|, a lower bound of the panel mesh's
-# error.  (At alpha = 1 it is not: README "What is still weak".)
+# error.  (At alpha = 1, p = 2 does not bound V: README "What is still
+# weak".)
 #   estimate.sh BUILD
 set -u
 ffsim=$1/ffsim
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
-solve() { # NAME H H_EDGE -> "V E"
-    "$ffsim" params/stability.ini -o "$tmp/$1.h5" -q -S -s model.alpha=0.5 \
-        -s model.zeta=100 -s mesh.h="$2" -s mesh.h_edge="$3" |
+solve() { # NAME ALPHA H H_EDGE -> "V E"
+    "$ffsim" params/stability.ini -o "$tmp/$1.h5" -q -S -s model.alpha="$2" \
+        -s model.zeta=100 -s steady.steps_max=1000 -s mesh.h="$3" \
+        -s mesh.h_edge="$4" |
         awk '{ for (i = 1; i <= NF; i++) { split($i, a, "="); v[a[1]] = a[2] }
                if (v["converged"] != 1) { print "unconverged"; exit }
                print v["V"], v["E"] }'
 }
-c=$(solve coarse 0.11313708498984761 0.035355339059327376)
-m=$(solve panel 0.08 0.025)
-f=$(solve fine 0.04 0.0125)
-echo "estimate: V E on the coarse twin: $c; panel mesh: $m; mesh finer by 2: $f"
-printf '%s\n%s\n%s\n' "$c" "$m" "$f" | awk '
-    { V[NR] = $1; E[NR] = $2; if ($1 == "unconverged") bad = 1 }
-    function abs(x) { return x < 0 ? -x : x }
-    END {
-        if (bad || NR != 3) { print "estimate: FAIL a solve did not converge"; exit 1 }
-        ok = 1
-        split("V E", name, " ")
-        for (j = 1; j <= 2; j++) {
-            for (k = 1; k <= 3; k++) q[k] = (j == 1) ? V[k] : E[k]
-            est = abs(q[2] - q[1]) / (2 - 1)   # c^p - 1 = 1 for c = sqrt(2), p = 2
-            low = abs(q[2] - q[3])
-            printf("estimate: %s: estimate %.3g%%, |panel - finer by 2| %.3g%% (ratio %.2f)\n",
-                   name[j], 100 * est / abs(q[2]), 100 * low / abs(q[2]), est / low)
-            if (!(est >= low)) ok = 0
-        }
-        if (ok) print "estimate: the estimate bounds the difference to the finer mesh"
-        else { print "estimate: FAIL the estimate is below the difference to the finer mesh"; exit 1 }
-    }'
+check() { # ALPHA P
+    c=$(solve coarse "$1" 0.11313708498984761 0.035355339059327376)
+    m=$(solve panel "$1" 0.08 0.025)
+    f=$(solve fine "$1" 0.04 0.0125)
+    echo "estimate: alpha $1: V E on the coarse twin: $c; panel mesh: $m; mesh finer by 2: $f"
+    printf '%s\n%s\n%s\n' "$c" "$m" "$f" | awk -v alpha="$1" -v p="$2" '
+        { V[NR] = $1; E[NR] = $2; if ($1 == "unconverged") bad = 1 }
+        function abs(x) { return x < 0 ? -x : x }
+        END {
+            if (bad || NR != 3) { print "estimate: FAIL a solve did not converge"; exit 1 }
+            ok = 1
+            split("V E", name, " ")
+            for (j = 1; j <= 2; j++) {
+                for (k = 1; k <= 3; k++) q[k] = (j == 1) ? V[k] : E[k]
+                est = abs(q[2] - q[1]) / (exp(p * log(sqrt(2))) - 1)
+                low = abs(q[2] - q[3])
+                printf("estimate: alpha %s, p = %s: %s: estimate %.3g%%, |panel - finer by 2| %.3g%% (ratio %.2f)\n",
+                       alpha, p, name[j], 100 * est / abs(q[2]), 100 * low / abs(q[2]), est / low)
+                if (!(est >= low)) ok = 0
+            }
+            if (ok) print "estimate: alpha " alpha ": the estimate bounds the difference to the finer mesh"
+            else { print "estimate: FAIL alpha " alpha ": the estimate is below the difference to the finer mesh"; exit 1 }
+        }'
+}
+check 0.5 2 && check 1 1
