@@ -57,7 +57,8 @@ DEB_PKGS_SLURM := slurm-wlm munge
 PAPER_PKGS := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
               lmodern poppler-utils python3-h5py
 
-LIB_SRC := $(filter-out solver/ff_run.c solver/ffsweep.c solver/ffxdmf.c,$(wildcard solver/*.c))
+# the library: every solver/*.c; the programs on it: solver/programs/NAME.c
+LIB_SRC := $(wildcard solver/*.c)
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
@@ -199,12 +200,15 @@ deps-slurm: deps
 $(BUILD)/obj/%.o: solver/%.c $(wildcard solver/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
+$(BUILD)/obj/%.o: solver/programs/%.c $(wildcard solver/*.h) | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
 $(BUILD)/obj/ff_h5.o: FF_CFLAGS += -DFF_GIT_COMMIT='"$(GIT_COMMIT)"'
 
 $(BUILD)/libff.a: $(LIB_OBJ)
 	ar rcs $@ $^
 
-$(BUILD)/ffsim: $(BUILD)/obj/ff_run.o $(BUILD)/libff.a
+$(BUILD)/ffsim: $(BUILD)/obj/ffsim.o $(BUILD)/libff.a
 	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
 $(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
@@ -285,8 +289,8 @@ readings: deps $(foreach r,$(READINGS),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 	@for r in $(READINGS); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
 
 # Work-precision diagram, and the benchmark (see README).
-$(BUILD)/ffconv: figures/ffconv.c $(BUILD)/libff.a
-	$(CC) $(ALL_CFLAGS) -Ifigures figures/ffconv.c $(BUILD)/libff.a $(LDLIBS) -o $@
+$(BUILD)/ffconv: $(BUILD)/obj/ffconv.o $(BUILD)/libff.a
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
 convergence: deps $(BUILD)/ffconv $(BUILD)/ffplot
 	@mkdir -p $(BUILD)/figures
