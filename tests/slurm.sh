@@ -211,6 +211,13 @@ leftovers() { # [+panel] COMMITTED...: every file of the panel but those
         for c in "$@"; do
             [ "$f" = "$B/$PANEL/$c.h5" ] || [ "$f" = "$B/$PANEL/$c.xdmf" ] && ok=1
         done
+        # a checkpoint (and its XDMF sidecar) is a complete file, renamed
+        # into place, kept on purpose by an interrupted ffsweep: not
+        # partial if HDF5 reads it
+        case $f in
+            *.ckpt.h5) h5ls "$f" >/dev/null 2>&1 && ok=1 ;;
+            *.ckpt.xdmf) [ -f "${f%.xdmf}.h5" ] && ok=1 ;;
+        esac
         [ -n "$ok" ] || echo "$f"
     done
 }
@@ -269,7 +276,9 @@ left=$(leftovers $committed)
 for c in $committed; do
     eval "stamp_$(echo "$c" | tr -c 'A-Za-z0-9\n' _)='$(stamp "$B/$PANEL/$c.h5")'"
 done
-say "2. sbatch -n $NTASKS figures/make.sbatch: job $j1 cancelled while $victim ran (committed:$committed): CANCELLED, no partial file ($(( $(date +%s) - s )) s)"
+kept=""
+[ -f "$B/$PANEL/$victim.ckpt.h5" ] && kept=", $victim's checkpoint kept (complete)"
+say "2. sbatch -n $NTASKS figures/make.sbatch: job $j1 cancelled while $victim ran (committed:$committed): CANCELLED, no partial file$kept ($(( $(date +%s) - s )) s)"
 
 # ---- 3. the same submission again -------------------------------------------
 s=$(date +%s)
