@@ -126,10 +126,11 @@ static int on_foreign(void *ctx, const char *section, const char *name,
         }
         if (!strcmp(name, "refine") || !strcmp(name, "refine_min") ||
             !strcmp(name, "optimum_tol") || !strcmp(name, "max_added")) {
-            char *end;
-            double x = strtod(value, &end);
+            /* the strict number syntax of scene keys: an empty value, hex,
+             * inf or nan are refused (strtod took "" as 0) */
+            double x = 0;
             int is_count = !strcmp(name, "max_added");
-            if (*end || !isfinite(x) || x < 0 || (!strcmp(name, "optimum_tol") && x == 0) ||
+            if (ff_parse_real(value, &x) || !isfinite(x) || x < 0 || (!strcmp(name, "optimum_tol") && x == 0) ||
                 (is_count && (x != floor(x) || x > FF_SWEEP_MAX_VALUES)))
                 return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.%s: '%s' must be "
                                   "%s", file, line, name, value,
