@@ -302,10 +302,15 @@ bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
 	@sh figures/bench.sh $(MAKE) $(BUILD) $(FIGURES) fig2c_ncc
 
 # Figure layout (also in make unit): each figure kind drawn from its small
-# fixture tests/data/KIND.h5; no text box may overlap another or a frame,
-# or leave the page (tests/figures.sh, tests/boxes.awk).  The fixtures are
-# made from the CI panels by tests/data/make_fixtures.py.
-figure-layout: $(BUILD)/ffplot
+# fixture $(BUILD)/figure_layout/data/KIND.h5; no text box may overlap
+# another or a frame, or leave the page (tests/figures.sh, tests/boxes.awk).
+# The fixtures are the CI panels reduced to what a figure reads
+# (tests/make_fixtures.py), plus a layout-only work-precision stand-in.
+LAYOUT_DATA := $(BUILD)/figure_layout/data
+$(LAYOUT_DATA)/made: tests/make_fixtures.py $(foreach k,fig2a fig2b fig2c fig3a fig3b eos,$(BUILD)/ci_$(k).h5)
+	@mkdir -p $(@D)
+	/usr/bin/python3 tests/make_fixtures.py $(BUILD) $(@D) && touch $@
+figure-layout: $(BUILD)/ffplot $(LAYOUT_DATA)/made
 	@sh tests/figures.sh $(BUILD)
 
 # The paper's claims, tested on the cheap panels.
@@ -322,7 +327,7 @@ claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.
 $(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
 	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene $(LAYOUT_DATA)/made
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
 	@sh tests/figures.sh $(BUILD)
 	@sh tests/cli.sh $(BUILD)/ffsim

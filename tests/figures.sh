@@ -1,14 +1,14 @@
 #!/bin/sh
 # Figure layout check (make figure-layout, part of make unit): every figure
-# kind rendered from its small fixture (tests/data/KIND.h5, made by
-# tests/data/make_fixtures.py from the CI panels) must give a PDF and a PNG,
+# kind rendered from its small fixture (BUILD/figure_layout/data/KIND.h5,
+# made by tests/make_fixtures.py from the CI panels) must give a PDF and a PNG,
 # and its record of text and frame boxes (ffplot --boxes, figures/page.h)
 # must show no text overlapping another text or a frame and nothing off
 # the page (tests/boxes.awk), and every pixel of drawn text must lie in a
 # recorded text box (ffplot ink: the page drawn with and without its text).
 # fig2c_band has no fixture of its own: it is
 # drawn from the EoS fixture (the same curves-only layout, a linear axis);
-# the work-precision diagram from tests/data/convergence.h5.
+# the work-precision diagram from the stand-in data/convergence.h5.
 #   sh tests/figures.sh BUILD
 set -u
 build=${1:-build}
@@ -25,7 +25,7 @@ fi
 for spec in fig2a:fig2a fig2b:fig2b fig2c:fig2c fig3a:fig3a fig3b:fig3b eos:eos \
             fig2c_band:eos; do
     kind=${spec%%:*}
-    data=tests/data/${spec#*:}.h5
+    data=$out/data/${spec#*:}.h5
     if ! "$build/ffplot" "$kind" "$data" "$out/$kind" --boxes "$out/$kind.boxes"; then
         echo "figures: $kind: ffplot failed"; fail=1; continue
     fi
@@ -44,7 +44,7 @@ for spec in fig2a:fig2a fig2b:fig2b fig2c:fig2c fig3a:fig3a fig3b:fig3b eos:eos 
     [ $st = 0 ] || fail=1
 done
 # the work-precision diagram, from a layout-only stand-in of the study
-if "$build/ffplot" convergence tests/data/convergence.h5 "$out/convergence" \
+if "$build/ffplot" convergence "$out/data/convergence.h5" "$out/convergence" \
         --boxes "$out/convergence.boxes" && awk -f tests/boxes.awk "$out/convergence.boxes"; then
     echo "figures: convergence: $(grep -c '^T' "$out/convergence.boxes") text boxes, no overlap, all on the page"
 else

@@ -3,7 +3,9 @@ test (tests/figures.sh): every curve's sweep data as they are, the two
 snapshots a figure shows (float32, compressed), nothing else.  The
 snapshot groups are named snap_KKKK, the current layout (solver/ff_names.h).
 
-    /usr/bin/python3 tests/data/make_fixtures.py BUILD_DIR OUT_DIR
+    /usr/bin/python3 tests/make_fixtures.py BUILD_DIR OUT_DIR
+
+(make: BUILD/figure_layout/data, rebuilt when a CI panel changes)
 
 reads BUILD_DIR/ci_KIND.h5 for each figure kind and writes OUT_DIR/KIND.h5,
 and OUT_DIR/convergence.h5, a layout-only stand-in for the work-precision
