@@ -11,6 +11,7 @@
 #                   build/movies/NAME/ (parallel: make -j2 movies)
 #   make stability  the stiff and extreme cases: build/stability.md
 #   make robustness the steady driver on the hard points (sweeps)
+#   make robustness-cold  the same points, each from the rest state
 #   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
 #   make fuzz       the scene-file fuzz test alone (also in make check)
 #   make figure-layout  the figures' text-overlap check alone (in make check)
@@ -65,7 +66,7 @@ TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability figures map slurm-check deps-slurm \
-        convergence bench movies movie-stills robustness readings tail-study \
+        convergence bench movies movie-stills robustness robustness-cold readings tail-study \
         sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
 
 # ---- where the solver runs -----------------------------------------------
@@ -280,6 +281,19 @@ order-study: deps $(BUILD)/order_study.md
 ROBUST := robust_uniform robust_stickslip robust_propelled
 robustness: deps $(foreach r,$(ROBUST),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 	@for r in $(ROBUST); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
+
+# The same points, each from the rest state (ffsweep --cold): what the
+# continuation saves, and that every steady state is reachable without one.
+define panel_cold
+$(BUILD)/$(1)_cold/%.h5: params/$(1).ini $(BUILD)/ffsweep
+	@mkdir -p $$(@D)
+	$$(LAUNCH) $(BUILD)/ffsweep $$< --cold --curve $$* -o $$@
+$(BUILD)/$(1)_cold.h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)_cold/$$(c).h5)
+	sh figures/merge.sh $$@ $$(filter %.h5,$$^)
+endef
+$(foreach r,$(ROBUST),$(eval $(call panel_cold,$(r))))
+robustness-cold: deps $(foreach r,$(ROBUST),$(BUILD)/$(r)_cold.h5) $(BUILD)/ffplot
+	@for r in $(ROBUST); do echo "== $$r (cold)"; $(BUILD)/ffplot stats $(BUILD)/$${r}_cold.h5; done
 
 # Readings the paper leaves open that could change a DISAGREES verdict
 # (paper/claims_*.tsv): the neural-crest point's band width, the stick-slip

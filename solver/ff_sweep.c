@@ -142,6 +142,17 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             else w->max_added = (int)x;
             return FF_OK;
         }
+        if (!strcmp(name, "start")) {
+            /* cold: every point from its own mesh and rest state, to
+             * measure what a continuation saves (and to test that each
+             * steady state is reachable without one) */
+            if (!strcmp(value, "continue")) w->start_cold = 0;
+            else if (!strcmp(value, "cold")) w->start_cold = 1;
+            else
+                return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.start: '%s' is "
+                                  "not continue or cold", file, line, value);
+            return FF_OK;
+        }
         if (!strcmp(name, "optimum")) {
             char buf[128], *save, *tok;
             snprintf(buf, sizeof buf, "%s", value);
@@ -328,7 +339,7 @@ int ff_sweep_cold(const ff_sweep *w)
      * the real-valued model, friction, step and steady-driver keys */
     static const char *const warm[] = {"model.", "friction.", "time.",
                                        "steady."};
-    if (ff_scene_key_type(w->param) != FF_KEY_REAL) return 1;
+    if (w->start_cold || ff_scene_key_type(w->param) != FF_KEY_REAL) return 1;
     for (size_t k = 0; k < sizeof warm / sizeof warm[0]; k++)
         if (!strncmp(w->param, warm[k], strlen(warm[k]))) return 0;
     return 1;

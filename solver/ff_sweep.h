@@ -14,7 +14,9 @@
  *                  and/or of |V| by Brent's method (none: the default);
  *                  optimum_tol = final bracket of that search (same units);
  *                  max_added = points refinement, and each search, may add
- *                  (ff_adapt.h for the algorithm)
+ *                  (ff_adapt.h for the algorithm);
+ *                  start = continue (the default) or cold: every point
+ *                  from its own mesh and rest state (ff_sweep_cold)
  *   [curve NAME]   section.key = value overrides for one curve; label;
  *                  order = the convergence order of this curve's error
  *                  estimate, where it differs from sweep.order;
@@ -61,6 +63,7 @@ typedef struct {
     int optimum;                       /* bit 0: E, bit 1: |V| */
     double optimum_tol;
     int max_added;
+    int start_cold;                    /* sweep.start = cold    */
     ff_curve curves[FF_SWEEP_MAX_CURVES];
     int n_curves;
 } ff_sweep;
@@ -100,7 +103,8 @@ int ff_sweep_validate(const ff_sweep *w, const ff_scene *base, char **over,
                       int n_over, ff_err *err);
 
 /* 1 when the swept key changes what ff_sim_init builds (the mesh, the
- * solver, the initial state, any choice or integer key): each point then
+ * solver, the initial state, any choice or integer key), or when the panel
+ * asks for it (sweep.start = cold): each point then
  * starts cold from its own mesh and rest state instead of continuing from
  * the previous point. */
 int ff_sweep_cold(const ff_sweep *w);

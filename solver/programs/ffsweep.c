@@ -1,6 +1,7 @@
 /* ffsweep: one curve of a figure panel, steady states by continuation.
  *
- *   ffsweep PANEL.ini --curve NAME -o OUT.h5 [-s section.key=value]... [-q] [-v]
+ *   ffsweep PANEL.ini --curve NAME -o OUT.h5 [-s section.key=value]... [--cold]
+ *           [-q] [-v]
  *   ffsweep PANEL.ini --curve NAME --check [-s section.key=value]...
  *
  * Every point of every curve of the panel is checked (ff_sweep_validate)
@@ -15,6 +16,7 @@
  * V_coarse = E_coarse = NaN, wall_coarse = factorizations_coarse = 0).
  * A point that does not converge is kept, flagged (converged = 0) and its
  * reason written; the next point then starts cold from the rest state.
+ * --cold (or sweep.start = cold): every point starts cold.
  * Progress (ff_monitor.h): one line per point of both passes on stderr
  * (-q: none; -v: also the steady driver's trace of every pseudo-time step).
  * Output (one HDF5 file, group named after the curve):
@@ -457,11 +459,12 @@ static int run_fine(pass *p, ff_adapt_max mx[2], ff_err *err)
 static int usage(void)
 {
     fprintf(stderr, "usage: ffsweep PANEL.ini --curve NAME -o OUT.h5 "
-                    "[-s section.key=value]... [-q] [-v]\n"
+                    "[-s section.key=value]... [--cold] [-q] [-v]\n"
                     "       ffsweep PANEL.ini --curve NAME --check "
                     "[-s section.key=value]...\n"
                     "  --check  only check the panel: every point of every "
-                    "curve (exit 0 or 2)\n");
+                    "curve (exit 0 or 2)\n"
+                    "  --cold   every point from rest (sweep.start = cold)\n");
     return FF_EINPUT;
 }
 
@@ -477,7 +480,7 @@ int main(int argc, char **argv)
 {
     const char *panel = NULL, *curve = NULL, *out = NULL;
     char *over[32];
-    int n_over = 0, check = 0, quiet = 0, verbose = 0;
+    int n_over = 0, check = 0, quiet = 0, verbose = 0, cold = 0;
     for (int i = 1; i < argc; i++) {
         const char **opt = !strcmp(argv[i], "--curve") ? &curve
                            : !strcmp(argv[i], "-o")    ? &out : NULL;
@@ -495,6 +498,7 @@ int main(int argc, char **argv)
             }
             over[n_over++] = argv[++i];
         } else if (!strcmp(argv[i], "--check")) check = 1;
+        else if (!strcmp(argv[i], "--cold")) cold = 1;
         else if (!strcmp(argv[i], "-q")) quiet = 1;
         else if (!strcmp(argv[i], "-v")) verbose++;
         else if (argv[i][0] != '-' && !panel) panel = argv[i];
@@ -514,6 +518,7 @@ int main(int argc, char **argv)
         return ff_exit_status(rc);
     }
     rc = ff_sweep_load(&w, &base, panel, &err);
+    if (!rc && cold) w.start_cold = 1;
     int k = rc ? -1 : ff_sweep_curve(&w, curve);
     if (!rc && k < 0)
         rc = ff_err_set(&err, FF_EINPUT, "%s:0: no [curve %s]", panel, curve);
