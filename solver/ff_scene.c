@@ -38,6 +38,7 @@ static const char *const friction_names[] = {"uniform", "density",
 static const char *const init_names[] = {"rest", "reference", NULL};
 static const char *const mode_names[] = {"transient", "steady", NULL};
 static const char *const solver_names[] = {"coupled", "spd", NULL};
+static const char *const control_names[] = {"fixed", "ser", NULL};
 
 #define OFF(f) offsetof(ff_scene, f)
 #define INF HUGE_VAL
@@ -157,6 +158,10 @@ static const key_def keys[] = {
      "dt factor after an accepted step"},
     {"steady", "shrink", FF_KEY_REAL, OFF(st_shrink), 0, 0.25, 0, 1, 1, 1, NULL,
      "dt factor after a rejected step"},
+    {"steady", "control", FF_KEY_CHOICE, OFF(st_control), 0, FF_CONTROL_FIXED, 0,
+     0, 0, 0, control_names, "dt after an accepted step: fixed (times growth) "
+     "or ser (times the fall of the steady residual over the step, between "
+     "1/growth and growth: switched evolution relaxation)"},
     {"steady", "tol_rho", FF_KEY_REAL, OFF(st_tol_rho), 0, 1e-8, 0, INF, 1, 0,
      NULL, "max |d rho/dt| / mean rho at convergence"},
     {"steady", "tol_shape", FF_KEY_REAL, OFF(st_tol_shape), 0, 1e-8, 0, INF, 1,

@@ -18,6 +18,29 @@ static void residuals(const ff_sim *sim, double r[3])
     r[2] = d->res_V / Vs;
 }
 
+/* The step after an accepted step dt (the one before it: dt_prev) with
+ * relative residuals r.  fixed: growth dt.  ser (switched evolution
+ * relaxation, Mulder and van Leer 1985): dt rho_{n-1} / rho_n, rho =
+ * max_i r_i / tol_i, the factor held in [1, growth]; and a step larger
+ * than the one before over which rho grew sets a ceiling dt_prev on every
+ * later step (*ceil): dt settles at the last step that still contracted
+ * the residual instead of cycling through larger ones.  An accepted step
+ * never shrinks dt (the residual is a difference over dt: shrinking on
+ * its rise would feed on roundoff).  Both capped by steady.dt_max. */
+static double next_dt(const ff_scene *s, double dt, double dt_prev,
+                      const double r[3], double *r_prev, double *ceil)
+{
+    double rn = fmax(r[0] / s->st_tol_rho,
+                     fmax(r[1] / s->st_tol_shape, r[2] / s->st_tol_V));
+    double q = s->st_growth;
+    if (s->st_control == FF_CONTROL_SER && *r_prev > 0) {
+        q = fmax(1.0, fmin(s->st_growth, *r_prev / rn));
+        if (rn > *r_prev && dt > dt_prev) *ceil = fmin(*ceil, dt_prev);
+    }
+    *r_prev = rn;
+    return fmin(fmin(dt * q, *ceil), s->st_dt_max);
+}
+
 int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err)
 {
     return ff_steady_run(sim, NULL, rep, err);
@@ -29,6 +52,9 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
     const ff_scene *s = sim->scene;
     double t0 = ff_clock_now(), dt = o && o->dt0 > 0 ? o->dt0 : s->st_dt0;
     long f0 = sim->chol.n_factor + sim->lu_J.n_factor;
+    double r_prev = 0;          /* last residual in tolerances, 0: none */
+    double dt_ceil = HUGE_VAL;  /* steady.control = ser: learned ceiling */
+    double dt_taken = 0;        /* the accepted step before this one      */
     memset(rep, 0, sizeof *rep);
     while (rep->steps < s->st_steps_max) {
         ff_err e = {0, ""};
@@ -70,7 +96,9 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
             rep->converged = 1;
             break;
         }
-        dt = fmin(dt * s->st_growth, s->st_dt_max);
+        double dt_next = next_dt(s, dt, dt_taken, r, &r_prev, &dt_ceil);
+        dt_taken = dt;
+        dt = dt_next;
         if (o && o->hook) {
             rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
             rep->wall = ff_clock_now() - t0;

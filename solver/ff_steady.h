@@ -5,7 +5,9 @@
  * step, until the steady residuals are below tolerance.  With backward
  * Euler the change per unit time over a step is the steady residual at the
  * new state, whatever dt, so the stopping test measures distance from the
- * steady equations, not the step size. */
+ * steady equations, not the step size.  steady.control chooses how dt
+ * grows after an accepted step (fixed factor, or by the residual's fall,
+ * ff_steady.c). */
 #ifndef FF_STEADY_H
 #define FF_STEADY_H
 
