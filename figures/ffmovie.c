@@ -244,8 +244,9 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
 {
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
     int bad = 0;
+    double sc = 1; /* a linear y axis is drawn in units of 10^k (label) */
 #define WX(v) (logx ? log10(v) : (v))
-#define WY(v) (logy ? log10(v) : (v))
+#define WY(v) (logy ? log10(v) : (v) * sc)
 #define USABLE(i) (ok[i] && isfinite(WY(y[i])) && isfinite(WX(x[i])))
     for (int i = 0; i < n; i++) {
         if (!isfinite(WX(x[i]))) continue;
@@ -257,6 +258,23 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
     }
     if (!(yhi >= ylo)) return bad;
     if (!logy) { ylo = fmin(ylo, 0); yhi = fmax(yhi, 0); }
+    /* PLplot would print its own "(x10^k)" beside the ticks, crowding the
+     * axis label; the power goes into the label instead: V / (10^k R0k/mu) */
+    char ylab[128];
+    snprintf(ylab, sizeof ylab, "%s", ylabel);
+    double big = fmax(fabs(ylo), fabs(yhi));
+    int k = !logy && big > 0 ? (int)floor(log10(big)) : 0;
+    if (k < -1 || k > 2) {
+        sc = pow(10.0, -k);
+        ylo *= sc;
+        yhi *= sc;
+        const char *cut = strstr(ylabel, "/ (");
+        if (cut)
+            snprintf(ylab, sizeof ylab, "%.*s10#u%d#d %s", (int)(cut - ylabel + 3),
+                     ylabel, k, cut + 3);
+        else
+            snprintf(ylab, sizeof ylab, "%s / 10#u%d#d", ylabel, k);
+    }
     if (!(xhi > xlo)) { xlo -= 0.5; xhi += 0.5; }
     if (!(yhi > ylo)) { ylo -= 0.5; yhi += 0.5; }
     double pad = 0.08 * (yhi - ylo), y_lo = ylo - pad, y_hi = yhi + pad;
@@ -271,7 +289,7 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
     plbox(logx ? (sparse ? "bcnstlo" : "bcnstl") : "bcnst", 0, 0,
           logy ? "bcnstvl" : "bcnstv", 0, 0);
     if (sparse) plslabelfunc(NULL, NULL);
-    pllab(xlabel, ylabel, "");
+    pllab(xlabel, ylab, "");
     plwidth(1.8);
     for (int i = 0; i + 1 < n; i++)
         if (USABLE(i) && USABLE(i + 1)) {

@@ -7,7 +7,11 @@
  *   stick-slip 100 / 0.01 next to the optimum: v* = 2e-3 along the
  *   continuation from v* = 1e-3 that Fig. 2(b) uses, and v* = 3e-3 and
  *   1e-2 cold on the figure mesh (h 0.08, h_edge 0.025);
- *   self-propulsion v0 = -grad rho on every cell (beta = 1, zeta = 1).
+ *   self-propulsion v0 = -grad rho on every cell (beta = 1, zeta = 1);
+ *   self-propulsion in the interior (Fig. 3(b): band 0.1, recovered
+ *   gradient) at zeta = 10, beta = 0.2 with steady.control = ser on the
+ *   figure mesh: with the fixed growth its residuals stall near 1e-5
+ *   (README, weak points).
  * Each must converge; steps, iterations and factorisations are printed,
  * and the run must conserve N: the identity sum_a D_ab = int phi_b holds
  * exactly, so the drift is the density solve's roundoff, which grows with
@@ -101,6 +105,12 @@ static void test_propelled(void **state)
                        "friction.band=1e-6", "friction.transition=1e-6",
                        "friction.recover=0", NULL};
     point("propelled everywhere", p);
+    /* on the figure mesh: on the CI mesh the fixed growth converges too
+     * (12 steps, measured), on the figure mesh it stalls */
+    const char *q[] = {"model.friction=propelled", "friction.beta=0.2",
+                       "model.zeta=10", "steady.control=ser", "mesh.h=0.08",
+                       "mesh.h_edge=0.025", NULL};
+    point("band z10 ser fine", q);
 }
 
 int main(void)
