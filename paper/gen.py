@@ -369,7 +369,11 @@ def convergence(build, outdir):
     os.makedirs(outdir + "/fig", exist_ok=True)
     subprocess.run(["%s/ffplot" % build, "convergence", p, outdir + "/fig/convergence"],
                    check=True)
-    out = [r"\begin{center}\includegraphics{%s}\end{center}" %
+    # a float: set inline at the foot of a page the diagram ran into the
+    # page number (seen on the 2026-12-16 build)
+    out = [r"\begin{figure}[htbp]\centering\includegraphics{%s}"
+           r"\caption{Work-precision: error of $V$ and $E$ relative to the finest "
+           r"level against the wall time of one cold steady state.}\end{figure}" %
            os.path.relpath(outdir + "/fig/convergence.pdf", outdir + "/.."),
            r"{\small\begin{longtable}{rrrrrr}", r"\toprule",
            r"$\zeta$ & level & nodes & wall s & $|V-V_{\rm fine}|/|V_{\rm fine}|$ & "
@@ -388,7 +392,10 @@ def convergence(build, outdir):
 def cost(build, panels):
     """Solver seconds summed over the points of every panel the report
     uses, and of all panels present."""
-    out = [r"\begin{tabular}{lrr}", r"\toprule", r"panel & points & solver s \\", r"\midrule"]
+    # a longtable: with the study panels present the table outgrows the
+    # page foot (as a tabular it ran over the page number)
+    out = [r"\begin{longtable}{lrr}", r"\toprule", r"panel & points & solver s \\",
+           r"\midrule", r"\endhead"]
     total = 0.0
     names = sorted(set(os.path.basename(p)[:-3] for p in glob.glob("%s/*.h5" % build)))
     for n in names:
@@ -400,7 +407,7 @@ def cost(build, panels):
         w = sum(r["wall"] for r in rows)
         total += w
         out.append(r"\texttt{%s} & %d & %s \\" % (tex(n), sum(r["n"] for r in rows), num(w, 3)))
-    out += [r"\midrule", r"all & & %s \\" % num(total, 3), r"\bottomrule", r"\end{tabular}"]
+    out += [r"\midrule", r"all & & %s \\" % num(total, 3), r"\bottomrule", r"\end{longtable}"]
     return "\n".join(out), total
 
 
