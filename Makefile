@@ -87,17 +87,19 @@ LAUNCH = $(if $(SLURM),sh figures/slurm_step.sh $(BUILD)/slurm $@ $(SRUN_OPTS) -
 # make -j, and the panel HDF5 gathers them, one group per curve.
 curves = $(shell sed -n 's/^\[curve \(.*\)\]/\1/p' params/$(1).ini)
 
-# panel(NAME): params/NAME.ini -> build/NAME/CURVE.h5 (one ffsweep each) ->
-# build/NAME.h5
-define panel
-$(BUILD)/$(1)/%.h5: params/$(1).ini $(BUILD)/ffsweep
+# panel_as(NAME, OUT, FLAGS): params/NAME.ini -> build/OUT/CURVE.h5 (one
+# ffsweep FLAGS each) -> build/OUT.h5 (and its XDMF);
+# panel(NAME): panel_as(NAME, NAME, )
+define panel_as
+$(BUILD)/$(2)/%.h5: params/$(1).ini $(BUILD)/ffsweep
 	@mkdir -p $$(@D)
-	$$(LAUNCH) $(BUILD)/ffsweep $$< --curve $$* -o $$@
+	$$(LAUNCH) $(BUILD)/ffsweep $$< $(3)--curve $$* -o $$@
 
-$(BUILD)/$(1).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)/$$(c).h5) $(BUILD)/ffxdmf
+$(BUILD)/$(2).h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(2)/$$(c).h5) $(BUILD)/ffxdmf
 	sh figures/merge.sh $$@ $$(filter %.h5,$$^)
 	$(BUILD)/ffxdmf $$@
 endef
+panel = $(call panel_as,$(1),$(1),)
 
 $(eval $(call panel,fig2a))      # Fig. 2(a): uniform friction
 $(eval $(call panel,fig2b))      # Fig. 2(b): stick-slip friction
@@ -284,14 +286,7 @@ robustness: deps $(foreach r,$(ROBUST),$(BUILD)/$(r).h5) $(BUILD)/ffplot
 
 # The same points, each from the rest state (ffsweep --cold): what the
 # continuation saves, and that every steady state is reachable without one.
-define panel_cold
-$(BUILD)/$(1)_cold/%.h5: params/$(1).ini $(BUILD)/ffsweep
-	@mkdir -p $$(@D)
-	$$(LAUNCH) $(BUILD)/ffsweep $$< --cold --curve $$* -o $$@
-$(BUILD)/$(1)_cold.h5: $$(foreach c,$$(call curves,$(1)),$(BUILD)/$(1)_cold/$$(c).h5)
-	sh figures/merge.sh $$@ $$(filter %.h5,$$^)
-endef
-$(foreach r,$(ROBUST),$(eval $(call panel_cold,$(r))))
+$(foreach r,$(ROBUST),$(eval $(call panel_as,$(r),$(r)_cold,--cold )))
 robustness-cold: deps $(foreach r,$(ROBUST),$(BUILD)/$(r)_cold.h5) $(BUILD)/ffplot
 	@for r in $(ROBUST); do echo "== $$r (cold)"; $(BUILD)/ffplot stats $(BUILD)/$${r}_cold.h5; done
 

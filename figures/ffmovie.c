@@ -258,8 +258,12 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
     }
     if (!(yhi >= ylo)) return bad;
     if (!logy) { ylo = fmin(ylo, 0); yhi = fmax(yhi, 0); }
-    /* PLplot would print its own "(x10^k)" beside the ticks, crowding the
-     * axis label; the power goes into the label instead: V / (10^k R0k/mu) */
+    /* PLplot prints its own "(x10^k)" beside the ticks of a linear axis
+     * with small numbers (movie 4: |V| up to 0.072 got "(x10^-2)"),
+     * crowding the axis label.  Here PLplot draws the ticks, unlike the
+     * figures' axes.c, so axes.c's threshold (2e-2) does not apply: below
+     * 0.1 (and from 1000 up) the power goes into the label instead,
+     * V / (10^k R0k/mu). */
     char ylab[128];
     snprintf(ylab, sizeof ylab, "%s", ylabel);
     double big = fmax(fabs(ylo), fabs(yhi));

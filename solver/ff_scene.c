@@ -160,8 +160,9 @@ static const key_def keys[] = {
      "dt factor after a rejected step"},
     {"steady", "control", FF_KEY_CHOICE, OFF(st_control), 0, FF_CONTROL_FIXED, 0,
      0, 0, 0, control_names, "dt after an accepted step: fixed (times growth) "
-     "or ser (times the fall of the steady residual over the step, between "
-     "1/growth and growth: switched evolution relaxation)"},
+     "or ser (switched evolution relaxation: times the fall of the steady "
+     "residual over the step, between 1 and growth, and never above a step "
+     "grown past over which the residual rose)"},
     {"steady", "tol_rho", FF_KEY_REAL, OFF(st_tol_rho), 0, 1e-8, 0, INF, 1, 0,
      NULL, "max |d rho/dt| / mean rho at convergence"},
     {"steady", "tol_shape", FF_KEY_REAL, OFF(st_tol_shape), 0, 1e-8, 0, INF, 1,
