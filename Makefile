@@ -135,8 +135,10 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
-FFPLOT_SRC := figures/ffplot.c figures/axes.c figures/map.c figures/page.c figures/panel.c \
-              figures/plot.c figures/sample.c figures/snapmaps.c figures/workprec.c
+# the drawing layer both ffplot and ffmovie draw with (figures/README.md)
+DRAW_SRC := figures/plot.c figures/page.c figures/fields.c figures/sample.c figures/map.c \
+            figures/curves.c figures/panel.c
+FFPLOT_SRC := figures/ffplot.c $(DRAW_SRC) figures/axes.c figures/snapmaps.c figures/workprec.c
 $(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
 	    $(LDLIBS) -lplplot -o $@
@@ -188,8 +190,7 @@ movie-stills:
 	@mkdir -p movies/stills
 	@for m in $(MOVIES); do cp $(BUILD)/movies/$$m/$$m.png movies/stills/; done
 
-MOVIE_SRC := figures/ffmovie.c figures/movie.c figures/map.c figures/page.c figures/panel.c figures/plot.c \
-             figures/ppm.c figures/sample.c figures/vtk.c
+MOVIE_SRC := figures/ffmovie.c $(DRAW_SRC) figures/movie.c figures/ppm.c figures/vtk.c
 $(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
 

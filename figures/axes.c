@@ -6,6 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "plot.h"
+
 /* Tick positions and their labels along one axis. */
 typedef struct {
     int n;
@@ -67,7 +69,7 @@ void axes_draw(page *pg, double x0, double x1, double y0, double y1, const axis 
     make_ticks(y, 5, &ty);
     page_viewport(pg, x0, x1, y0, y1);
     plwind(x->lo, x->hi, y->lo, y->hi);
-    plcol0(1);
+    plcol0(PLOT_FG);
     page_width(pg, 0.6);
     char xo[8] = "bcst", yo[8] = "bcst";
     if (x->log && !tx.major) strcat(xo, "l");
@@ -130,7 +132,7 @@ void axes_colorbar(page *pg, double x0, double x1, double y0, double y1, double 
     axis ax = {lo, hi, 0, label, NULL, 1};
     ticks t;
     make_ticks(&ax, 3, &t); /* a short bar: few numbers */
-    plcol0(1);
+    plcol0(PLOT_FG);
     page_width(pg, 0.6);
     plbox("bcst", t.major, 0, "bc", 0, 0);
     page_frame(pg, "colour bar");
@@ -182,7 +184,7 @@ double axes_legend(page *pg, double x0, double y1, double colw, int ncol, int n,
             plpoin(1, &px, &py, e[k].marker);
         }
         page_width(pg, 0.6);
-        plcol0(1);
+        plcol0(PLOT_FG);
         page_text(pg, x + sample + 0.4 * P, y, 0, e[k].text);
     }
     pg->group = 0;

@@ -213,8 +213,8 @@ static void draw_map(const map *m, int q, double vx0, double vx1, double vy0,
                 plcol1((log10(v) - lo) / (hi - lo));
                 plfill(4, px, py);
             } else { /* unconverged: a grey cross on white */
-                plscol0(2, 150, 150, 150);
-                plcol0(2);
+                plscol0(PLOT_CURVE, 150, 150, 150); /* lighter than PLOT_REF */
+                plcol0(PLOT_CURVE);
                 PLFLT ax[2] = {px[0], px[1]}, ay[2] = {py[0], py[2]};
                 PLFLT bx[2] = {px[0], px[1]}, by[2] = {py[2], py[0]};
                 plline(2, ax, ay);
@@ -222,7 +222,7 @@ static void draw_map(const map *m, int q, double vx0, double vx1, double vy0,
             }
         }
     /* on the E map, the largest E of each row among its converged points */
-    plcol0(1);
+    plcol0(PLOT_FG);
     for (int j = 0; q == 0 && j < m->nr; j++) {
         int b = -1;
         for (int i = 0; i < m->nx; i++)

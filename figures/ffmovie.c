@@ -35,17 +35,22 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "movie.h"
-#include "plot.h"
+#include "curves.h"
+#include "fields.h"
 #include "map.h"
+#include "movie.h"
 #include "page.h"
+#include "plot.h"
 #include "ppm.h"
 #include "vtk.h"
 
 #define W 1280
 #define H 720
-#define GRID 19       /* arrows across a map window */
-#define SUBDIV 3      /* maps: each triangle drawn as SUBDIV^2 pieces */
+
+/* A frame's maps (map.c, as the figures' snapshot maps): 19 arrows
+ * across, each triangle in 9 pieces, the window 8 % wider than the
+ * largest frame; lines in pixels: edge 1.8, arrows 1.6, then 1. */
+static const map_style map_st = {19, 3, 1.08, 1.8, 1.6, 1.0};
 
 typedef enum { MAP_NONE, MAP_COEF, MAP_FMAG } map_kind;
 
@@ -97,16 +102,6 @@ static const movie_kind *find_kind(const char *name)
 
 /* ---- drawing -------------------------------------------------------- */
 
-enum { COL_BG, COL_FG, COL_MARK, COL_FRIC, COL_REF };
-
-static void colours(void)
-{
-    plscol0(COL_FG, 0, 0, 0);
-    plscol0(COL_MARK, 215, 25, 28);
-    plscol0(COL_FRIC, 30, 80, 255);
-    plscol0(COL_REF, 120, 120, 120);
-}
-
 /* Page heading: the movie, the scene's fixed parameters, the frame. */
 static void heading(const movie_kind *mk, const movie *m, int k, const snapshot *s)
 {
@@ -120,7 +115,7 @@ static void heading(const movie_kind *mk, const movie *m, int k, const snapshot 
     }
     plvpor(0, 1, 0, 1);
     plwind(0, 1, 0, 1);
-    plcol0(COL_FG);
+    plcol0(PLOT_FG);
     plschr(0, 1.0);
     plptex(0.015, 0.955, 1, 0, 0, mk->title);
     plschr(0, 0.85);
@@ -140,94 +135,54 @@ static void heading(const movie_kind *mk, const movie *m, int k, const snapshot 
     plptex(0.015, 0.905, 1, 0, 0, line);
     snprintf(line, sizeof line, "frame %d of %d", k + 1, m->n);
     plschr(0, 0.75);
-    plcol0(COL_REF);
+    plcol0(PLOT_REF);
     plptex(0.985, 0.905, 1, 0, 1.0, line);
 }
 
-/* Square map viewport in the page box and world window centred on (cx, cy)
- * of half width half. */
-static void map_window(const double box[4], double cx, double cy, double half)
+/* The two lines above a map: what it shows, and the arrows' maximum. */
+static void map_lines(const char *what, const char *arrows)
 {
+    plcol0(PLOT_FG);
+    plschr(0, 0.75);
+    plmtex("t", 2.3, 0.5, 0.5, what);
+    plmtex("t", 0.8, 0.5, 0.5, arrows);
+}
+
+/* Density rho/rho* with cluster-frame velocity arrows (map.c) in the
+ * square viewport in box, world window v; its colour bar bar_offset
+ * below. */
+static void panel_density(const movie *m, const snapshot *s, const double box[4],
+                          const map_view *v, double bar_offset)
+{
+    double d = fields_density_range(m->rlo, m->rhi);
     plvpas(box[0], box[1], box[2], box[3], 1.0);
-    plwind(cx - half, cx + half, cy - half, cy + half);
-}
-
-/* Arrows of u on the movie's regular grid (map.c) in colour col on a
- * white halo; returns max |u| on the grid. */
-static double grid_arrows(const snapshot *s, const double *u, double cx, double cy,
-                          double half, int col)
-{
-    return map_grid_arrows(s, u, cx, cy, half, GRID, COL_BG, col, 1.6);
-}
-
-static void edge(const snapshot *s)
-{
-    plcol0(COL_FG);
-    plwidth(1.8);
-    plot_loop(s->nb, s->bnd, s->x);
-    plwidth(1.0);
-}
-
-/* Density rho/rho* with cluster-frame velocity arrows. */
-static void panel_density(const movie *m, const snapshot *s, const double *vc,
-                          const double box[4], double cx, double cy, double half,
-                          double bar_offset)
-{
-    double *rn = malloc((size_t)s->nn * sizeof *rn);
-    if (!rn) { fprintf(stderr, "ffmovie: out of memory\n"); exit(3); }
-    for (int i = 0; i < s->nn; i++) rn[i] = s->rho[i] / s->rho_star;
-    double d = fmax(fmax(m->rhi - 1, 1 - m->rlo), 1e-6);
-    map_window(box, cx, cy, half);
-    plot_diverging();
-    plot_field_p1(s->nt, s->tri, s->x, rn, 1 - d, 1 + d, SUBDIV);
-    edge(s);
-    double vmax = grid_arrows(s, vc, cx, cy, half, COL_FG);
+    /* floor 0: arrows whatever their size (the figures leave out a rigid
+     * translation's, map_velocity_floor) */
+    double vmax = map_density(&map_st, s, v, d, 0);
     char t[128];
     char num[64];
     page_number(vmax, 3, num, sizeof num);
     snprintf(t, sizeof t, "arrows: max |v - V e#dy#u| = %s", num);
-    plcol0(COL_FG);
-    plschr(0, 0.75);
-    plmtex("t", 2.3, 0.5, 0.5, "density, cluster-frame velocity");
-    plmtex("t", 0.8, 0.5, 0.5, t);
+    map_lines("density, cluster-frame velocity", t);
     plot_colorbar_below(1 - d, 1 + d, "#gr/#gr#u*#d", bar_offset);
-    free(rn);
 }
 
 /* A scalar map (viridis) of f on [lo, hi] with arrows of u (colour col). */
 static void panel_map(const snapshot *s, const double *f, double lo, double hi,
                       const double *u, int col, const char *what, const char *label,
-                      const double box[4], double cx, double cy, double half)
+                      const double box[4], const map_view *v)
 {
     if (!(hi > lo)) { lo -= 0.5; hi += 0.5; } /* a uniform field */
-    map_window(box, cx, cy, half);
-    plot_viridis();
-    plot_field_p1(s->nt, s->tri, s->x, f, lo, hi, SUBDIV);
-    edge(s);
-    double umax = grid_arrows(s, u, cx, cy, half, col);
+    plvpas(box[0], box[1], box[2], box[3], 1.0);
+    double umax = map_scalar(&map_st, s, v, f, lo, hi, u, col);
     char t[160];
     char num[64];
     page_number(umax, 3, num, sizeof num);
     snprintf(t, sizeof t, "arrows: max %s", num);
-    plcol0(COL_FG);
-    plschr(0, 0.75);
-    plmtex("t", 2.3, 0.5, 0.5, what);
-    plmtex("t", 0.8, 0.5, 0.5, t);
+    map_lines(what, t);
     plot_colorbar_below(lo, hi, label, 0.04);
 }
 
-/* |u| at the nodes and its maximum. */
-static double magnitude(int nn, const double *u, double *mag)
-{
-    double mx = 0;
-    for (int i = 0; i < nn; i++) mx = fmax(mx, mag[i] = hypot(u[2 * i], u[2 * i + 1]));
-    return mx;
-}
-
-/* One inset: y against x (world: log10 where logx/logy) through the
- * points with ok[i], joined only between consecutive such points; the
- * others (unconverged) as grey crosses on the lower axis; the frame's
- * point (x0, y0) marked with a dashed vertical line and a red dot. */
 /* Tick labels of a log axis (PLplot label callback): 10^k at every
  * *data-th decade, none in between. */
 static void decade_label(PLINT axis, PLFLT value, char *label, PLINT len, PLPointer data)
@@ -238,6 +193,11 @@ static void decade_label(PLINT axis, PLFLT value, char *label, PLINT len, PLPoin
     else snprintf(label, (size_t)len, "10#u%d#d", k);
 }
 
+/* One inset: y against x (world: log10 where logx/logy) through the
+ * points with ok[i] (and finite there), joined only between consecutive
+ * such points (curves.h); the others (unconverged) as grey crosses on the
+ * lower axis; the frame's point (x0, y0) marked with a dashed vertical
+ * line and a red dot. */
 static int inset(const double vp[4], int n, const double *x, const double *y,
                  const int *ok, int logx, int logy, double x0, double y0,
                  const char *xlabel, const char *ylabel)
@@ -285,7 +245,7 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
     plschr(0, 0.7);
     plvpor(vp[0], vp[1], vp[2], vp[3]);
     plwind(xlo, xhi, y_lo, y_hi);
-    plcol0(COL_FG);
+    plcol0(PLOT_FG);
     /* a log x axis spanning many decades: a label every second decade */
     int every = 2;
     int sparse = logx && xhi - xlo > 4.5;
@@ -295,31 +255,35 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
     if (sparse) plslabelfunc(NULL, NULL);
     pllab(xlabel, ylab, "");
     plwidth(1.8);
-    for (int i = 0; i + 1 < n; i++)
-        if (USABLE(i) && USABLE(i + 1)) {
-            PLFLT sx[2] = {WX(x[i]), WX(x[i + 1])}, sy[2] = {WY(y[i]), WY(y[i + 1])};
+    int *use = malloc((size_t)(n ? n : 1) * sizeof *use);
+    if (!use) { fprintf(stderr, "ffmovie: out of memory\n"); exit(3); }
+    for (int i = 0; i < n; i++) use[i] = USABLE(i);
+    for (int i = 0, first, len; (len = curves_next_run(n, use, &i, &first)) > 0;)
+        for (int j = first; j + 1 < first + len; j++) { /* segment by segment */
+            PLFLT sx[2] = {WX(x[j]), WX(x[j + 1])}, sy[2] = {WY(y[j]), WY(y[j + 1])};
             plline(2, sx, sy);
         }
     plwidth(1.0);
     if (!logy) { /* zero line */
         PLFLT zx[2] = {xlo, xhi}, zy[2] = {0, 0};
-        plcol0(COL_REF); pllsty(2); plline(2, zx, zy); pllsty(1);
+        plcol0(PLOT_REF); pllsty(2); plline(2, zx, zy); pllsty(1);
     }
     if (bad) { /* unconverged points */
-        plcol0(COL_REF);
+        plcol0(PLOT_REF);
         for (int i = 0; i < n; i++)
-            if (!USABLE(i) && isfinite(WX(x[i]))) {
+            if (!use[i] && isfinite(WX(x[i]))) {
                 PLFLT px = WX(x[i]), py = y_lo + 0.06 * (y_hi - y_lo);
-                plpoin(1, &px, &py, 5);
+                plpoin(1, &px, &py, PLOT_SYM_BAD);
             }
     }
+    free(use);
     PLFLT mx = WX(x0), my = WY(y0);
     if (isfinite(mx)) {
         PLFLT lx[2] = {mx, mx}, ly[2] = {y_lo, y_hi};
-        plcol0(COL_MARK); pllsty(2); plline(2, lx, ly); pllsty(1);
+        plcol0(PLOT_MARK); pllsty(2); plline(2, lx, ly); pllsty(1);
         if (isfinite(my)) {
             plssym(0, 1.6);
-            plpoin(1, &mx, &my, 17);
+            plpoin(1, &mx, &my, PLOT_SYM_NOW);
             plssym(0, 1.0);
         }
     }
@@ -332,17 +296,19 @@ static int inset(const double vp[4], int n, const double *x, const double *y,
 /* Movie 1: the cluster in the lab frame with its initial centre and edge
  * as references, the displacement of its centre as text; insets V(t) and
  * the displacement Yc(t) - Yc(0). */
-static void draw_transient(const movie *m, const snapshot *s, const double *vc)
+static void draw_transient(const movie *m, const snapshot *s)
 {
     snapshot s0;
     movie_frame(m, 0, &s0);
+    /* the lab frame: one window holding every frame */
     double cx = 0.5 * (m->box[0] + m->box[1]), cy = 0.5 * (m->box[2] + m->box[3]);
     double half = 0.55 * fmax(m->box[1] - m->box[0], m->box[3] - m->box[2]);
+    const map_view v = {cx, cy, half};
     const double box[4] = {0.03, 0.60, 0.21, 0.79};
-    panel_density(m, s, vc, box, cx, cy, half, 0.11);
+    panel_density(m, s, box, &v, 0.11);
     /* references: the first frame's edge (dashed grey), the initial centre
      * (grey cross and dashed horizontal line); the centre now (red dot) */
-    plcol0(COL_REF);
+    plcol0(PLOT_REF);
     pllsty(2);
     plot_loop(s0.nb, s0.bnd, s0.x);
     PLFLT hx[2] = {cx - half, cx + half}, hy[2] = {m->Yc0, m->Yc0};
@@ -355,12 +321,12 @@ static void draw_transient(const movie *m, const snapshot *s, const double *vc)
     plline(2, c1x, c1y);
     plline(2, c2x, c2y);
     plwidth(1.0);
-    plcol0(COL_MARK);
+    plcol0(PLOT_MARK);
     PLFLT px = m->Xc0, py = s->Yc;
     plssym(0, 1.4);
-    plpoin(1, &px, &py, 17);
+    plpoin(1, &px, &py, PLOT_SYM_NOW);
     plssym(0, 1.0);
-    plcol0(COL_FG);
+    plcol0(PLOT_FG);
     plschr(0, 0.7);
     plbox("bcnst", 0, 0, "bcnstv", 0, 0);
     char t[200];
@@ -368,10 +334,10 @@ static void draw_transient(const movie *m, const snapshot *s, const double *vc)
     plvpor(0, 1, 0, 1);
     plwind(0, 1, 0, 1);
     plschr(0, 0.8);
-    plcol0(COL_MARK);
+    plcol0(PLOT_MARK);
     plptex(0.64, 0.85, 1, 0, 0, "centre displacement");
     plptex(0.64, 0.81, 1, 0, 0, t);
-    plcol0(COL_REF);
+    plcol0(PLOT_REF);
     plschr(0, 0.7);
     plptex(0.64, 0.77, 1, 0, 0, "grey: initial edge and centre; red dot: centre now");
     const double v1[4] = {0.72, 0.97, 0.45, 0.68}, v2[4] = {0.72, 0.97, 0.12, 0.35};
@@ -383,40 +349,34 @@ static void draw_transient(const movie *m, const snapshot *s, const double *vc)
 
 /* Movies 2-6: density and velocity, then friction (and v0) panels, in the
  * cluster's own frame; insets E and V against the swept value. */
-static void draw_sweep(const movie_kind *mk, const movie *m, const snapshot *s,
-                       const double *vc)
+static void draw_sweep(const movie_kind *mk, const movie *m, const snapshot *s)
 {
     int np = 1 + (mk->fric != MAP_NONE && s->f_fr) + (mk->v0_panel && s->v0);
     double x0 = 0.01, x1 = 0.76, w = (x1 - x0) / np;
-    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
-    for (int i = 0; i < s->nn; i++) {
-        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
-        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
-    }
-    double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax), half = 1.08 * m->half;
+    /* the frame's own centre, one size for every frame */
+    map_view v = map_fit(&map_st, s, m->half);
     int p = 0;
     double box[4] = {x0 + 0.01, x0 + w - 0.01, 0.19, 0.79};
-    panel_density(m, s, vc, box, cx, cy, half, 0.04);
+    panel_density(m, s, box, &v, 0.04);
     p++;
-    double *f = malloc((size_t)s->nn * sizeof *f);
-    if (!f) { fprintf(stderr, "ffmovie: out of memory\n"); exit(3); }
+    double *f = fields_alloc((size_t)s->nn, "ffmovie");
     if (mk->v0_panel && s->v0) {
         box[0] = x0 + p * w + 0.01; box[1] = x0 + (p + 1) * w - 0.01;
-        double mx = magnitude(s->nn, s->v0, f);
-        panel_map(s, f, 0, mx, s->v0, COL_FG, "self-propulsion v#d0#u",
-                  "|v#d0#u| / (R#d0#uk/#gm)", box, cx, cy, half);
+        double mx = fields_magnitude(s->nn, s->v0, f);
+        panel_map(s, f, 0, mx, s->v0, PLOT_FG, "self-propulsion v#d0#u",
+                  "|v#d0#u| / (R#d0#uk/#gm)", box, &v);
         p++;
     }
     if (mk->fric != MAP_NONE && s->f_fr) {
         box[0] = x0 + p * w + 0.01; box[1] = x0 + (p + 1) * w - 0.01;
         if (mk->fric == MAP_COEF && s->eta_t) {
-            for (int i = 0; i < s->nn; i++) f[i] = log10(fmax(s->eta_t[i], 1e-300));
-            panel_map(s, f, m->clo, m->chi, s->f_fr, COL_FRIC, "friction traction",
-                      "log#d10#u #gy#dt#u R#d0#u#u2#d/#gm", box, cx, cy, half);
+            fields_log_coef(s, f);
+            panel_map(s, f, m->clo, m->chi, s->f_fr, PLOT_FRIC, "friction traction",
+                      "log#d10#u #gy#dt#u R#d0#u#u2#d/#gm", box, &v);
         } else {
-            double mx = magnitude(s->nn, s->f_fr, f);
-            panel_map(s, f, 0, mx, s->f_fr, COL_FRIC, "friction traction",
-                      "|f#dfr#u| / (k/R#d0#u)", box, cx, cy, half);
+            double mx = fields_magnitude(s->nn, s->f_fr, f);
+            panel_map(s, f, 0, mx, s->f_fr, PLOT_FRIC, "friction traction",
+                      "|f#dfr#u| / (k/R#d0#u)", box, &v);
         }
     }
     free(f);
@@ -428,7 +388,7 @@ static void draw_sweep(const movie_kind *mk, const movie *m, const snapshot *s,
               "V / (R#d0#uk/#gm)")) {
         plvpor(0, 1, 0, 1);
         plwind(0, 1, 0, 1);
-        plcol0(COL_REF);
+        plcol0(PLOT_REF);
         plschr(0, 0.7);
         plptex(0.985, 0.03, 1, 0, 1.0, "x: not converged (no frame)");
     }
@@ -437,17 +397,9 @@ static void draw_sweep(const movie_kind *mk, const movie *m, const snapshot *s,
 /* Draw frame k on the open page. */
 static void draw(const movie_kind *mk, const movie *m, int k, const snapshot *s)
 {
-    double *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
-    if (!vc) { fprintf(stderr, "ffmovie: out of memory\n"); exit(3); }
-    for (int i = 0; i < s->nn; i++) { /* velocity in the cluster frame */
-        vc[2 * i] = s->v[2 * i];
-        vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
-    }
-    colours();
     heading(mk, m, k, s);
-    if (mk->transient) draw_transient(m, s, vc);
-    else draw_sweep(mk, m, s, vc);
-    free(vc);
+    if (mk->transient) draw_transient(m, s);
+    else draw_sweep(mk, m, s);
 }
 
 /* ---- commands ------------------------------------------------------- */
@@ -495,11 +447,8 @@ static int write_vtu(const char *path, const movie *m, int k, const snapshot *s)
 {
     double *vc = malloc(3 * (size_t)s->nn * sizeof *vc), *rel = vc + 2 * s->nn;
     if (!vc) { errno = ENOMEM; return out_fail(path); }
-    for (int i = 0; i < s->nn; i++) {
-        vc[2 * i] = s->v[2 * i];
-        vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
-        rel[i] = s->rho[i] / s->rho_star;
-    }
+    fields_cluster_velocity(s, vc); /* the fields the maps show */
+    fields_density(s, rel);
     vtk_field fl[7];
     int nf = 0;
     fl[nf++] = (vtk_field){"density", 1, s->rho};

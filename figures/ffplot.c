@@ -35,7 +35,7 @@
 #include <unistd.h>
 
 #include "axes.h"
-#include "map.h"
+#include "curves.h"
 #include "page.h"
 #include "panel.h"
 #include "plot.h"
@@ -64,8 +64,8 @@ static const panel_kind kinds[] = {
     {"eos", "#gz", "R#u2#d#gy/#gm", "#gz", 1, 0, 0, 0},
 };
 
-/* cmap0 slots: 0 white, 1 black, then these, then one per curve */
-enum { COL_CURVE = 8 }; /* 2..7 free for snapmaps.c (SNAPMAPS_COL_FRIC) */
+/* cmap0 slots: plot.h's named colours, then one per curve from
+ * PLOT_CURVE on */
 
 #define X(v) (pk->xlog ? log10(v) : (v))
 #define FONT SNAPMAPS_FONT /* points: numbers, labels, legend */
@@ -77,11 +77,9 @@ enum { COL_CURVE = 8 }; /* 2..7 free for snapmaps.c (SNAPMAPS_COL_FRIC) */
  * label the next Okabe-Ito colour, solid. */
 static void curve_style(const curve *cs, int k, int *col, int *style)
 {
-    static const int oi[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115},
-                                {204, 121, 167}, {86, 180, 233}, {230, 159, 0}};
     const curve *c = &cs[k];
     double nu, al;
-    *col = COL_CURVE + k;
+    *col = PLOT_CURVE + k;
     if (!strncmp(c->label, "reference", 9)) {
         int r = 0;
         for (int j = 0; j < k; j++) r += !strncmp(cs[j].label, "reference", 9);
@@ -91,14 +89,13 @@ static void curve_style(const curve *cs, int k, int *col, int *style)
         return;
     }
     if (sscanf(c->label, "nu = %lf, alpha = %lf", &nu, &al) == 2) {
-        int j = nu < 0.15 ? 4 : nu < 0.3 ? 0 : nu < 0.6 ? 1 : 2;
-        plscol0(*col, oi[j][0], oi[j][1], oi[j][2]);
+        plot_okabe_ito(*col, nu < 0.15 ? 4 : nu < 0.3 ? 0 : nu < 0.6 ? 1 : 2);
         *style = al < 0.4 ? 3 : al < 0.75 ? 1 : 2;
         return;
     }
     int j = 0;
     for (int i = 0; i < k; i++) j += strncmp(cs[i].label, "reference", 9) != 0;
-    plscol0(*col, oi[j % 6][0], oi[j % 6][1], oi[j % 6][2]);
+    plot_okabe_ito(*col, j);
     *style = 1;
 }
 
@@ -157,18 +154,19 @@ static void draw_curves(const page *pg, const panel_kind *pk, const curve *cs, i
         if ((st != 1) != pass) continue;
         PLFLT x[MAXN], y[MAXN], lo[MAXN], hi[MAXN];
         double sc = which ? vscale(pk, c) : 1;
-        /* runs of consecutive converged points, each drawn as one line:
-         * an unconverged point breaks the curve */
-        for (int i = 0; i < c->n;) {
-            int m = 0;
-            for (; i < c->n; i++) {
-                double val = sc * (which ? c->V[i] : c->E[i]), e = sc * (which ? c->Ve[i] : c->Ee[i]);
-                if (!c->conv[i] || (!which && !(val > 0))) { i++; break; }
-                x[m] = X(c->x[i]);
-                y[m] = which ? val : log10(val);
-                lo[m] = which ? val - e : log10(fmax(val - e, 1e-300 + 0.01 * val));
-                hi[m] = which ? val + e : log10(val + e);
-                m++;
+        int use[MAXN];
+        for (int i = 0; i < c->n; i++)
+            use[i] = c->conv[i] && (which || c->E[i] > 0);
+        /* each run of usable points one line with its error bars
+         * (curves.h: an unconverged point breaks the curve) */
+        for (int i = 0, first, m; (m = curves_next_run(c->n, use, &i, &first)) > 0;) {
+            for (int j = 0; j < m; j++) {
+                int p = first + j;
+                double val = sc * (which ? c->V[p] : c->E[p]), e = sc * (which ? c->Ve[p] : c->Ee[p]);
+                x[j] = X(c->x[p]);
+                y[j] = which ? val : log10(val);
+                lo[j] = which ? val - e : log10(fmax(val - e, 1e-300 + 0.01 * val));
+                hi[j] = which ? val + e : log10(val + e);
             }
             plcol0(col);
             pllsty(st);
@@ -176,7 +174,7 @@ static void draw_curves(const page *pg, const panel_kind *pk, const curve *cs, i
             if (m > 1) plline(m, x, y);
             pllsty(1);
             page_width(pg, 0.6);
-            if (m > 0) plerry(m, x, lo, hi);
+            plerry(m, x, lo, hi);
         }
         if (c->opt[which].found && c->opt[which].converged) {
             /* the located maximum: a dot in a circle, in the curve's colour */
@@ -184,28 +182,28 @@ static void draw_curves(const page *pg, const panel_kind *pk, const curve *cs, i
             PLFLT py = which ? sc * c->opt[which].V : log10(c->opt[which].E);
             plcol0(col);
             page_width(pg, 0.8);
-            plpoin(1, &px, &py, 4);
+            plpoin(1, &px, &py, PLOT_SYM_OPT);
         }
         for (int i = 0; i < c->n; i++)
             if (!c->conv[i]) { /* unconverged: a cross, not joined */
-                plcol0(1);
+                plcol0(PLOT_FG);
                 page_width(pg, 0.8);
                 PLFLT px = X(c->x[i]);
                 PLFLT py = which ? sc * c->V[i] : log10(fmax(c->E[i], 1e-300));
-                plpoin(1, &px, &py, 5);
+                plpoin(1, &px, &py, PLOT_SYM_BAD);
             }
     }
     page_width(pg, 0.6);
     if (which) { /* zero line */
         PLFLT zx[2] = {xr[0], xr[1]}, zy[2] = {0, 0};
-        plcol0(1); pllsty(2); plline(2, zx, zy); pllsty(1);
+        plcol0(PLOT_FG); pllsty(2); plline(2, zx, zy); pllsty(1);
     }
     if (which && pk->zeta_V && nc > 0 && isfinite(cs[0].alpha) && isfinite(cs[0].F0)) {
         /* small-deformation estimate zeta V = -lambda alpha F0/k (black,
          * long dashes), lambda the swept parameter (linear axis) */
         PLFLT lx[2] = {xr[0], xr[1]};
         PLFLT ly[2] = {-xr[0] * cs[0].alpha * cs[0].F0, -xr[1] * cs[0].alpha * cs[0].F0};
-        plcol0(1); pllsty(3); page_width(pg, 1.0); plline(2, lx, ly); pllsty(1);
+        plcol0(PLOT_FG); pllsty(3); page_width(pg, 1.0); plline(2, lx, ly); pllsty(1);
         page_width(pg, 0.6);
     }
 }
@@ -248,9 +246,9 @@ static double draw_legend(page *pg, const panel_kind *pk, const curve *cs, int n
                    (cs[k].opt[1].found && cs[k].opt[1].converged);
         for (int i = 0; i < cs[k].n; i++) any_bad |= !cs[k].conv[i];
     }
-    if (pk->zeta_V) e[n++] = (legend_entry){1, 3, 1.0, 0, "-#gl#gaF#d0#u (small #gl)"};
-    if (any_opt) e[n++] = (legend_entry){1, 0, 0.8, 4, "located maximum"};
-    if (any_bad) e[n++] = (legend_entry){1, 0, 0.8, 5, "not converged"};
+    if (pk->zeta_V) e[n++] = (legend_entry){PLOT_FG, 3, 1.0, 0, "-#gl#gaF#d0#u (small #gl)"};
+    if (any_opt) e[n++] = (legend_entry){PLOT_FG, 0, 0.8, PLOT_SYM_OPT, "located maximum"};
+    if (any_bad) e[n++] = (legend_entry){PLOT_FG, 0, 0.8, PLOT_SYM_BAD, "not converged"};
     double colw = 0, tw, up, dn;
     for (int k = 0; k < n; k++) {
         page_text_extent(pg, e[k].text, &tw, &up, &dn);
@@ -309,9 +307,7 @@ static int render(const panel_kind *pk, hid_t f, const char *file, render_opts *
     }
     pg.show = o->show;
     pg.no_text = o->no_text;
-    plscmap0n(COL_CURVE + MAXC + 1);
-    plscol0(0, 255, 255, 255);
-    plscol0(1, 0, 0, 0);
+    plscmap0n(PLOT_CURVE + MAXC + 1);
     page_font(&pg, FONT);
     /* curves: legend on top, E above V sharing the parameter axis; room
      * for half a tick label between the frames and the legend */

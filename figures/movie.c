@@ -2,6 +2,7 @@
 #include "movie.h"
 
 #include "ff_names.h"
+#include "fields.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -25,7 +26,6 @@ static void *alloc(const char *file, size_t n)
  * bounding box and the half extent about the frame's own centre. */
 static void widen(movie *m, const snapshot *s)
 {
-    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
     for (int i = 0; i < s->nn; i++) {
         double r = s->rho[i] / s->rho_star;
         m->rlo = fmin(m->rlo, r);
@@ -34,16 +34,14 @@ static void widen(movie *m, const snapshot *s)
             m->clo = fmin(m->clo, log10(s->eta_t[i]));
             m->chi = fmax(m->chi, log10(s->eta_t[i]));
         }
-        xmin = fmin(xmin, s->x[2 * i]);
-        xmax = fmax(xmax, s->x[2 * i]);
-        ymin = fmin(ymin, s->x[2 * i + 1]);
-        ymax = fmax(ymax, s->x[2 * i + 1]);
     }
-    m->box[0] = fmin(m->box[0], xmin);
-    m->box[1] = fmax(m->box[1], xmax);
-    m->box[2] = fmin(m->box[2], ymin);
-    m->box[3] = fmax(m->box[3], ymax);
-    m->half = fmax(m->half, 0.5 * fmax(xmax - xmin, ymax - ymin));
+    double b[4];
+    fields_bbox(s, b);
+    m->box[0] = fmin(m->box[0], b[0]);
+    m->box[1] = fmax(m->box[1], b[1]);
+    m->box[2] = fmin(m->box[2], b[2]);
+    m->box[3] = fmax(m->box[3], b[3]);
+    m->half = fmax(m->half, 0.5 * fmax(b[1] - b[0], b[3] - b[2]));
     m->has_v0 |= s->v0 != NULL;
 }
 

@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "plot.h"
+
 /* Character height h (PLplot's unit, mm at 72 device units per inch) per
  * font point: measured, 'MMMMWWWW' (7.41 em in DejaVu Sans) is 66 pt long
  * at h = 2.42 mm, so a font of P points needs h = P / 3.67 mm, which is
@@ -35,20 +37,7 @@ static void open_page(page *pg, const char *dev, const char *file, double w_in, 
     pg->scale = strcmp(dev, "pdfcairo") ? dpi / 72 : 1.0;
     pg->boxes = boxes;
     int wpx = (int)lround(pg->w * pg->scale), hpx = (int)lround(pg->h * pg->scale);
-    char geom[64];
-    snprintf(geom, sizeof geom, "%dx%d", wpx, hpx);
-    plsdev(dev);
-    if (file) plsfnam(file);
-    plsetopt("geometry", geom);
-    plscolbg(255, 255, 255);
-    if (mem) { /* memcairo draws over the buffer's content: a white page */
-        memset(mem, 255, (size_t)wpx * (size_t)hpx * 3);
-        plsmem(wpx, hpx, mem);
-    }
-    plinit();
-    plfontld(1);
-    pladv(0);
-    plscol0(1, 0, 0, 0);
+    plot_open(dev, file, wpx, hpx, mem); /* the device and the colour slots */
     page_font(pg, 8);
     if (boxes && fprintf(boxes, "P 0 0 0 %.2f %.2f page\n", pg->w, pg->h) < 0) pg->failed = 1;
 }
@@ -118,7 +107,7 @@ static void record(page *pg, char kind, double x0, double y0, double x1, double 
         plvpor(0, 1, 0, 1);
         plwind(0, pg->w, 0, pg->h);
         PLFLT bx[5] = {x0, x1, x1, x0, x0}, by[5] = {y0, y0, y1, y1, y0};
-        plcol0(kind == 'T' ? 1 : 3);
+        plcol0(kind == 'T' ? PLOT_FG : PLOT_BOX);
         plwidth(0.3 * pg->scale);
         plline(5, bx, by);
         plvpor(a, c, d, e);

@@ -41,7 +41,8 @@ typedef struct {
 
 /* Open a page of w x h inches on device dev ("pdfcairo" or "pngcairo")
  * writing to file, at dpi pixels per inch for PNG; boxes (may be NULL)
- * receives the record.  Colour 0 white (background), 1 black. */
+ * receives the record.  The colour slots are plot.h's (PLOT_BG white,
+ * PLOT_FG black, ...). */
 void page_open(page *pg, const char *dev, const char *file, double w_in, double h_in,
                double dpi, FILE *boxes);
 /* The same page drawn into memory (PLplot's memcairo): mem holds cap

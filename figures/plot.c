@@ -1,3 +1,4 @@
+/* plot: PLplot primitives; see plot.h. */
 #include "plot.h"
 
 #include <math.h>
@@ -21,7 +22,18 @@ void plot_open(const char *dev, const char *file, int w, int h,
     plinit();
     plfontld(1);
     pladv(0);
-    plscol0(1, 0, 0, 0); /* axes black */
+    plscol0(PLOT_FG, 0, 0, 0);
+    plscol0(PLOT_MARK, 215, 25, 28);
+    plscol0(PLOT_FRIC, 30, 80, 255);
+    plscol0(PLOT_REF, 120, 120, 120);
+    plscol0(PLOT_BOX, 0, 255, 0);
+}
+
+void plot_okabe_ito(int slot, int j)
+{
+    static const int oi[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115},
+                                {204, 121, 167}, {86, 180, 233}, {230, 159, 0}};
+    plscol0(slot, oi[j % 6][0], oi[j % 6][1], oi[j % 6][2]);
 }
 
 void plot_close(void) { plend(); }
@@ -32,7 +44,7 @@ void plot_axes(double vx0, double vx1, double vy0, double vy1, double x0,
 {
     plvpor(vx0, vx1, vy0, vy1);
     plwind(x0, x1, y0, y1);
-    plcol0(1);
+    plcol0(PLOT_FG);
     plwidth(1.0);
     plbox(logx ? "bcnstl" : "bcnst", 0, 0, logy ? "bcnstvl" : "bcnstv", 0, 0);
     pllab(xlabel, ylabel, title);
@@ -55,42 +67,6 @@ void plot_diverging(void)
           b[3] = {0.75, 1, 0.15};
     plscmap1n(256);
     plscmap1l(1, 3, pos, r, g, b, NULL);
-}
-
-void plot_field(int nt, const int *tri, const double *x, const double *f,
-                double lo, double hi)
-{
-    for (int t = 0; t < nt; t++) {
-        PLFLT px[3], py[3];
-        double m = 0;
-        for (int a = 0; a < 3; a++) {
-            px[a] = x[2 * tri[3 * t + a]];
-            py[a] = x[2 * tri[3 * t + a] + 1];
-            m += f[tri[3 * t + a]] / 3;
-        }
-        double c = hi > lo ? (m - lo) / (hi - lo) : 0.5;
-        plcol1(c < 0 ? 0 : c > 1 ? 1 : c);
-        plfill(3, px, py);
-    }
-}
-
-void plot_arrows(int n, const double *xy, const double *uv, double scale,
-                 int stride, double head)
-{
-    for (int i = 0; i < n; i += stride) {
-        double x0 = xy[2 * i], y0 = xy[2 * i + 1];
-        double dx = uv[2 * i] * scale, dy = uv[2 * i + 1] * scale;
-        double L = hypot(dx, dy);
-        if (L < 1e-12) continue;
-        PLFLT lx[2] = {x0, x0 + dx}, ly[2] = {y0, y0 + dy};
-        plline(2, lx, ly);
-        double hl = fmin(head, 0.5 * L), ux = dx / L, uy = dy / L;
-        PLFLT hx[3] = {x0 + dx, x0 + dx - hl * ux + 0.5 * hl * uy,
-                       x0 + dx - hl * ux - 0.5 * hl * uy};
-        PLFLT hy[3] = {y0 + dy, y0 + dy - hl * uy - 0.5 * hl * ux,
-                       y0 + dy - hl * uy + 0.5 * hl * ux};
-        plfill(3, hx, hy);
-    }
 }
 
 void plot_loop(int n, const int *loop, const double *x)
@@ -124,7 +100,7 @@ static void colorbar(double lo, double hi, const char *label, PLINT label_side,
     const char *axis[1] = {axis_opt};
     PLFLT ticks[1] = {tick};
     PLINT subt[1] = {0};
-    plcol0(1);
+    plcol0(PLOT_FG);
     plcolorbar(&cw, &ch, PL_COLORBAR_GRADIENT | (label_side == PL_COLORBAR_LABEL_BOTTOM ? label_side : 0),
                pos, x, y, w, h, 0, 1, 0, 0.0, 0.0, 0, 1.0, 1, lopt, labels, 1, axis,
                ticks, subt, nvals, (const PLFLT *const *)values);

@@ -1,8 +1,32 @@
-/* plot: the few drawing operations the figures and movie frames share,
- * on top of PLplot (cairo drivers: vector PDF, PNG, and in-memory RGB).
- * World coordinates are those of the current viewport (plwind). */
+/* plot: the PLplot primitives under the figures (page.c, axes.c,
+ * snapmaps.c), the movie frames (ffmovie.c) and the heat maps (ffheat.c):
+ * opening a page on a cairo device (vector PDF, PNG, in-memory RGB), the
+ * colour slots and colour maps every picture uses, P1 fields on
+ * triangles, arrows, the edge loop and PLplot's own colour bars.  World
+ * coordinates are those of the current viewport (plwind). */
 #ifndef PLOT_H
 #define PLOT_H
+
+/* cmap0 slots, the same in every picture (plot_open sets them): a named
+ * colour is drawn alike in a figure and in a movie frame.  Slots from
+ * PLOT_CURVE on are the programs' own (one per curve). */
+enum {
+    PLOT_BG = 0,    /* white: background, the arrows' halo          */
+    PLOT_FG = 1,    /* black: axes, text, edges, velocity arrows    */
+    PLOT_MARK = 2,  /* red: the current frame in the movie insets   */
+    PLOT_FRIC = 3,  /* blue: friction traction arrows               */
+    PLOT_REF = 4,   /* grey: references, unconverged marks (movies) */
+    PLOT_BOX = 5,   /* green: outlines of recorded frames (page.c)  */
+    PLOT_CURVE = 8  /* first slot of the per-curve colours          */
+};
+
+/* PLplot symbol codes of the marks on E and V curves, shared by the
+ * figures' curves and the movies' insets. */
+enum {
+    PLOT_SYM_OPT = 4,  /* a located maximum: dot in a circle */
+    PLOT_SYM_BAD = 5,  /* an unconverged point: a cross      */
+    PLOT_SYM_NOW = 17  /* the movie's current frame: a dot   */
+};
 
 /* Open a page of w x h pixels (PNG) or points (PDF) on device dev
  * ("pdfcairo", "pngcairo", "memcairo") writing to file (NULL for mem).
@@ -10,6 +34,10 @@
  * top), which plot_open clears to white. */
 void plot_open(const char *dev, const char *file, int w, int h,
                unsigned char *mem);
+/* Colour slot `slot` set to the j-th colour (mod 6) of Okabe and Ito's
+ * colour-blind safe set: blue, vermillion, bluish green, reddish purple,
+ * sky blue, orange. */
+void plot_okabe_ito(int slot, int j);
 void plot_close(void);
 
 /* Axes box in viewport (normalised page coordinates) with world window;
@@ -23,16 +51,6 @@ void plot_viridis(void);
 
 /* Diverging map on cmap1: blue - white (middle) - red. */
 void plot_diverging(void);
-
-/* Filled P1 field on triangles, colour of each triangle its mean value
- * mapped linearly from [lo, hi]. */
-void plot_field(int nt, const int *tri, const double *x, const double *f,
-                double lo, double hi);
-
-/* Arrows from (x, y) along (u, v) * scale, every stride-th point, head
- * length head (world units). */
-void plot_arrows(int n, const double *xy, const double *uv, double scale,
-                 int stride, double head);
 
 /* Filled P1 field on triangles, each triangle cut into n^2 similar ones
  * coloured by the P1 interpolant at their centroids (mapped linearly from

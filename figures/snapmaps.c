@@ -6,37 +6,19 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "fields.h"
 #include "map.h"
 #include "plot.h"
 
-#define GRID 15        /* arrows across a map */
-#define SUBDIV 3       /* maps: each triangle drawn as SUBDIV^2 pieces */
 #define FONT SNAPMAPS_FONT
 #define FONT_SMALL SNAPMAPS_FONT_SMALL
 
-/* Square world window around the snapshot's cluster in the page box
- * (points); centre and half width returned. */
-static void map_window(const page *pg, const snapshot *s, const double b[4], double *cx,
-                       double *cy, double *r)
+/* A printed map: 15 arrows across (the movie frames, four times the
+ * area, take 19), edge and arrows 0.8 pt, the page's 0.6 pt lines after
+ * them, the window 6 % wider than the cluster. */
+static map_style style(const page *pg)
 {
-    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
-    for (int i = 0; i < s->nn; i++) {
-        xmin = fmin(xmin, s->x[2 * i]); xmax = fmax(xmax, s->x[2 * i]);
-        ymin = fmin(ymin, s->x[2 * i + 1]); ymax = fmax(ymax, s->x[2 * i + 1]);
-    }
-    *cx = 0.5 * (xmin + xmax);
-    *cy = 0.5 * (ymin + ymax);
-    *r = 0.53 * fmax(xmax - xmin, ymax - ymin);
-    page_viewport(pg, b[0], b[1], b[2], b[3]);
-    plwind(*cx - *r, *cx + *r, *cy - *r, *cy + *r);
-}
-
-static void edge(const page *pg, const snapshot *s)
-{
-    plcol0(1);
-    page_width(pg, 0.8);
-    plot_loop(s->nb, s->bnd, s->x);
-    page_width(pg, 0.6);
+    return (map_style){15, 3, 1.06, 0.8 * pg->scale, 0.8 * pg->scale, 0.6 * pg->scale};
 }
 
 /* extent of text below its reference line at the current font */
@@ -47,27 +29,16 @@ static double down_of(const page *pg, const char *t)
     return down;
 }
 
-/* One map in the square b: the scalar f on [lo, hi] in the current cmap1
- * (f NULL: none, white), arrows of u in colour col, and above it the line
- * "max |name| = ..." (the longest arrow), clear of the frame.  A field
- * below floor everywhere (roundoff of a rigid motion) gets no arrows,
- * which normalised to the grid would show noise as flow.  Returns the top
- * of that line (points). */
-static double draw_map(page *pg, const snapshot *s, const double b[4], const double *f,
-                       double lo, double hi, const double *u, int col, const char *name,
-                       double floor_u)
+/* Above the map in the square b, clear of its frame, the line "max
+ * |name| = ..." (the longest arrow, um), or "|name| < floor: no arrows";
+ * returns the top of that line (points). */
+static double arrow_line(page *pg, const double b[4], double um, double floor_u,
+                         const char *name)
 {
-    double cx, cy, r, um = 0;
-    map_window(pg, s, b, &cx, &cy, &r);
-    if (f) plot_field_p1(s->nt, s->tri, s->x, f, lo, hi, SUBDIV);
-    edge(pg, s);
-    for (int i = 0; i < s->nn; i++) um = fmax(um, hypot(u[2 * i], u[2 * i + 1]));
-    if (um > floor_u) um = map_grid_arrows(s, u, cx, cy, r, GRID, 0, col, 0.8 * pg->scale);
-    page_frame(pg, "map");
     char t[160], num[64];
     page_number(um > floor_u ? um : floor_u, 2, num, sizeof num);
     snprintf(t, sizeof t, um > floor_u ? "max |%s| = %s" : "|%s| < %s: no arrows", name, num);
-    plcol0(1);
+    plcol0(PLOT_FG);
     page_font(pg, FONT_SMALL);
     double w, up, down, h = page_char_height(pg), disp = (down_of(pg, t) + 1) / h;
     page_text_extent(pg, t, &w, &up, &down);
@@ -76,21 +47,12 @@ static double draw_map(page *pg, const snapshot *s, const double b[4], const dou
     return b[3] + disp * h + up;
 }
 
-static double *density(const snapshot *s)
-{
-    double *rn = malloc((size_t)s->nn * sizeof *rn);
-    if (!rn) { fprintf(stderr, "snapmaps: out of memory\n"); exit(3); }
-    for (int i = 0; i < s->nn; i++) rn[i] = s->rho[i] / s->rho_star;
-    return rn;
-}
-
 /* the second map's scalar: log10 eta_t or |f_fr| */
 static double *second_field(const snapshot *s, int which)
 {
-    double *g = malloc((size_t)s->nn * sizeof *g);
-    if (!g) { fprintf(stderr, "snapmaps: out of memory\n"); exit(3); }
-    for (int i = 0; i < s->nn; i++)
-        g[i] = which == 1 ? log10(s->eta_t[i]) : hypot(s->f_fr[2 * i], s->f_fr[2 * i + 1]);
+    double *g = fields_alloc((size_t)s->nn, "snapmaps");
+    if (which == 1) fields_log_coef(s, g);
+    else fields_magnitude(s->nn, s->f_fr, g);
     return g;
 }
 
@@ -110,7 +72,7 @@ void snapmaps_ranges(int want, const snapshot *s, int ns, snapmaps *m)
             }
         }
     }
-    m->d = fmax(fmax(rhi - 1, 1 - rlo), 1e-6);
+    m->d = fields_density_range(rlo, rhi);
     m->second = want == 1 && fric ? 1 : want == 2 && v0 ? 3 : 0;
     m->clo = clo;
     m->chi = chi;
@@ -147,31 +109,38 @@ static void title_lines(page *pg, double mid, double y, int n, const char *const
     }
 }
 
+/* The map square b on the page: its viewport, and the window around s. */
+static map_view square(const page *pg, const map_style *st, const snapshot *s,
+                       const double b[4])
+{
+    page_viewport(pg, b[0], b[1], b[2], b[3]);
+    return map_fit(st, s, 0);
+}
+
 void snapmaps_row(page *pg, const char *head, const char *pt, const snapshot *s,
                   const snapmaps *m, double x0, double msz, double gap, double y0)
 {
     int nm = m->second ? 2 : 1;
     double b[4] = {x0, x0 + msz, y0, y0 + msz};
-    double *rn = density(s), *vc = malloc(2 * (size_t)s->nn * sizeof *vc);
-    if (!vc) { fprintf(stderr, "snapmaps: out of memory\n"); exit(3); }
-    for (int i = 0; i < s->nn; i++) { /* velocity in the cluster's frame */
-        vc[2 * i] = s->v[2 * i];
-        vc[2 * i + 1] = s->v[2 * i + 1] - s->V;
-    }
-    plot_diverging();
-    /* cluster-frame speeds below 10^-6 |V|: a rigid translation */
-    double top = draw_map(pg, s, b, rn, 1 - m->d, 1 + m->d, vc, 1, "v#dc#u", 1e-6 * fabs(s->V));
+    map_style st = style(pg);
+    map_view v = square(pg, &st, s, b);
+    double floor_u = map_velocity_floor(s); /* no arrows for a rigid translation */
+    double um = map_density(&st, s, &v, m->d, floor_u);
+    page_frame(pg, "map");
+    double top = arrow_line(pg, b, um, floor_u, "v#dc#u");
     if (m->second) {
         b[0] += msz + gap;
         b[1] += msz + gap;
-        if (m->second == 3) {
-            top = fmax(top, draw_map(pg, s, b, NULL, 0, 0, s->v0, 1, "v#d0#u", 0));
+        v = square(pg, &st, s, b);
+        if (m->second == 3) { /* v0 arrows on white */
+            um = map_draw(&st, s, &v, NULL, 0, 0, s->v0, PLOT_FG, 0);
+            page_frame(pg, "map");
+            top = fmax(top, arrow_line(pg, b, um, 0, "v#d0#u"));
         } else {
             double *g = second_field(s, m->second);
-            plot_viridis();
-            plscol0(SNAPMAPS_COL_FRIC, 30, 80, 255);
-            top = fmax(top, draw_map(pg, s, b, g, m->clo, m->chi, s->f_fr, SNAPMAPS_COL_FRIC, "f#dfr#u",
-                                     0));
+            um = map_scalar(&st, s, &v, g, m->clo, m->chi, s->f_fr, PLOT_FRIC);
+            page_frame(pg, "map");
+            top = fmax(top, arrow_line(pg, b, um, 0, "f#dfr#u"));
             free(g);
         }
     }
@@ -180,13 +149,10 @@ void snapmaps_row(page *pg, const char *head, const char *pt, const snapshot *s,
     snprintf(one, sizeof one, "%s: %s", head, pt);
     double mid = x0 + 0.5 * (nm * msz + (nm - 1) * gap);
     const char *lines[2] = {head, pt}, *single[1] = {one};
-    plcol0(1);
+    plcol0(PLOT_FG);
     if (nm > 1) title_lines(pg, mid, top, 1, single);
     else title_lines(pg, mid, top, 2, lines);
-    free(rn);
-    free(vc);
 }
-
 
 void snapmaps_colorbars(page *pg, const snapmaps *m, double x0, double msz, double gap,
                         double y0, double y1)

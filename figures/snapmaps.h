@@ -3,9 +3,10 @@
  * cluster-frame velocity v - V e_y, and a second map -- the tangent
  * friction coefficient log10 eta_t (viridis) or, where it is uniform, the
  * friction traction's magnitude |f_fr|, with the friction traction; or the
- * self-propulsion velocity v0 -- arrows on a regular grid (map.c), the
- * longest arrow's magnitude above each map, the row's title above, and
- * colour bars shared by the rows.  Positions in page points. */
+ * self-propulsion velocity v0 -- each drawn by map.c as the movie frames
+ * draw theirs (arrows on a regular grid), the longest arrow's magnitude
+ * above each map, the row's title above, and colour bars shared by the
+ * rows.  Positions in page points. */
 #ifndef SNAPMAPS_H
 #define SNAPMAPS_H
 
@@ -15,7 +16,6 @@
 
 #define SNAPMAPS_FONT 8.0       /* points: titles, colour bars */
 #define SNAPMAPS_FONT_SMALL 7.0 /* points: the line above each map */
-#define SNAPMAPS_COL_FRIC 3     /* cmap0 slot of the friction arrows */
 
 /* What the rows of a page share: colour ranges and the second map. */
 typedef struct {

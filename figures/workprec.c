@@ -10,6 +10,7 @@
 
 #include "axes.h"
 #include "page.h"
+#include "plot.h"
 
 #define MAXZ 8   /* frictions */
 #define MAXL 16  /* levels */
@@ -94,22 +95,20 @@ int workprec_render(const char *file, const char *dev, const char *out, FILE *bo
     page pg;
     page_open(&pg, dev, out, 3.4, 2.9, 200, boxes);
     pg.show = show;
-    plscmap0n(16);
-    static const int oi[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115},
-                                {204, 121, 167}, {86, 180, 233}, {230, 159, 0}};
+    plscmap0n(PLOT_CURVE + MAXZ); /* one colour slot per friction */
     /* legend: one colour per friction, then the line style of V and E */
     static char lab[MAXZ][64];
     legend_entry e[MAXZ + 2];
     int ne = 0;
     for (int z = 0; z < st.n; z++) {
-        plscol0(2 + z, oi[z % 6][0], oi[z % 6][1], oi[z % 6][2]);
+        plot_okabe_ito(PLOT_CURVE + z, z);
         char num[48];
         page_number(st.z[z].zeta, 3, num, sizeof num);
         snprintf(lab[z], sizeof lab[z], "#gz = %s", num);
-        e[ne++] = (legend_entry){2 + z, 1, 1.2, 0, lab[z]};
+        e[ne++] = (legend_entry){PLOT_CURVE + z, 1, 1.2, 0, lab[z]};
     }
-    e[ne++] = (legend_entry){1, 1, 1.0, 0, "V (solid)"};
-    e[ne++] = (legend_entry){1, 2, 1.0, 0, "#fiE#fn (dashed)"};
+    e[ne++] = (legend_entry){PLOT_FG, 1, 1.0, 0, "V (solid)"};
+    e[ne++] = (legend_entry){PLOT_FG, 2, 1.0, 0, "#fiE#fn (dashed)"};
     double lh = axes_legend(&pg, 4, pg.h - 3, (pg.w - 8) / 2, 2, ne, e);
     axis ax = {floor(log10(wlo)), ceil(log10(whi)), 1, "wall time per steady state", "s", 1};
     axis ay = {floor(log10(elo)), ceil(log10(ehi)), 1, "error / finest level", NULL, 1};
@@ -125,7 +124,7 @@ int workprec_render(const char *file, const char *dev, const char *out, FILE *bo
                 x[m] = log10(s->wall[l]);
                 y[m++] = log10(err);
             }
-            plcol0(2 + z);
+            plcol0(PLOT_CURVE + z);
             page_width(&pg, 1.2);
             pllsty(q ? 2 : 1);
             if (m > 1) plline(m, x, y);
