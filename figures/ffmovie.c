@@ -156,13 +156,16 @@ static void panel_density(const movie *m, const snapshot *s, const double box[4]
 {
     double d = fields_density_range(m->rlo, m->rhi);
     plvpas(box[0], box[1], box[2], box[3], 1.0);
-    /* floor 0: arrows whatever their size (the figures leave out a rigid
-     * translation's, map_velocity_floor) */
-    double vmax = map_density(&map_st, s, v, d, 0);
+    /* a rigid translation gets no arrows, as in the figures: its
+     * cluster-frame velocity is roundoff, shown as flow once normalised */
+    double floor_u = map_velocity_floor(s);
+    double vmax = map_density(&map_st, s, v, d, floor_u);
+    int none = floor_u > 0 && !(vmax > floor_u);
     char t[128];
     char num[64];
-    page_number(vmax, 3, num, sizeof num);
-    snprintf(t, sizeof t, "arrows: max |v - V e#dy#u| = %s", num);
+    page_number(none ? floor_u : vmax, 3, num, sizeof num);
+    snprintf(t, sizeof t, none ? "|v - V e#dy#u| < %s: no arrows"
+                               : "arrows: max |v - V e#dy#u| = %s", num);
     map_lines("density, cluster-frame velocity", t);
     plot_colorbar_below(1 - d, 1 + d, "#gr/#gr#u*#d", bar_offset);
 }
