@@ -45,6 +45,15 @@ static void widen(movie *m, const snapshot *s)
     m->has_v0 |= s->v0 != NULL;
 }
 
+/* Room for n frames: their groups, keys, E and V. */
+static void alloc_frames(movie *m, int n)
+{
+    m->group = alloc(m->file, sizeof *m->group * (size_t)n);
+    m->key = alloc(m->file, sizeof(double) * (size_t)n);
+    m->E = alloc(m->file, sizeof(double) * (size_t)n);
+    m->V = alloc(m->file, sizeof(double) * (size_t)n);
+}
+
 /* Frames of a transient run and its time series. */
 static void open_transient(movie *m)
 {
@@ -52,10 +61,7 @@ static void open_transient(movie *m)
     if (!m->n)
         die(m->file, "cannot read any frame /frames/frame_KKKK (a transient ffsim "
                      "run with output.snapshot_every > 0 writes them)");
-    m->group = alloc(m->file, sizeof *m->group * (size_t)m->n);
-    m->key = alloc(m->file, sizeof(double) * (size_t)m->n);
-    m->E = alloc(m->file, sizeof(double) * (size_t)m->n);
-    m->V = alloc(m->file, sizeof(double) * (size_t)m->n);
+    alloc_frames(m, m->n);
     snprintf(m->param, sizeof m->param, "t");
     for (int k = 0; k < m->n; k++) {
         snapshot s;
@@ -103,10 +109,7 @@ static void open_sweep(movie *m)
     if (!c->n_snap)
         die(m->file, "cannot read any snapshot /CURVE/snap_KKKK (the panel's curve "
                      "needs snapshots = all)");
-    m->group = alloc(m->file, sizeof *m->group * (size_t)c->n_snap);
-    m->key = alloc(m->file, sizeof(double) * (size_t)c->n_snap);
-    m->E = alloc(m->file, sizeof(double) * (size_t)c->n_snap);
-    m->V = alloc(m->file, sizeof(double) * (size_t)c->n_snap);
+    alloc_frames(m, c->n_snap);
     for (int k = 0; k < c->n_snap; k++) {
         snapshot s;
         char g[128];

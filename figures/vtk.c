@@ -15,6 +15,19 @@ static FILE *open_tmp(const char *path, char *tmp, size_t n)
     return fopen(tmp, "w");
 }
 
+/* open_tmp, then the XML declaration and the VTKFile element of the
+ * given type with its first child element of the same name open
+ * (UnstructuredGrid, Collection). */
+static FILE *open_vtk(const char *path, char *tmp, size_t n, const char *type)
+{
+    FILE *f = open_tmp(path, tmp, n);
+    if (f)
+        fprintf(f, "<?xml version=\"1.0\"?>\n"
+                   "<VTKFile type=\"%s\" version=\"0.1\" "
+                   "byte_order=\"LittleEndian\">\n  <%s>\n", type, type);
+    return f;
+}
+
 /* Close f (written without error so far if ok), rename tmp to path; on
  * any failure remove tmp and return -1 with errno. */
 static int close_rename(FILE *f, int ok, const char *tmp, const char *path)
@@ -58,12 +71,8 @@ int vtk_write_vtu(const char *path, int nn, const double *x, int nt,
                   const vtk_datum *data)
 {
     char tmp[4200];
-    FILE *f = open_tmp(path, tmp, sizeof tmp);
+    FILE *f = open_vtk(path, tmp, sizeof tmp, "UnstructuredGrid");
     if (!f) return -1;
-    fprintf(f, "<?xml version=\"1.0\"?>\n"
-               "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-               "byte_order=\"LittleEndian\">\n"
-               "  <UnstructuredGrid>\n");
     field_data(f, nd, data);
     fprintf(f, "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n",
             nn, nt);
@@ -108,11 +117,8 @@ int vtk_write_pvd(const char *path, int n, const char *const *files,
                   const double *times)
 {
     char tmp[4200];
-    FILE *f = open_tmp(path, tmp, sizeof tmp);
+    FILE *f = open_vtk(path, tmp, sizeof tmp, "Collection");
     if (!f) return -1;
-    fprintf(f, "<?xml version=\"1.0\"?>\n"
-               "<VTKFile type=\"Collection\" version=\"0.1\" "
-               "byte_order=\"LittleEndian\">\n  <Collection>\n");
     for (int k = 0; k < n; k++)
         fprintf(f, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" "
                    "file=\"%s\"/>\n", times[k], files[k]);
