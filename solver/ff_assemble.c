@@ -28,6 +28,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "ff_cip.h"
 #include "ff_geom.h"
 #include "ff_p1.h"
 #include "ff_quad.h"
@@ -200,6 +201,29 @@ void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
     }
 }
 
+/* The CIP rows (ff_cip.h) of the density step, dt gamma |w_e| K_e added
+ * to M at (stride a + off, stride b + off): the density matrix (stride 1)
+ * or the density block of the coupled Jacobian (stride FF_ZB, off 2).
+ * |w_e| from the state the step starts from: the velocity sim->v at the
+ * edge's midpoint relative to the frame velocity sim->Vf e_y. */
+static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
+                     const double *x_new, ff_csc *M, int stride, int off)
+{
+    const ff_cip *c = &sim->cip;
+    const double gamma = sim->scene->cip;
+    for (int e = 0; e < c->ne; e++) {
+        const int *n = c->node + 4 * e;
+        double wx = 0.5 * (sim->v[2 * n[0]] + sim->v[2 * n[1]]);
+        double wy = 0.5 * (sim->v[2 * n[0] + 1] + sim->v[2 * n[1] + 1]) - sim->Vf;
+        double f = dt * gamma * hypot(wx, wy), K[4][4];
+        if (!(f > 0)) continue;
+        ff_cip_edge(c, e, x_old, x_new, K);
+        for (int a = 0; a < 4; a++)
+            for (int b = 0; b < 4; b++)
+                ff_csc_add(M, stride * n[a] + off, stride * n[b] + off, f * K[a][b]);
+    }
+}
+
 /* Density step, ALE conservative form with test functions moving with the
  * mesh:  int_{x_new} rho^{n+1} q - dt int_{x_mid} rho^{n+1} (v - u) . grad q
  *        = int_{x_old} rho^n q,
@@ -209,7 +233,9 @@ void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
  * steady state is unstable, measured).  The relative flux through the edge is zero (kinematic condition), and
  * sum_i grad phi_i = 0 makes q = 1 conserve N exactly.  Consistent mass
  * |T|/12 (1 + delta_ab); C_ab = grad phi_a . int_T phi_b (v - u), with
- * int_T phi_b phi_k = |T|/12 (1 + delta_bk). */
+ * int_T phi_b phi_k = |T|/12 (1 + delta_bk).  With time.cip > 0 the
+ * left side also holds the CIP rows (ff_cip.h), which keep N and the first
+ * moment of rho. */
 void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
                          const double *x_new, const double *v, const double *u,
                          const double *rho_old, double *b)
@@ -246,6 +272,7 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
             b[tn[a]] += bo;
         }
     }
+    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, x_new, &sim->D, 1, 0);
 }
 
 /* The parts of the coupled step's Jacobian at fixed node positions
@@ -256,7 +283,7 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
  *                   density dependence (rho and, for self-propulsion, the
  *                   element gradient of rho; the recovered gradient's wider
  *                   stencil is approximated by the element's),
- *   d R_rho / d rho M(x^{n+1}) - dt C(x^{n+1/2}, v - u),
+ *   d R_rho / d rho M(x^{n+1}) - dt C(x^{n+1/2}, v - u) (+ the CIP rows),
  *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x^{n+1/2}).
  * The matrix is zeroed first.  Quadrature as for the residuals. */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
@@ -357,6 +384,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
             }
         }
     }
+    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, x_new, J, FF_ZB, 2);
     return FF_OK;
 }
 

@@ -133,7 +133,12 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
     FF_TRY(ff_csc_mesh(&sim->K, &sim->mesh, 2, 1, err));
     FF_TRY(ff_chol_init(&sim->chol, err));
     FF_TRY(ff_chol_analyze(&sim->chol, &sim->K, err));
-    FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
+    if (s->cip > 0) {
+        FF_TRY(ff_cip_init(&sim->cip, &sim->mesh, err));
+        FF_TRY(ff_cip_pattern(&sim->cip, &sim->mesh, &sim->D, err));
+    } else {
+        FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
+    }
     FF_TRY(ff_lu_analyze(&sim->lu, &sim->D, err));
     FF_TRY(ff_motion_init(sim, err));
     FF_TRY(ff_coupled_init(sim, err));
@@ -189,6 +194,7 @@ void ff_sim_free(ff_sim *sim)
     free(sim->Fp); free(sim->Fz3); free(sim->Fd); free(sim->hx); free(sim->rho_p); free(sim->xp); free(sim->up);
     free(sim->rays.db);
     ff_coupled_free(&sim->rays);
+    ff_cip_free(&sim->cip);
     ff_csc_free(&sim->K);
     ff_csc_free(&sim->D);
     ff_csc_free(&sim->Lap);

@@ -121,6 +121,11 @@ static const key_def keys[] = {
      NULL, "maximum number of steps"},
     {"time", "redistribution", FF_KEY_REAL, OFF(redist), 0, 1, 0, 1, 0, 0, NULL,
      "fraction of the arc-length imbalance of edge nodes removed per step"},
+    {"time", "cip", FF_KEY_REAL, OFF(cip), 0, 0.05, 0, 100, 0, 0, NULL,
+     "continuous interior penalty (CIP) stabilisation of the density step: "
+     "gamma of gamma h_e^2 |w| int_e [d_n rho][d_n phi] (ff_cip.h); 0 = "
+     "centred Galerkin transport, which lets a node-to-node ripple of the "
+     "edge density grow where the flow converges"},
     {"time", "implicit", FF_KEY_REAL, OFF(implicit), 0, 1, 0, 100, 0, 0, NULL,
      "theta, weight of the pressure and tension responses in the iteration "
      "matrix of a step (steers convergence, not the converged answer)"},

@@ -60,6 +60,7 @@ typedef struct {
     double t_end;     /* end time                                          */
     int steps_max;    /* hard cap on the number of steps                   */
     double redist;    /* tangential redistribution rate of edge nodes      */
+    double cip;       /* gamma of the density step's CIP term (0: none)  */
     double implicit;  /* theta: weight of pressure and tension responses
                          in the step's iteration matrix                   */
     double tol_step;  /* relative velocity change ending a step's iteration */

@@ -9,6 +9,7 @@
 #include "ff_err.h"
 #include "ff_mesh.h"
 #include "ff_model.h"
+#include "ff_cip.h"
 #include "ff_scene.h"
 #include "ff_accel.h"
 #include "ff_sparse.h"
@@ -55,8 +56,12 @@ typedef struct {
     double c[2];     /* the rays' common origin, on the area centroid      */
     int *ring_ptr;   /* nn + 1: ring(j) = ring[ring_ptr[j] .. ring_ptr[j+1]) */
     int *ring;       /* the nodes whose rows a move of node j changes      */
+    int *xring_ptr;  /* nn + 1, and                                        */
+    int *xring;      /* the nodes beyond ring(j) whose density row alone a
+                        move of node j changes (the CIP rows, ff_cip.h: the
+                        node across each edge of j's triangles)            */
     int *color;      /* nn: colour of node j; nodes of one colour have
-                        disjoint rings                                     */
+                        disjoint rings (ring and xring together)           */
     int n_color;
     double *klap;    /* 9 nt: element stiffness int grad phi_a . grad phi_b
                         on the reference mesh, row a zeroed where node a is
@@ -93,6 +98,7 @@ typedef struct {
     ff_csc Lap;              /* reference Laplacian on interior nodes      */
     ff_chol lap_chol;
     ff_rays rays;            /* coupled step: rays and colouring           */
+    ff_cip cip;              /* interior edges of the density stabilisation */
     double *work;            /* scratch of ff_motion_velocity, 3 nn        */
     double *v_it, *g_it, *dz;/* FF_ZB nn + 4: iterate, G(iterate), update  */
     double *v_step;          /* 2 nn: the step's velocity                  */
