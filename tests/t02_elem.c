@@ -1,7 +1,8 @@
 /* Element kernels: P1 gradients reproduce linear functions; the viscous
  * matrix gives zero energy for rigid motions (translations, rotation) and
  * the exact energy 2 |T| eps:eps for a linear field; the edge load of a
- * line tension sums to zero on a closed polygon. */
+ * line tension sums to zero on a closed polygon; the CIP edge matrix
+ * annihilates 1, x and y and penalises a kink by h^3 [d_n f]^2.
 #include "tutil.h"
 
 static const double X[3][2] = {{0.1, -0.2}, {1.3, 0.25}, {0.4, 0.9}};
@@ -96,10 +97,61 @@ static void test_edge_load_closed(void **state)
     ff_scene_free(&s);
 }
 
+/* The CIP edge matrix (ff_cip.h) on a distorted patch of two triangles:
+ * constants and the coordinates x, y have no normal-derivative jump, so
+ * K 1 = K x = K y = 0 (N and the first moment of rho untouched); a field
+ * with a kink across the edge is penalised, K >= 0 with f^T K f =
+ * h^3 [d_n f]^2. */
+static void test_cip_edge(void **state)
+{
+    (void)state;
+    /* nodes: edge ends 0, 1; third nodes 2 (one side), 3 (the other) */
+    double x[8] = {0.1, -0.2, 0.9, 0.15, 0.3, 0.8, 0.7, -0.9};
+    int tri[6] = {0, 1, 2, 1, 0, 3};
+    ff_mesh m = {.nn = 4, .nt = 2, .x = x, .tri = tri};
+    ff_cip c;
+    ff_err err = {0};
+    assert_int_equal(ff_cip_init(&c, &m, &err), FF_OK);
+    assert_int_equal(c.ne, 1);
+    double K[4][4];
+    ff_cip_edge(&c, 0, x, x, K);
+    double worst = 0, scale = 0;
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++) scale = fmax(scale, fabs(K[a][b]));
+    for (int a = 0; a < 4; a++) {
+        double s1 = 0, sx = 0, sy = 0;
+        for (int b = 0; b < 4; b++) {
+            int nb = c.node[4 * 0 + b];
+            s1 += K[a][b];
+            sx += K[a][b] * x[2 * nb];
+            sy += K[a][b] * x[2 * nb + 1];
+        }
+        worst = fmax(worst, fmax(fabs(s1), fmax(fabs(sx), fabs(sy))));
+    }
+    printf("  CIP edge: max |K 1|, |K x|, |K y| = %.2e (entries up to %.2e)\n",
+           worst, scale);
+    assert_true(worst < 1e-12 * scale);
+    /* f = |distance to the edge's line| on one side only: jump 1 in d_n f */
+    const double *pa = x + 2 * c.node[0], *pb = x + 2 * c.node[1];
+    double t[2] = {pb[0] - pa[0], pb[1] - pa[1]}, h = hypot(t[0], t[1]);
+    double n[2] = {t[1] / h, -t[0] / h}, f[4], q = 0;
+    for (int k = 0; k < 4; k++) {
+        const double *p = x + 2 * c.node[k];
+        double d = (p[0] - pa[0]) * n[0] + (p[1] - pa[1]) * n[1];
+        f[k] = d > 0 ? d : 0;
+    }
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++) q += f[a] * K[a][b] * f[b];
+    printf("  CIP edge: f^T K f = %.6e, h^3 = %.6e\n", q, h * h * h);
+    assert_true(fabs(q - h * h * h) < 1e-12 * h * h * h);
+    ff_cip_free(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_gradients),
                                        cmocka_unit_test(test_viscous),
-                                       cmocka_unit_test(test_edge_load_closed)};
+                                       cmocka_unit_test(test_edge_load_closed),
+                                       cmocka_unit_test(test_cip_edge)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
