@@ -2,7 +2,7 @@
  * matrix gives zero energy for rigid motions (translations, rotation) and
  * the exact energy 2 |T| eps:eps for a linear field; the edge load of a
  * line tension sums to zero on a closed polygon; the CIP edge matrix
- * annihilates 1, x and y and penalises a kink by h^3 [d_n f]^2.
+ * annihilates 1, x and y and penalises a kink by h^3 [d_n f]^2. */
 #include "tutil.h"
 
 static const double X[3][2] = {{0.1, -0.2}, {1.3, 0.25}, {0.4, 0.9}};
