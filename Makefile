@@ -10,6 +10,10 @@
 #                   series (.vtu + .pvd), mp4 and PNG still under
 #                   build/movies/NAME/ (parallel: make -j2 movies)
 #   make stability  the stiff and extreme cases: build/stability.md
+#   make orders     observed order of V and E on three meshes at the ends,
+#                   optimum and stiffest points of every CI panel:
+#                   build/orders.md (make orders-full: the figure panels,
+#                   build/orders_full.md; ORDERS_IN=DIR reads the panels there)
 #   make robustness the steady driver on the hard points (sweeps)
 #   make robustness-cold  the same points, each from the rest state
 #   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
@@ -65,7 +69,7 @@ TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
-        claims-fig3a claims-fig3b claims-eos clean stability figures map slurm-check deps-slurm \
+        claims-fig3a claims-fig3b claims-eos clean stability orders orders-full figures map slurm-check deps-slurm \
         convergence bench movies movie-stills robustness robustness-cold readings tail-study \
         sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
 
@@ -278,6 +282,34 @@ $(BUILD)/order_study.md: params/order_sequences.tsv figures/order_table.sh $(for
 	sh figures/order_table.sh params/order_sequences.tsv $(BUILD)/order_study > $@.tmp && mv $@.tmp $@
 order-study: deps $(BUILD)/order_study.md
 	@cat $(BUILD)/order_study.md
+
+# Observed order on three meshes (issue 11 item 5): for each panel, the
+# ends, the optimum (largest E) and the stiffest points of every curve
+# (figures/orders.py) re-solved on a mesh finer by sweep.coarsen (mesh.h,
+# mesh.h_edge / sqrt 2; one ffsweep per curve, no coarse twin: the panel's
+# is reused), against the panel mesh and its coarse twin from the panel
+# HDF5.  One rule per panel ($(BUILD)/orders/PANEL.tsv); the panels are read
+# from ORDERS_IN (default $(BUILD), where they are built if missing; another
+# directory must hold them); ORDERS_FLAGS: more ffsweep flags (-s KEY=VALUE).
+ORDERS_IN ?= $(BUILD)
+ORDERS_FLAGS ?=
+ORDERS_CI := ci_fig2a ci_fig2b ci_fig2c ci_fig2c_ncc ci_fig3a ci_fig3b ci_eos
+ORDERS_FULL := fig2a fig2b fig2c fig2c_band fig2c_ncc fig3a fig3b eos
+define orders_panel
+$(BUILD)/orders/$(1).tsv: $(ORDERS_IN)/$(1).h5 params/$(1).ini $(BUILD)/ffsweep figures/orders.py
+	@mkdir -p $$(@D)
+	$$(LAUNCH) /usr/bin/python3 figures/orders.py solve $(BUILD)/ffsweep params/$(1).ini \
+	    $$< $(BUILD)/orders/$(1) $$@ $(ORDERS_FLAGS)
+endef
+$(foreach p,$(ORDERS_CI) $(ORDERS_FULL),$(eval $(call orders_panel,$(p))))
+$(BUILD)/orders.md: figures/orders.py $(foreach p,$(ORDERS_CI),$(BUILD)/orders/$(p).tsv)
+	/usr/bin/python3 figures/orders.py table $(filter %.tsv,$^) > $@.tmp && mv $@.tmp $@
+$(BUILD)/orders_full.md: figures/orders.py $(foreach p,$(ORDERS_FULL),$(BUILD)/orders/$(p).tsv)
+	/usr/bin/python3 figures/orders.py table $(filter %.tsv,$^) > $@.tmp && mv $@.tmp $@
+orders: deps $(BUILD)/orders.md
+	@cat $(BUILD)/orders.md
+orders-full: deps $(BUILD)/orders_full.md
+	@cat $(BUILD)/orders_full.md
 
 # Robustness of the steady driver: the hard points of issue 10 as sweeps
 # (fine + coarse mesh, continuation); prints the converged count per curve.

@@ -1,0 +1,393 @@
+#!/usr/bin/python3
+"""Observed order of convergence of V and E at chosen points of a panel
+(make orders, make orders-full): the panel mesh (h), its coarse twin
+(c h, c = sweep.coarsen, both already in the panel HDF5) and a mesh finer
+by c (h / c, mesh.h and mesh.h_edge divided by c: a new solve).
+
+  orders.py solve FFSWEEP PARAMS.ini PANEL.h5 OUTDIR OUT.tsv [FFSWEEP_ARG]...
+      picks the points of every curve of PANEL.h5 (below), re-solves them on
+      the finer mesh (one ffsweep per curve, OUTDIR/CURVE.h5) and writes one
+      row per point to OUT.tsv (temporary name, renamed)
+  orders.py table [--noise X] OUT.tsv...
+      the Markdown table of those rows on stdout (X: NOISE below)
+
+Points of a curve (among those converged on both panel meshes): its two
+ends, its optimum (largest E), the stiffest for the mesh (largest relative
+change coarse -> panel mesh of V or of E) and the stiffest for the steady
+driver (most factorisations on the panel mesh); one point may hold several
+roles.  A curve whose scene does not use the swept key (origin 3: one state
+written at both ends) has one point.
+
+The fine solve: PARAMS.ini with its [sweep] values replaced by the curve's
+chosen values (in the curve's order: the first from rest, each next one
+continued from the previous one, as ffsweep does), sweep.coarsen = 0 (no
+coarse twin: the panel's is reused) and the adaptive keys (refine,
+optimum, ...) removed, and -s mesh.h=h/c -s mesh.h_edge=h_edge/c with h,
+h_edge from the curve's stored scene.  The finer run's stored scene must
+equal the panel's (every key but mesh.h, mesh.h_edge, the swept key and
+path / given_keys): otherwise the three meshes would not solve the same
+problem and the script stops, naming the keys.
+
+Observed order, Q = V or E, Q_c, Q_0, Q_f on the coarse, panel and fine
+mesh:  p = log(|Q_c - Q_0| / |Q_0 - Q_f|) / log(c); no order when the two
+changes have opposite signs (non-monotone) or one is zero.  Listed beside
+it: the panel's estimate Q_err (order sweep.order or the curve's order) and
+the actual change to the finer mesh |Q_0 - Q_f|, which the estimate must
+exceed if it bounds the panel mesh's error."""
+import math
+import os
+import re
+import subprocess
+import sys
+
+try:
+    import h5py
+    import numpy as np
+except ImportError as e:  # the plain python3 may lack h5py
+    sys.exit("orders.py: %s (run with /usr/bin/python3, python3-h5py)" % e)
+
+ADAPTIVE = ("refine", "refine_min", "optimum", "optimum_tol", "max_added")
+IGNORED = ("mesh.h", "mesh.h_edge", "path", "given_keys")
+COLS = ["panel", "curve", "roles", "param", "value", "h", "h_edge", "coarsen",
+        "order", "conv_panel", "conv_fine", "V_c", "V_0", "V_f", "V_err",
+        "E_c", "E_0", "E_f", "E_err", "steps_fine", "wall_fine"]
+
+
+def die(msg):
+    sys.exit("orders.py: " + msg)
+
+
+def text(a):
+    return a.decode() if isinstance(a, bytes) else str(a)
+
+
+def curves_of(f, path):
+    out = [k for k in f.keys() if k not in ("scene", "provenance")
+           and isinstance(f[k], h5py.Group) and "value" in f[k]]
+    if not out:
+        die("%s: no curve group (value dataset)" % path)
+    return out
+
+
+def pick(g, path):
+    """[(index, roles)] of curve group g, in curve order."""
+    name = g.name.strip("/")
+    need = ("value", "V", "E", "V_coarse", "E_coarse", "converged",
+            "factorizations", "origin")
+    for d in need:
+        if d not in g:
+            die("%s: /%s: no dataset %s" % (path, name, d))
+    if int(g.attrs.get("complete", 0)) != 1:
+        die("%s: /%s: curve not complete (a checkpoint?)" % (path, name))
+    if not float(g.attrs["coarsen"]) > 1:
+        die("%s: /%s: coarsen = %g: no coarse twin, no order on three meshes"
+            % (path, name, float(g.attrs["coarsen"])))
+    V, E = g["V"][()], g["E"][()]
+    Vc, Ec = g["V_coarse"][()], g["E_coarse"][()]
+    conv = g["converged"][()].astype(bool) & np.isfinite(Vc) & np.isfinite(Ec)
+    org = g["origin"][()]
+    ok = [i for i in range(len(V)) if conv[i]]
+    if not ok:
+        die("%s: /%s: no point converged on both meshes" % (path, name))
+    if (org == 3).all():  # one state written at both ends
+        return [(ok[0], ["constant"])]
+    roles = {}
+
+    def add(i, r):
+        roles.setdefault(i, []).append(r)
+    add(ok[0], "end")
+    add(ok[-1], "end")
+    add(max(ok, key=lambda i: E[i]), "optimum")
+
+    def rel(a, b):
+        return abs(a - b) / abs(a) if a != 0 else 0.0
+    add(max(ok, key=lambda i: max(rel(V[i], Vc[i]), rel(E[i], Ec[i]))),
+        "stiff-mesh")
+    fact = g["factorizations"][()]
+    add(max(ok, key=lambda i: fact[i]), "stiff-solver")
+    return sorted(roles.items())
+
+
+def derived_ini(params, values, out):
+    """params with [sweep] values := values, coarsen = 0, no adaptive keys."""
+    try:
+        lines = open(params).read().split("\n")
+    except OSError as e:
+        die("%s: %s" % (params, e.strerror))
+    res, section, done = [], None, False
+    for ln in lines:
+        m = re.match(r"\s*\[([^]]*)\]", ln)
+        if m:
+            section = m.group(1).strip()
+        key = re.match(r"\s*([A-Za-z_][A-Za-z0-9_.]*)\s*=", ln)
+        if section == "sweep" and key:
+            k = key.group(1)
+            if k in ("values", "logspace"):
+                res.append("values = " + " ".join("%.17g" % v for v in values))
+                done = True
+                continue
+            if k == "coarsen":
+                continue
+            if k in ADAPTIVE:
+                continue
+        res.append(ln)
+        if section == "sweep" and m:
+            res.append("coarsen = 0")
+    if not done:
+        die("%s: no sweep.values or sweep.logspace line" % params)
+    tmp = "%s.tmp.%d" % (out, os.getpid())
+    with open(tmp, "w") as f:
+        f.write("# written by figures/orders.py from %s: chosen points, "
+                "no coarse twin\n" % params)
+        f.write("\n".join(res))
+    os.replace(tmp, out)
+
+
+def scene_attrs(g):
+    return {k: g.attrs[k] for k in g.attrs}
+
+
+def same(a, b):
+    if isinstance(a, (bytes, str)) or isinstance(b, (bytes, str)):
+        return text(a) == text(b)
+    a, b = np.asarray(a), np.asarray(b)
+    return a.shape == b.shape and bool(np.all(a == b))
+
+
+def check_scene(panel, pg, fine, fg, param):
+    """FF stops unless the fine run's curve scene is the panel's."""
+    a, b = scene_attrs(pg["scene"]), scene_attrs(fg["scene"])
+    diff = []
+    for k in sorted(set(a) | set(b)):
+        if k in IGNORED or k == param:
+            continue
+        if k not in a or k not in b:
+            diff.append("%s (only in %s)" % (k, panel if k in a else fine))
+        elif not same(a[k], b[k]):
+            diff.append("%s: %s vs %s" % (k, text(a[k]), text(b[k])))
+    if diff:
+        die("%s /%s and %s: the scenes differ (%s); the finer solve would not "
+            "be the same problem (rerun the panel with this build, or pass the "
+            "panel's value with ORDERS_FLAGS='-s KEY=VALUE')"
+            % (panel, pg.name.strip("/"), fine, "; ".join(diff)))
+
+
+def fine_valid(out, cname, values):
+    """out already holds the fine solve of exactly these values."""
+    try:
+        with h5py.File(out, "r") as f:
+            x = f[cname]["value"][()]
+            return (int(f[cname].attrs.get("complete", 0)) == 1 and
+                    len(np.unique(x)) == len(values) and
+                    all(np.min(np.abs(x - v)) <= 1e-12 * max(abs(v), 1e-300)
+                        for v in values))
+    except (OSError, KeyError):
+        return False
+
+
+def fine_point(out, cname, param, v):
+    """((out, None, converged), index of value v) in the fine run out."""
+    try:
+        with h5py.File(out, "r") as ff:
+            fx = ff[cname]["value"][()]
+            j = int(np.argmin(np.abs(fx - v)))
+            if abs(fx[j] - v) > 1e-12 * max(abs(v), 1e-300):
+                die("%s: /%s: no point %s = %.17g" % (out, cname, param, v))
+            return (out, None, bool(ff[cname]["converged"][j])), j
+    except (OSError, KeyError) as e:
+        die("%s: cannot read /%s (%s)" % (out, cname, e))
+
+
+def solve(ffsweep, params, panel, outdir, out_tsv, flags):
+    pname = os.path.splitext(os.path.basename(panel))[0]
+    os.makedirs(outdir, exist_ok=True)
+    rows = []
+    try:
+        pf = h5py.File(panel, "r")
+    except OSError as e:
+        die("%s: cannot open (%s)" % (panel, e))
+    with pf:
+        for cname in curves_of(pf, panel):
+            g = pf[cname]
+            pts = pick(g, panel)
+            x = g["value"][()]
+            values = [float(x[i]) for i, _ in pts]
+            sc = g["scene"].attrs if "scene" in g else pf["scene"].attrs
+            h, he = float(sc["mesh.h"]), float(sc["mesh.h_edge"])
+            c = float(g.attrs["coarsen"])
+            param = text(g.attrs["param"])
+            mesh = ["-s", "mesh.h=%.17g" % (h / c),
+                    "-s", "mesh.h_edge=%.17g" % (he / c)] + flags
+            ini = os.path.join(outdir, cname + ".ini")
+            out = os.path.join(outdir, cname + ".h5")
+            if not (fine_valid(out, cname, values) and
+                    os.path.getmtime(out) >= max(os.path.getmtime(panel),
+                                                 os.path.getmtime(params),
+                                                 os.path.getmtime(ffsweep))):
+                derived_ini(params, values, ini)
+                cmd = [ffsweep, ini, "--curve", cname, "-o", out] + mesh
+                for k in range(len(values)):  # stale retries of an older run
+                    for ext in (".h5", ".ini", ".xdmf"):
+                        try:
+                            os.remove(os.path.join(outdir, "%s.rest%d%s" % (cname, k, ext)))
+                        except FileNotFoundError:
+                            pass
+                print("orders.py: " + " ".join(cmd), file=sys.stderr, flush=True)
+                rc = subprocess.call(cmd)
+                if rc != 0:
+                    die("%s: exit %d (curve %s of %s)" % (cmd[0], rc, cname, panel))
+            for (i, roles), v in zip(pts, values):
+                fg_file, j = fine_point(out, cname, param, v)
+                if not fg_file[2]:
+                    # unconverged when continued: once more from rest, alone
+                    k = values.index(v)
+                    rout = os.path.join(outdir, "%s.rest%d.h5" % (cname, k))
+                    if not (fine_valid(rout, cname, [v]) and
+                            os.path.getmtime(rout) >= os.path.getmtime(out)):
+                        rini = os.path.join(outdir, "%s.rest%d.ini" % (cname, k))
+                        derived_ini(params, [v], rini)
+                        cmd = [ffsweep, rini, "--curve", cname, "-o", rout] + mesh
+                        print("orders.py: unconverged, from rest: " + " ".join(cmd),
+                              file=sys.stderr, flush=True)
+                        rc = subprocess.call(cmd)
+                        if rc != 0:
+                            die("%s: exit %d (curve %s of %s)" % (cmd[0], rc, cname, panel))
+                    rfile, rj = fine_point(rout, cname, param, v)
+                    if rfile[2]:
+                        fg_file, j = rfile, rj
+                        roles = roles + ["rest"]
+                src = fg_file[0]
+                with h5py.File(src, "r") as ff:
+                    fg = ff[cname]
+                    check_scene(panel, g, src, fg, param)
+                    rows.append([
+                        pname, cname, ",".join(roles), param, "%.17g" % v,
+                        "%.17g" % h, "%.17g" % he, "%.17g" % c,
+                        "%.17g" % float(g.attrs["order"]),
+                        str(int(g["converged"][i])), str(int(fg["converged"][j])),
+                        "%.17g" % g["V_coarse"][i], "%.17g" % g["V"][i],
+                        "%.17g" % fg["V"][j], "%.17g" % g["V_err"][i],
+                        "%.17g" % g["E_coarse"][i], "%.17g" % g["E"][i],
+                        "%.17g" % fg["E"][j], "%.17g" % g["E_err"][i],
+                        str(int(fg["steps"][j])), "%.3f" % fg["wall"][j]])
+    tmp = "%s.tmp.%d" % (out_tsv, os.getpid())
+    with open(tmp, "w") as f:
+        f.write("\t".join(COLS) + "\n")
+        for r in rows:
+            f.write("\t".join(r) + "\n")
+    os.replace(tmp, out_tsv)
+
+
+# Relative changes below NOISE are not mesh convergence: the same point
+# solved from rest and by continuation differs by 6.5e-5 (panel mesh) and
+# 8.6e-5 (finer mesh) in V (ci_fig2a a1, zeta = 100, measured 2026-12-16
+# with steady tolerances 1e-6); orders.py table --noise X changes it.
+NOISE = 1e-4
+
+
+def order(qc, q0, qf, c, noise):
+    """(p or None, why): the observed order from three meshes."""
+    d1, d2 = qc - q0, q0 - qf
+    a = abs(q0) if q0 != 0 else 1.0
+    if max(abs(d1), abs(d2)) <= noise * a:
+        return None, "at noise"
+    if d1 == 0 or d2 == 0:
+        return None, "zero change"
+    if (d1 > 0) != (d2 > 0):
+        return None, "non-monotone"
+    p = math.log(abs(d1) / abs(d2)) / math.log(c)
+    return p, "" if p > 0 else "growing"
+
+
+def table(files, noise=NOISE):
+    rows = []
+    for path in files:
+        try:
+            lines = open(path).read().rstrip("\n").split("\n")
+        except OSError as e:
+            die("%s: %s" % (path, e.strerror))
+        if lines[0].split("\t") != COLS:
+            die("%s: not an orders.py solve table (header)" % path)
+        for n, ln in enumerate(lines[1:], 2):
+            r = ln.split("\t")
+            if len(r) != len(COLS):
+                die("%s:%d: %d fields, expected %d" % (path, n, len(r), len(COLS)))
+            rows.append(dict(zip(COLS, r)))
+    if not rows:
+        die("no rows in %s" % " ".join(files))
+    print("Observed order of V and E on three meshes: coarse (c h), panel (h), "
+          "fine (h / c), c = sqrt(2) (figures/orders.py).  p = log(|Q_c - Q_0| / "
+          "|Q_0 - Q_f|) / log c, no order where the changes are non-monotone, "
+          "growing (p <= 0) or both below %g |Q_0| (at noise: cold start vs "
+          "continuation); Q_err: the panel's estimate (order q); dQ_f = "
+          "|Q_0 - Q_f|: the actual change to the finer mesh; bound: Q_err >= "
+          "dQ_f.  Q_err and dQ_f in %% of |Q_0|; V_f, E_f in parentheses: the "
+          "finer solve did not converge." % noise)
+    print()
+    print("| panel | curve | point | value | h / h_edge | q | V_c | V_0 | V_f | "
+          "p(V) | V_err % | dV_f % | bound | E_c | E_0 | E_f | p(E) | E_err % | "
+          "dE_f % | bound |")
+    print("|" + "---|" * 20)
+    stats = {"V": [], "E": []}
+    for r in rows:
+        c = float(r["coarsen"])
+        cells = [r["panel"], r["curve"], r["roles"], "%s = %.4g" % (
+            r["param"].split(".")[-1], float(r["value"])),
+            "%.4g / %.4g" % (float(r["h"]), float(r["h_edge"])),
+            "%g" % float(r["order"])]
+        for q in ("V", "E"):
+            qc, q0, qf = (float(r[q + s]) for s in ("_c", "_0", "_f"))
+            err = float(r[q + "_err"])
+            fine_ok = r["conv_fine"] == "1" and r["conv_panel"] == "1"
+            if fine_ok:
+                p, why = order(qc, q0, qf, c, noise)
+            else:
+                p, why = None, "unconverged"
+            a = abs(q0) if q0 != 0 else 1.0
+            df = abs(q0 - qf)
+            bound = ("yes" if err >= df else "**no**") if fine_ok else "-"
+            stats[q].append((p, why, bound))
+            cells += ["%.5g" % qc, "%.5g" % q0,
+                      ("%.5g" % qf) if fine_ok else "(%.5g)" % qf,
+                      ("%.2f" % p if not why else "**%.2f growing**" % p)
+                      if p is not None else "**%s**" % why,
+                      "%.3g" % (100 * err / a), "%.3g" % (100 * df / a), bound]
+        print("| " + " | ".join(cells) + " |")
+    print()
+    for q in ("V", "E"):
+        s = stats[q]
+        ps = sorted(p for p, w, _ in s if p is not None and not w)
+        ng = sum(1 for _, w, _ in s if w == "growing")
+        na = sum(1 for _, w, _ in s if w == "at noise")
+        nm = sum(1 for _, w, _ in s if w == "non-monotone")
+        nz = sum(1 for _, w, _ in s if w == "zero change")
+        nu = sum(1 for _, w, _ in s if w == "unconverged")
+        nb = sum(1 for _, _, b in s if b == "yes")
+        nn = sum(1 for _, _, b in s if b == "**no**")
+        med = ps[len(ps) // 2] if ps else float("nan")
+        print("- %s: %d points; order established (monotone, p > 0) at %d "
+              "(p from %.2f to %.2f, median %.2f); no order: changes growing "
+              "(p <= 0) %d, non-monotone %d, both changes at noise %d, zero "
+              "change %d, unconverged %d; the panel's estimate bounds the "
+              "change to the finer mesh at %d, not at %d"
+              % (q, len(s), len(ps), ps[0] if ps else float("nan"),
+                 ps[-1] if ps else float("nan"), med, ng, nm, na, nz, nu, nb, nn))
+
+
+def main(argv):
+    if len(argv) >= 7 and argv[1] == "solve":
+        solve(argv[2], argv[3], argv[4], argv[5], argv[6], argv[7:])
+    elif len(argv) >= 5 and argv[1] == "table" and argv[2] == "--noise":
+        try:
+            noise = float(argv[3])
+        except ValueError:
+            die("table --noise %s: not a number" % argv[3])
+        table(argv[4:], noise)
+    elif len(argv) >= 3 and argv[1] == "table":
+        table(argv[2:])
+    else:
+        sys.exit(__doc__.split("\n\n")[1])
+
+
+if __name__ == "__main__":
+    main(sys.argv)
