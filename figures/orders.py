@@ -279,9 +279,10 @@ def solve(ffsweep, params, panel, outdir, out_tsv, flags):
 
 
 # Relative changes below NOISE are not mesh convergence: the same point
-# solved from rest and by continuation differs by 6.5e-5 (panel mesh) and
-# 8.6e-5 (finer mesh) in V (ci_fig2a a1, zeta = 100, measured 2026-12-16
-# with steady tolerances 1e-6); orders.py table --noise X changes it.
+# solved from rest and by continuation differs in V by 6.5e-5 (panel mesh)
+# and 8.6e-5 (finer mesh) on ci_fig2a a1 at zeta = 100, by 3.4e-5 on the
+# figure mesh (fig2a a1, zeta = 100, h 0.08), steady tolerances 1e-6
+# (measured 2026-12-16); orders.py table --noise X changes it.
 NOISE = 1e-4
 
 
@@ -321,7 +322,7 @@ def table(files, noise=NOISE):
           "growing (p <= 0) or both below %g |Q_0| (at noise: cold start vs "
           "continuation); Q_err: the panel's estimate (order q); dQ_f = "
           "|Q_0 - Q_f|: the actual change to the finer mesh; bound: Q_err >= "
-          "dQ_f.  Q_err and dQ_f in %% of |Q_0|; V_f, E_f in parentheses: the "
+          "dQ_f ((noise): it is not, but dQ_f is at noise).  Q_err and dQ_f in %% of |Q_0|; V_f, E_f in parentheses: the "
           "finer solve did not converge." % noise)
     print()
     print("| panel | curve | point | value | h / h_edge | q | V_c | V_0 | V_f | "
@@ -345,7 +346,8 @@ def table(files, noise=NOISE):
                 p, why = None, "unconverged"
             a = abs(q0) if q0 != 0 else 1.0
             df = abs(q0 - qf)
-            bound = ("yes" if err >= df else "**no**") if fine_ok else "-"
+            bound = ("-" if not fine_ok else "yes" if err >= df else
+                     "(noise)" if df <= noise * a else "**no**")
             stats[q].append((p, why, bound))
             cells += ["%.5g" % qc, "%.5g" % q0,
                       ("%.5g" % qf) if fine_ok else "(%.5g)" % qf,
@@ -364,14 +366,17 @@ def table(files, noise=NOISE):
         nu = sum(1 for _, w, _ in s if w == "unconverged")
         nb = sum(1 for _, _, b in s if b == "yes")
         nn = sum(1 for _, _, b in s if b == "**no**")
+        nb_noise = sum(1 for _, _, b in s if b == "(noise)")
         med = ps[len(ps) // 2] if ps else float("nan")
         print("- %s: %d points; order established (monotone, p > 0) at %d "
               "(p from %.2f to %.2f, median %.2f); no order: changes growing "
               "(p <= 0) %d, non-monotone %d, both changes at noise %d, zero "
               "change %d, unconverged %d; the panel's estimate bounds the "
-              "change to the finer mesh at %d, not at %d"
+              "change to the finer mesh at %d, not at %d (and not at %d where that "
+              "change is at noise)"
               % (q, len(s), len(ps), ps[0] if ps else float("nan"),
-                 ps[-1] if ps else float("nan"), med, ng, nm, na, nz, nu, nb, nn))
+                 ps[-1] if ps else float("nan"), med, ng, nm, na, nz, nu, nb, nn,
+                 nb_noise))
 
 
 def main(argv):
