@@ -20,7 +20,10 @@ written at both ends) has one point.
 
 The fine solve: PARAMS.ini with its [sweep] values replaced by the curve's
 chosen values (in the curve's order: the first from rest, each next one
-continued from the previous one, as ffsweep does), sweep.coarsen = 0 (no
+continued from the previous one when that converged, as ffsweep does; a
+continued point that does not converge is solved once more alone, from
+rest, role "rest" in the table; a structural swept key, ff_sweep_cold,
+starts every point from rest), sweep.coarsen = 0 (no
 coarse twin: the panel's is reused) and the adaptive keys (refine,
 optimum, ...) removed, and -s mesh.h=h/c -s mesh.h_edge=h_edge/c with h,
 h_edge from the curve's stored scene.  The finer run's stored scene must
@@ -238,9 +241,12 @@ def solve(ffsweep, params, panel, outdir, out_tsv, flags):
                     die("%s: exit %d (curve %s of %s)" % (cmd[0], rc, cname, panel))
             for (i, roles), v in zip(pts, values):
                 fg_file, j = fine_point(out, cname, param, v)
-                if not fg_file[2]:
+                k = values.index(v)
+                # ffsweep continued point k from point k - 1 when that one
+                # converged (else started it from rest, as it did point 0)
+                continued = k > 0 and fine_point(out, cname, param, values[k - 1])[0][2]
+                if not fg_file[2] and continued:
                     # unconverged when continued: once more from rest, alone
-                    k = values.index(v)
                     rout = os.path.join(outdir, "%s.rest%d.h5" % (cname, k))
                     if not (fine_valid(rout, cname, [v]) and
                             os.path.getmtime(rout) >= os.path.getmtime(out)):
