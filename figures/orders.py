@@ -169,10 +169,14 @@ def check_scene(panel, pg, fine, fg, param):
         elif not same(a[k], b[k]):
             diff.append("%s: %s vs %s" % (k, text(a[k]), text(b[k])))
     if diff:
+        new = any(k not in a for k in b if k not in IGNORED)
         die("%s /%s and %s: the scenes differ (%s); the finer solve would not "
-            "be the same problem (rerun the panel with this build, or pass the "
-            "panel's value with ORDERS_FLAGS='-s KEY=VALUE')"
-            % (panel, pg.name.strip("/"), fine, "; ".join(diff)))
+            "be the same problem (%s)"
+            % (panel, pg.name.strip("/"), fine, "; ".join(diff),
+               "a key only in the finer run is newer than the panel: rebuild "
+               "the panel with this build" if new else
+               "rebuild the panel, or pass the panel's value with "
+               "ORDERS_FLAGS='-s KEY=VALUE'"))
 
 
 def fine_valid(out, cname, values):
