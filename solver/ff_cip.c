@@ -7,42 +7,21 @@
 #include "ff_cip.h"
 #include "ff_p1.h"
 
-typedef struct {
-    int a, b, opp;
-} half_edge;
-
-static int cmp_half(const void *p, const void *q)
-{
-    const half_edge *x = p, *y = q;
-    if (x->a != y->a) return x->a < y->a ? -1 : 1;
-    if (x->b != y->b) return x->b < y->b ? -1 : 1;
-    return 0;
-}
-
 int ff_cip_init(ff_cip *c, const ff_mesh *m, ff_err *err)
 {
     memset(c, 0, sizeof *c);
-    half_edge *h = malloc(sizeof *h * 3 * (size_t)m->nt);
+    ff_mesh_side *h;
+    FF_TRY(ff_mesh_sides(m, &h, err));
     c->node = malloc(sizeof *c->node * 4 * (size_t)(3 * m->nt / 2 + 1));
-    if (!h || !c->node) {
+    if (!c->node) {
         free(h);
-        ff_cip_free(c);
         return ff_err_set(err, FF_ENOMEM, "ff_cip_init: out of memory");
     }
-    for (int t = 0; t < m->nt; t++)
-        for (int k = 0; k < 3; k++) {
-            int p = m->tri[3 * t + k], q = m->tri[3 * t + (k + 1) % 3];
-            half_edge *e = h + 3 * t + k;
-            e->a = p < q ? p : q;
-            e->b = p < q ? q : p;
-            e->opp = m->tri[3 * t + (k + 2) % 3];
-        }
-    qsort(h, 3 * (size_t)m->nt, sizeof *h, cmp_half);
     for (long i = 0; i + 1 < 3L * m->nt; i++)
-        if (h[i].a == h[i + 1].a && h[i].b == h[i + 1].b) {
+        if (ff_mesh_same_edge(h + i, h + i + 1)) {
             int *n = c->node + 4 * c->ne++;
-            n[0] = h[i].a;
-            n[1] = h[i].b;
+            n[0] = h[i].lo;
+            n[1] = h[i].hi;
             n[2] = h[i].opp;
             n[3] = h[i + 1].opp;
             i++;

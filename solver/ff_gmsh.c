@@ -155,41 +155,22 @@ done:
     return rc;
 }
 
-/* Directed triangle edge a -> b with its unordered key (lo, hi). */
-typedef struct {
-    int lo, hi, a, b;
-} edge;
-
-/* Lexicographic order on (lo, hi). */
-static int edge_cmp(const void *p, const void *q)
-{
-    const edge *e = p, *f = q;
-    if (e->lo != f->lo) return e->lo < f->lo ? -1 : 1;
-    if (e->hi != f->hi) return e->hi < f->hi ? -1 : 1;
-    return 0;
-}
-
 /* bnd: edges a -> b of one CCW triangle only, chained from the min-(y, x) node. */
 static int build_loop(ff_mesh *m, ff_err *err)
 {
     int ne = 3 * m->nt, nb = 0, rc = 0, start = -1;
-    edge *e = malloc((size_t)ne * sizeof *e);
+    ff_mesh_side *e = NULL;
     int *next = malloc((size_t)m->nn * sizeof *next);
     int *nin = calloc((size_t)m->nn, sizeof *nin);
 
-    if (!e || !next || !nin) {
+    if (!next || !nin) {
         rc = ff_err_set(err, FF_ENOMEM, "ff_gmsh_disk: out of memory");
         goto done;
     }
-    for (int t = 0; t < m->nt; t++)
-        for (int k = 0; k < 3; k++) {
-            int a = m->tri[3 * t + k], b = m->tri[3 * t + (k + 1) % 3];
-            e[3 * t + k] = (edge){a < b ? a : b, a < b ? b : a, a, b};
-        }
-    qsort(e, (size_t)ne, sizeof *e, edge_cmp);
+    if ((rc = ff_mesh_sides(m, &e, err))) goto done;
     for (int i = 0; i < m->nn; i++) next[i] = -1;
     for (int i = 0, j; i < ne; i = j) {
-        for (j = i + 1; j < ne && edge_cmp(&e[i], &e[j]) == 0; j++) {}
+        for (j = i + 1; j < ne && ff_mesh_same_edge(&e[i], &e[j]); j++) {}
         if (j - i > 2) {
             rc = ff_err_set(err, FF_ELIB, "ff_gmsh_disk: edge (%d,%d) shared by %d triangles",
                             e[i].lo, e[i].hi, j - i);

@@ -40,3 +40,27 @@ int ff_mesh_copy(const ff_mesh *src, ff_mesh *dst, ff_err *err)
     *dst = c;
     return 0;
 }
+
+/* Lexicographic order on (lo, hi). */
+static int side_cmp(const void *p, const void *q)
+{
+    const ff_mesh_side *e = p, *f = q;
+    if (e->lo != f->lo) return e->lo < f->lo ? -1 : 1;
+    if (e->hi != f->hi) return e->hi < f->hi ? -1 : 1;
+    return 0;
+}
+
+int ff_mesh_sides(const ff_mesh *m, ff_mesh_side **out, ff_err *err)
+{
+    ff_mesh_side *e = malloc(3 * (size_t)m->nt * sizeof *e);
+    *out = e;
+    if (!e) return ff_err_set(err, FF_ENOMEM, "ff_mesh_sides: out of memory");
+    for (int t = 0; t < m->nt; t++)
+        for (int k = 0; k < 3; k++) {
+            int a = m->tri[3 * t + k], b = m->tri[3 * t + (k + 1) % 3];
+            e[3 * t + k] = (ff_mesh_side){a < b ? a : b, a < b ? b : a, a, b,
+                                          m->tri[3 * t + (k + 2) % 3]};
+        }
+    qsort(e, 3 * (size_t)m->nt, sizeof *e, side_cmp);
+    return FF_OK;
+}

@@ -27,4 +27,21 @@ void ff_mesh_free(ff_mesh *m);
 /* Deep copy. */
 int ff_mesh_copy(const ff_mesh *src, ff_mesh *dst, ff_err *err);
 
+/* One side a -> b of triangle t (counter-clockwise in t), its unordered
+ * key (lo, hi) and the triangle's third node opp. */
+typedef struct {
+    int lo, hi, a, b, opp;
+} ff_mesh_side;
+
+/* The 3 nt triangle sides sorted by (lo, hi) into a new array *out (the
+ * caller frees it): an interior edge is two consecutive sides with the same
+ * key, an edge of the boundary one side alone. */
+int ff_mesh_sides(const ff_mesh *m, ff_mesh_side **out, ff_err *err);
+
+/* Whether two sides belong to the same edge. */
+static inline int ff_mesh_same_edge(const ff_mesh_side *p, const ff_mesh_side *q)
+{
+    return p->lo == q->lo && p->hi == q->hi;
+}
+
 #endif

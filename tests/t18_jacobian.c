@@ -5,7 +5,7 @@
  * and self-propelled friction (v0 on every cell
  * with the element gradient; v0 in the band with the recovered gradient),
  * and uniform, stick-slip and every-cell propelled with the density row's
- * SUPG term (time.supg = 1).  Columns: a sample of velocity, density and position
+ * CIP term (time.cip = 0.1, ff_cip.h).  Columns: a sample of velocity, density and position
  * columns of interior and edge nodes, and the four global unknowns
  * (sigma, Yc, Ly).  The largest relative column error
  * |J e_j - dF/dz_j| / |dF/dz_j| (max norms) per kind must be below 1e-6,
@@ -113,9 +113,9 @@ static void test_jacobian(void **state)
                         "friction.transition=1e-6", NULL};
     const char *prr[] = {"model.friction=propelled", "friction.beta=1",
                          "friction.recover=1", NULL};
-    const char *su[] = {"time.cip=0.1", NULL};
-    const char *ssu[] = {"model.friction=stickslip", "time.cip=0.1", NULL};
-    const char *pru[] = {"model.friction=propelled", "friction.beta=1",
+    const char *uc[] = {"time.cip=0.1", NULL};
+    const char *sc[] = {"model.friction=stickslip", "time.cip=0.1", NULL};
+    const char *pc[] = {"model.friction=propelled", "friction.beta=1",
                          "friction.recover=0", "friction.band=1e-6",
                          "friction.transition=1e-6", "time.cip=0.1", NULL};
     double e[4];
@@ -125,10 +125,10 @@ static void test_jacobian(void **state)
         assert_true(check("symmetric", sym, dts[k], e) < 1e-6);
         assert_true(check("stickslip", ss, dts[k], e) < 1e-6);
         assert_true(check("propelled", pr, dts[k], e) < 1e-6);
-        /* with the SUPG term of the density row (ff_supg.h) */
-        assert_true(check("uniform.cip", su, dts[k], e) < 1e-6);
-        assert_true(check("stickslip.cip", ssu, dts[k], e) < 1e-6);
-        assert_true(check("propelled.cip", pru, dts[k], e) < 1e-6);
+        /* with the CIP term of the density row (ff_cip.h) */
+        assert_true(check("uniform.cip", uc, dts[k], e) < 1e-6);
+        assert_true(check("stickslip.cip", sc, dts[k], e) < 1e-6);
+        assert_true(check("propelled.cip", pc, dts[k], e) < 1e-6);
         /* v0 in the band: chi(d) needs the distance d to the edge, which a
          * move of an edge node changes beyond the node's rings; the matrix
          * leaves that out, so only the position columns are inexact */
