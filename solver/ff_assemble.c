@@ -217,7 +217,7 @@ static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
         double wy = 0.5 * (sim->v[2 * n[0] + 1] + sim->v[2 * n[1] + 1]) - sim->Vf;
         double f = dt * gamma * hypot(wx, wy), K[4][4];
         if (!(f > 0)) continue;
-        ff_cip_edge(c, e, x_old, x_new, K);
+        ff_cip_edge(c, e, x_old, x_new, sim->flux_theta, K);
         for (int a = 0; a < 4; a++)
             for (int b = 0; b < 4; b++)
                 ff_csc_add(M, stride * n[a] + off, stride * n[b] + off, f * K[a][b]);
@@ -248,7 +248,7 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
         double xm[3][2], g[3][2], gd[3][2], w[3][2];
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++) {
-                xm[a][c] = 0.5 * (x_old[2 * tn[a] + c] + x_new[2 * tn[a] + c]);
+                xm[a][c] = ff_flux_point(sim, x_old[2 * tn[a] + c], x_new[2 * tn[a] + c]);
                 w[a][c] = v[2 * tn[a] + c] - u[2 * tn[a] + c];
             }
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], g);
@@ -362,7 +362,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
         double xm[3][2], gm[3][2], gd[3][2], w[3][2];
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++) {
-                xm[a][c] = 0.5 * (x_old[2 * tn[a] + c] + x_new[2 * tn[a] + c]);
+                xm[a][c] = ff_flux_point(sim, x_old[2 * tn[a] + c], x_new[2 * tn[a] + c]);
                 w[a][c] = v[2 * tn[a] + c] - u[2 * tn[a] + c];
             }
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], gm);

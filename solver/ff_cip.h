@@ -5,8 +5,8 @@
  * dissipation, and where the flow converges along the edge (the rear
  * stagnation point of a migrating cluster) a node-to-node ripple of rho
  * grows until a triangle folds (README, "What is still weak").  CIP adds
- * to the row of node a, over the interior edges e of the mid-step mesh
- * x^{n+1/2},
+ * to the row of node a, over the interior edges e of the density flux's
+ * mesh (ff_assemble_density: x^{n+1/2}, or x^{n+1} in the steady driver),
  *   dt sum_e gamma h_e^2 |w_e| int_e [d_n rho^{n+1}] [d_n phi_a] ds,
  * [d_n f] the jump of the normal derivative of f across e (constant along
  * e for P1, so int_e = h_e times the product), h_e the length of e,
@@ -47,10 +47,11 @@ void ff_cip_free(ff_cip *c);
  * every pair of nodes of an edge's two triangles. */
 int ff_cip_pattern(const ff_cip *c, const ff_mesh *m, ff_csc *D, ff_err *err);
 
-/* The 4x4 matrix of edge e on the mid-step positions (x_old + x_new)/2:
+/* The 4x4 matrix of edge e on the flux mesh (1 - theta) x_old + theta x_new
+ * (theta = sim->flux_theta: 1/2 the mid-step mesh, 1 the new one):
  * K[a][b] = h_e^3 j_a j_b, j_a = [d_n phi_a], over the edge's nodes in
  * ff_cip.node order (the factor gamma |w_e| is the caller's). */
 void ff_cip_edge(const ff_cip *c, int e, const double *x_old,
-                 const double *x_new, double K[4][4]);
+                 const double *x_new, double theta, double K[4][4]);
 
 #endif

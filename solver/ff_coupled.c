@@ -387,7 +387,7 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
         double xm[3][2], gm[3][2];
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 2; c++)
-                xm[a][c] = 0.5 * (x_old[2 * tn[a] + c] + sim->x_new[2 * tn[a] + c]);
+                xm[a][c] = ff_flux_point(sim, x_old[2 * tn[a] + c], sim->x_new[2 * tn[a] + c]);
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], gm);
         double irho = Am * (sim->rho_new[tn[0]] + sim->rho_new[tn[1]] +
                             sim->rho_new[tn[2]]) / 3.0;

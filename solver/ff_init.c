@@ -158,6 +158,7 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
 int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
 {
     memset(sim, 0, sizeof *sim); /* every part freeable before it is built */
+    sim->flux_theta = 0.5;
     ff_state st, *stp = NULL;
     if (s->init == FF_INIT_FILE) {
         FF_TRY(ff_state_read(&st, s->init_file, err));

@@ -39,6 +39,7 @@ static const char *const init_names[] = {"rest", "reference", NULL};
 static const char *const mode_names[] = {"transient", "steady", NULL};
 static const char *const solver_names[] = {"coupled", "spd", NULL};
 static const char *const control_names[] = {"fixed", "ser", NULL};
+static const char *const flux_names[] = {"new", "mid", NULL};
 
 #define OFF(f) offsetof(ff_scene, f)
 #define INF HUGE_VAL
@@ -168,6 +169,10 @@ static const key_def keys[] = {
      "or ser (switched evolution relaxation: times the fall of the steady "
      "residual over the step, between 1 and growth, and never above a step "
      "grown past over which the residual rose)"},
+    {"steady", "flux_mesh", FF_KEY_CHOICE, OFF(st_flux), 0, FF_FLUX_NEW, 0, 0, 0,
+     0, flux_names, "mesh of the density flux in a pseudo-time step: new "
+     "(x^{n+1}: the steps contract at any dt) or mid (x^{n+1/2}, as in "
+     "physical time); the steady state is the same"},
     {"steady", "tol_rho", FF_KEY_REAL, OFF(st_tol_rho), 0, 1e-8, 0, INF, 1, 0,
      NULL, "max |d rho/dt| / mean rho at convergence"},
     {"steady", "tol_shape", FF_KEY_REAL, OFF(st_tol_shape), 0, 1e-8, 0, INF, 1,

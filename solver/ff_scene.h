@@ -26,6 +26,8 @@ typedef enum { FF_MODE_TRANSIENT, FF_MODE_STEADY } ff_mode_kind;
 typedef enum { FF_SOLVER_COUPLED, FF_SOLVER_SPD } ff_solver_kind;
 /* pseudo-time step control of the steady driver (ff_steady.c) */
 typedef enum { FF_CONTROL_FIXED, FF_CONTROL_SER } ff_control_kind;
+/* mesh of the density flux in the steady driver's steps (ff_steady.c) */
+typedef enum { FF_FLUX_NEW, FF_FLUX_MID } ff_flux_kind;
 
 typedef struct {
     /* [model] -- dimensionless: R0 = k = mu = rho0 = 1 */
@@ -75,6 +77,7 @@ typedef struct {
     /* [steady] -- pseudo-transient continuation (ff_steady.c) */
     double st_dt0, st_dt_max, st_dt_min, st_growth, st_shrink;
     ff_control_kind st_control;
+    ff_flux_kind st_flux;
     double st_tol_rho, st_tol_shape, st_tol_V, st_V_floor;
     int st_steps_max;
     /* [output] */

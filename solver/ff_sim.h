@@ -87,6 +87,10 @@ typedef struct {
                                 about to take (time.init = FILE), 0: none  */
     double Vf;               /* frame velocity along y (previous V)        */
     long step;
+    double flux_theta;       /* the density flux's mesh (ff_assemble_density)
+                                is (1 - theta) x^n + theta x^{n+1}: 1/2 in
+                                physical time (geometric conservation), set
+                                by the steady driver from steady.flux_mesh */
 
     /* workspace */
     ff_csc K;                /* velocity Jacobian (upper, 2x2 blocks)      */
@@ -127,6 +131,13 @@ typedef struct {
     ff_diag diag;
     int verbose;             /* >0: drivers trace their progress on stderr */
 } ff_sim;
+
+/* One coordinate of the density flux's mesh from the step's old and new
+ * positions. */
+static inline double ff_flux_point(const ff_sim *sim, double x_old, double x_new)
+{
+    return (1 - sim->flux_theta) * x_old + sim->flux_theta * x_new;
+}
 
 /* Build the model, mesh the rest disk with gmsh, set the initial state.
  * On failure everything built so far is freed (sim is left zeroed). */

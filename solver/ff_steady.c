@@ -55,7 +55,13 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
     double r_prev = 0;          /* last residual in tolerances, 0: none */
     double dt_ceil = HUGE_VAL;  /* steady.control = ser: learned ceiling */
     double dt_taken = 0;        /* the accepted step before this one      */
+    double theta_phys = sim->flux_theta;
     memset(rep, 0, sizeof *rep);
+    /* The density flux on the new mesh: at a steady state the old and new
+     * meshes differ by a translation, so the steady equations are those of
+     * the mid-step flux; away from it the mid-step flux makes the step map
+     * keep half of the old shape at any dt (README, the steady driver). */
+    sim->flux_theta = s->st_flux == FF_FLUX_NEW ? 1.0 : 0.5;
     while (rep->steps < s->st_steps_max) {
         ff_err e = {0, ""};
         int rc = ff_sim_step(sim, dt, &e);
@@ -74,6 +80,7 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
             continue;
         }
         if (rc) {
+            sim->flux_theta = theta_phys;
             *err = e;
             return rc;
         }
@@ -102,7 +109,11 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
         if (o && o->hook) {
             rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
             rep->wall = ff_clock_now() - t0;
-            FF_TRY(o->hook(o->ctx, sim, rep, dt, err));
+            int rh = o->hook(o->ctx, sim, rep, dt, err);
+            if (rh) {
+                sim->flux_theta = theta_phys;
+                return rh;
+            }
         }
     }
     if (!rep->converged && !rep->reason[0])
@@ -111,5 +122,6 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
                  rep->res_rho, rep->res_shape, rep->res_V);
     rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
     rep->wall = ff_clock_now() - t0;
+    sim->flux_theta = theta_phys;
     return FF_OK;
 }

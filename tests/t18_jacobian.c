@@ -5,7 +5,9 @@
  * and self-propelled friction (v0 on every cell
  * with the element gradient; v0 in the band with the recovered gradient),
  * and uniform, stick-slip and every-cell propelled with the density row's
- * CIP term (time.cip = 0.1, ff_cip.h).  Columns: a sample of velocity, density and position
+ * CIP term (time.cip = 0.1, ff_cip.h), and uniform, stick-slip and
+ * every-cell propelled with the density flux on the new mesh (the steady
+ * driver's, steady.flux_mesh = new).  Columns: a sample of velocity, density and position
  * columns of interior and edge nodes, and the four global unknowns
  * (sigma, Yc, Ly).  The largest relative column error
  * |J e_j - dF/dz_j| / |dF/dz_j| (max norms) per kind must be below 1e-6,
@@ -27,13 +29,14 @@ static void column(const ff_csc *J, int j, double *c)
 }
 
 static double check(const char *law, const char *const *over, double dt,
-                    double out[4])
+                    double theta, double out[4])
 {
     ff_scene s;
     tu_scene(&s, ini, over);
     ff_sim sim;
     tu_init(&sim, &s);
     tu_run(&sim, 0.1, 2.0);
+    sim.flux_theta = theta;
     int nn = sim.mesh.nn, nb = sim.mesh.nb, n = FF_ZB * nn + 4;
     double *z = malloc(sizeof *z * n), *zp = malloc(sizeof *z * n);
     double *F = malloc(sizeof *z * n), *Fp = malloc(sizeof *z * n),
@@ -92,7 +95,7 @@ static double check(const char *law, const char *const *over, double dt,
             if (e > worst[kind]) worst[kind] = e;
         }
     }
-    printf("  %-10s dt %6g: max relative column error: v %.2e  rho %.2e  "
+    printf("  %-13s dt %6g: max relative column error: v %.2e  rho %.2e  "
            "position %.2e  globals %.2e\n", law, dt, worst[0], worst[1],
            worst[2], worst[3]);
     for (int k = 0; k < 4; k++) out[k] = worst[k];
@@ -121,18 +124,23 @@ static void test_jacobian(void **state)
     double e[4];
     double dts[] = {16, 1e3};
     for (int k = 0; k < 2; k++) {
-        assert_true(check("uniform", uni, dts[k], e) < 1e-6);
-        assert_true(check("symmetric", sym, dts[k], e) < 1e-6);
-        assert_true(check("stickslip", ss, dts[k], e) < 1e-6);
-        assert_true(check("propelled", pr, dts[k], e) < 1e-6);
+        assert_true(check("uniform", uni, dts[k], 0.5, e) < 1e-6);
+        assert_true(check("symmetric", sym, dts[k], 0.5, e) < 1e-6);
+        assert_true(check("stickslip", ss, dts[k], 0.5, e) < 1e-6);
+        assert_true(check("propelled", pr, dts[k], 0.5, e) < 1e-6);
         /* with the CIP term of the density row (ff_cip.h) */
-        assert_true(check("uniform.cip", uc, dts[k], e) < 1e-6);
-        assert_true(check("stickslip.cip", sc, dts[k], e) < 1e-6);
-        assert_true(check("propelled.cip", pc, dts[k], e) < 1e-6);
+        assert_true(check("uniform.cip", uc, dts[k], 0.5, e) < 1e-6);
+        assert_true(check("stickslip.cip", sc, dts[k], 0.5, e) < 1e-6);
+        assert_true(check("propelled.cip", pc, dts[k], 0.5, e) < 1e-6);
+        /* the steady driver's density flux on the new mesh
+         * (steady.flux_mesh = new: flux_theta 1) */
+        assert_true(check("uniform.new", uni, dts[k], 1.0, e) < 1e-6);
+        assert_true(check("stickslip.new", ss, dts[k], 1.0, e) < 1e-6);
+        assert_true(check("propelled.new", pr, dts[k], 1.0, e) < 1e-6);
         /* v0 in the band: chi(d) needs the distance d to the edge, which a
          * move of an edge node changes beyond the node's rings; the matrix
          * leaves that out, so only the position columns are inexact */
-        check("prop.band", prr, dts[k], e);
+        check("prop.band", prr, dts[k], 0.5, e);
         assert_true(e[0] < 1e-6 && e[1] < 1e-6 && e[3] < 1e-6);
         assert_true(e[2] < 1e-3);
     }
