@@ -204,10 +204,11 @@ void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
 /* The CIP rows (ff_cip.h) of the density step, dt gamma |w_e| K_e added
  * to M at (stride a + off, stride b + off): the density matrix (stride 1)
  * or the density block of the coupled Jacobian (stride FF_ZB, off 2).
- * |w_e| from the state the step starts from: the velocity sim->v at the
- * edge's midpoint relative to the frame velocity sim->Vf e_y. */
+ * |w_e| and K_e from the state the step starts from: the velocity sim->v
+ * at the edge's midpoint relative to the frame velocity sim->Vf e_y, the
+ * positions x_old. */
 static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
-                     const double *x_new, ff_csc *M, int stride, int off)
+                     ff_csc *M, int stride, int off)
 {
     const ff_cip *c = &sim->cip;
     const double gamma = sim->scene->cip;
@@ -217,7 +218,7 @@ static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
         double wy = 0.5 * (sim->v[2 * n[0] + 1] + sim->v[2 * n[1] + 1]) - sim->Vf;
         double f = dt * gamma * hypot(wx, wy), K[4][4];
         if (!(f > 0)) continue;
-        ff_cip_edge(c, e, x_old, x_new, sim->flux_theta, K);
+        ff_cip_edge(c, e, x_old, K);
         for (int a = 0; a < 4; a++)
             for (int b = 0; b < 4; b++)
                 ff_csc_add(M, stride * n[a] + off, stride * n[b] + off, f * K[a][b]);
@@ -272,7 +273,7 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
             b[tn[a]] += bo;
         }
     }
-    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, x_new, &sim->D, 1, 0);
+    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, &sim->D, 1, 0);
 }
 
 /* The parts of the coupled step's Jacobian at fixed node positions
@@ -384,7 +385,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
             }
         }
     }
-    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, x_new, J, FF_ZB, 2);
+    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, J, FF_ZB, 2);
     return FF_OK;
 }
 

@@ -62,14 +62,13 @@ int ff_cip_pattern(const ff_cip *c, const ff_mesh *m, ff_csc *D, ff_err *err)
     return rc;
 }
 
-void ff_cip_edge(const ff_cip *c, int e, const double *x_old,
-                 const double *x_new, double theta, double K[4][4])
+void ff_cip_edge(const ff_cip *c, int e, const double *x, double K[4][4])
 {
     const int *n = c->node + 4 * e;
     double p[4][2];
     for (int k = 0; k < 4; k++)
         for (int d = 0; d < 2; d++)
-            p[k][d] = (1 - theta) * x_old[2 * n[k] + d] + theta * x_new[2 * n[k] + d];
+            p[k][d] = x[2 * n[k] + d];
     double t[2] = {p[1][0] - p[0][0], p[1][1] - p[0][1]}, h = hypot(t[0], t[1]);
     double nr[2] = {t[1] / h, -t[0] / h};
     /* g1: ends and third node of one triangle, g2 of the other (either

@@ -5,15 +5,20 @@
  * dissipation, and where the flow converges along the edge (the rear
  * stagnation point of a migrating cluster) a node-to-node ripple of rho
  * grows until a triangle folds (README, "What is still weak").  CIP adds
- * to the row of node a, over the interior edges e of the density flux's
- * mesh (ff_assemble_density: x^{n+1/2}, or x^{n+1} in the steady driver),
+ * to the row of node a, over the interior edges e of the mesh x^n the
+ * step starts from,
  *   dt sum_e gamma h_e^2 |w_e| int_e [d_n rho^{n+1}] [d_n phi_a] ds,
  * [d_n f] the jump of the normal derivative of f across e (constant along
  * e for P1, so int_e = h_e times the product), h_e the length of e,
  * gamma = time.cip, and |w_e| the speed relative to the cluster frame at
- * the edge's midpoint in the state the step starts from (|v^n - V^n e_y|,
- * lagged: the coefficient is data of the step, so the density rows stay
- * linear in rho and their Jacobian exact).  Properties:
+ * the edge's midpoint in the state the step starts from (|v^n - V^n e_y|).
+ * Coefficient and geometry are both lagged: the term is data of the step,
+ * so the density rows stay linear in rho, their Jacobian exact, and they
+ * do not depend on the new positions (the position columns do not reach
+ * beyond the node graph; with the edge geometry on x^{n+1/2} the
+ * colouring needed 25 colours instead of 13 on the CI mesh).  At a steady
+ * state x^n and x^{n+1} differ by a translation, so the steady equations
+ * are those of the unlagged term.  Properties:
  *   - consistent: the jumps vanish for a smooth density;
  *   - N and the first moment of rho are untouched: a constant and the
  *     coordinates x, y have no gradient jumps, so the added rows, weighted
@@ -47,11 +52,9 @@ void ff_cip_free(ff_cip *c);
  * every pair of nodes of an edge's two triangles. */
 int ff_cip_pattern(const ff_cip *c, const ff_mesh *m, ff_csc *D, ff_err *err);
 
-/* The 4x4 matrix of edge e on the flux mesh (1 - theta) x_old + theta x_new
- * (theta = sim->flux_theta: 1/2 the mid-step mesh, 1 the new one):
+/* The 4x4 matrix of edge e on the positions x:
  * K[a][b] = h_e^3 j_a j_b, j_a = [d_n phi_a], over the edge's nodes in
  * ff_cip.node order (the factor gamma |w_e| is the caller's). */
-void ff_cip_edge(const ff_cip *c, int e, const double *x_old,
-                 const double *x_new, double theta, double K[4][4]);
+void ff_cip_edge(const ff_cip *c, int e, const double *x, double K[4][4]);
 
 #endif

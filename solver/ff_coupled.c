@@ -210,7 +210,7 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
     const ff_rays *ry = &sim->rays;
     int nn = m->nn, nb = m->nb, n = FF_ZB * nn + 4, G = FF_ZB * nn;
     long np = (long)m->nt * 9 * FF_ZB * FF_ZB + (long)ry->ring_ptr[nn] * 9 +
-              40L * nb + 12L * nn + 16L * sim->cip.ne + 2L * ry->xring_ptr[nn];
+              40L * nb + 12L * nn + 16L * sim->cip.ne;
     int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
     if (!row || !col) {
         free(row); free(col);
@@ -240,11 +240,6 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
                 PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 4);
                 if (wide) PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 2);
             }
-    for (int j = 0; j < nn; j++)
-        for (int p = ry->xring_ptr[j]; p < ry->xring_ptr[j + 1]; p++) {
-            PUT(FF_ZB * ry->xring[p] + 2, FF_ZB * j + 3);
-            PUT(FF_ZB * ry->xring[p] + 2, FF_ZB * j + 4);
-        }
     for (int k = 0; k < nb; k++) {
         int i = m->bnd[k];
         for (int o = -1; o <= 1; o++) {       /* G_k on y_{k-1}, y_k, y_{k+1} */
@@ -326,11 +321,6 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
                     for (int e = 0; e < 3; e++)
                         set(J, FF_ZB * i + e, FF_ZB * j + 3 + c,
                             (Fq[3 * i + e] - F3[3 * i + e]) / sim->hx[j]);
-                }
-                for (int p = ry->xring_ptr[j]; p < ry->xring_ptr[j + 1]; p++) {
-                    int i = ry->xring[p];
-                    set(J, FF_ZB * i + 2, FF_ZB * j + 3 + c,
-                        (Fq[3 * i + 2] - F3[3 * i + 2]) / sim->hx[j]);
                 }
             }
         }
@@ -549,29 +539,6 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
         used += cnt;
         ry->ring_ptr[j + 1] = (int)used;
     }
-    /* xring(j): the CIP rows reach the node across each edge of j's
-     * triangles, (o1, o2) of every interior edge, when the ring does not
-     * hold it already */
-    const ff_cip *cp = &sim->cip;
-    ry->xring_ptr = calloc((size_t)nn + 1, sizeof *ry->xring_ptr);
-    ry->xring = malloc(sizeof *ry->xring * (2 * (size_t)cp->ne + 1));
-    if (!ry->xring_ptr || !ry->xring) {
-        free(mark); free(list); ff_csc_free(&A);
-        return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
-    }
-    if (!wide) {
-        for (int e = 0; e < cp->ne; e++) {
-            ry->xring_ptr[cp->node[4 * e + 2] + 1]++;
-            ry->xring_ptr[cp->node[4 * e + 3] + 1]++;
-        }
-        for (int j = 0; j < nn; j++) ry->xring_ptr[j + 1] += ry->xring_ptr[j];
-        for (int j = 0; j < nn; j++) list[j] = ry->xring_ptr[j];
-        for (int e = 0; e < cp->ne; e++) {
-            int o1 = cp->node[4 * e + 2], o2 = cp->node[4 * e + 3];
-            ry->xring[list[o1]++] = o2;
-            ry->xring[list[o2]++] = o1;
-        }
-    }
     /* greedy colouring: j and j' clash when their rings share a node */
     int maxc = 256;
     unsigned char *owner = calloc((size_t)nn * (size_t)maxc, 1);
@@ -585,8 +552,6 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
             int clash = 0;
             for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1] && !clash; p++)
                 clash = owner[(size_t)ry->ring[p] * maxc + col];
-            for (int p = ry->xring_ptr[j]; p < ry->xring_ptr[j + 1] && !clash; p++)
-                clash = owner[(size_t)ry->xring[p] * maxc + col];
             if (!clash) break;
         }
         if (col == maxc) {
@@ -597,8 +562,6 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
         if (col + 1 > ry->n_color) ry->n_color = col + 1;
         for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++)
             owner[(size_t)ry->ring[p] * maxc + col] = 1;
-        for (int p = ry->xring_ptr[j]; p < ry->xring_ptr[j + 1]; p++)
-            owner[(size_t)ry->xring[p] * maxc + col] = 1;
     }
     free(owner); free(mark); free(list);
     ff_csc_free(&A);
@@ -613,7 +576,6 @@ void ff_coupled_recentre(ff_sim *sim)
 void ff_coupled_free(ff_rays *ry)
 {
     free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color);
-    free(ry->xring_ptr); free(ry->xring);
     free(ry->klap);
     memset(ry, 0, sizeof *ry);
 }

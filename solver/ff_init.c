@@ -147,6 +147,10 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
     if (s->solver == FF_SOLVER_COUPLED) {
         FF_TRY(ff_coupled_pattern(sim, err));
         FF_TRY(ff_lu_analyze(&sim->lu_J, &sim->J, err));
+        /* no iterative refinement of the Newton solves: the outer
+         * iteration corrects them (UMFPACK's default 2 steps took 3/4 of
+         * the solve time, measured on the Fig. 2(a) mesh) */
+        ff_lu_refinement(&sim->lu_J, 0);
     }
     FF_TRY(ff_accel_init(&sim->accel, (int)nz, s->anderson, err));
     ff_diag_compute(sim, sim->rho, 0.0);

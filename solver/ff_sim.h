@@ -56,12 +56,8 @@ typedef struct {
     double c[2];     /* the rays' common origin, on the area centroid      */
     int *ring_ptr;   /* nn + 1: ring(j) = ring[ring_ptr[j] .. ring_ptr[j+1]) */
     int *ring;       /* the nodes whose rows a move of node j changes      */
-    int *xring_ptr;  /* nn + 1, and                                        */
-    int *xring;      /* the nodes beyond ring(j) whose density row alone a
-                        move of node j changes (the CIP rows, ff_cip.h: the
-                        node across each edge of j's triangles)            */
     int *color;      /* nn: colour of node j; nodes of one colour have
-                        disjoint rings (ring and xring together)           */
+                        disjoint rings                                     */
     int n_color;
     double *klap;    /* 9 nt: element stiffness int grad phi_a . grad phi_b
                         on the reference mesh, row a zeroed where node a is

@@ -285,6 +285,11 @@ int ff_lu_solve(ff_lu *lu, const ff_csc *A, const double *b, double *x,
     return FF_OK;
 }
 
+void ff_lu_refinement(ff_lu *lu, int steps)
+{
+    lu->control[UMFPACK_IRSTEP] = steps;
+}
+
 void ff_lu_free(ff_lu *lu)
 {
     if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);

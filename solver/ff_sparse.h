@@ -82,6 +82,8 @@ int ff_lu_analyze(ff_lu *lu, const ff_csc *A, ff_err *err);
 int ff_lu_factor(ff_lu *lu, const ff_csc *A, ff_err *err);
 int ff_lu_solve(ff_lu *lu, const ff_csc *A, const double *b, double *x,
                 ff_err *err);
+/* At most steps of iterative refinement per solve (UMFPACK's default 2). */
+void ff_lu_refinement(ff_lu *lu, int steps);
 void ff_lu_free(ff_lu *lu);
 
 #endif

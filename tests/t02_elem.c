@@ -114,7 +114,7 @@ static void test_cip_edge(void **state)
     assert_int_equal(ff_cip_init(&c, &m, &err), FF_OK);
     assert_int_equal(c.ne, 1);
     double K[4][4];
-    ff_cip_edge(&c, 0, x, x, 0.5, K);
+    ff_cip_edge(&c, 0, x, K);
     double worst = 0, scale = 0;
     for (int a = 0; a < 4; a++)
         for (int b = 0; b < 4; b++) scale = fmax(scale, fabs(K[a][b]));
