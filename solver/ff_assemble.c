@@ -32,7 +32,7 @@
 #include "ff_geom.h"
 #include "ff_p1.h"
 #include "ff_quad.h"
-#include "ff_sim.h"
+#include "ff_parts.h"
 
 /* Friction on one triangle with the degree-4 rule: adds the tangent
  * int K phi_a phi_b to Ke and, if re is not NULL, -int f(v) . w to re;

@@ -42,7 +42,7 @@
 #include <string.h>
 
 #include "ff_p1.h"
-#include "ff_sim.h"
+#include "ff_parts.h"
 
 /* Area centroid of the edge polygon of positions x, the shoelace sums
  * taken relative to the first edge node (the mesh travels far from the
@@ -104,7 +104,7 @@ int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
 {
     const ff_mesh *m = &sim->mesh;
     int nn = m->nn;
-    double *R = sim->R, *Rr = sim->R_rho, *b = sim->b_rho;
+    double *R = sim->R, *Rr = sim->rays.R_rho, *b = sim->b_rho;
     ff_edge_load_at(sim, x, YcLy[0], YcLy[1], sim->load);
     for (int i = 0; i < nn; i++) sim->g_node[i] = ff_eos_g(&sim->eos, rho[i]);
     FF_TRY(ff_assemble_velocity(sim, x, rho, dt, v, sim->g_node, sim->load, R,
@@ -184,7 +184,7 @@ int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
 {
     const ff_mesh *m = &sim->mesh;
     int nn = m->nn;
-    double *v = sim->v_step, *rho = sim->rho_new, *F3 = sim->Fp;
+    double *v = sim->v_step, *rho = sim->rho_new, *F3 = sim->rays.Fp;
     for (int i = 0; i < nn; i++) {
         v[2 * i] = z[FF_ZB * i];
         v[2 * i + 1] = z[FF_ZB * i + 1];
@@ -297,30 +297,30 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
     const ff_rays *ry = &sim->rays;
     ff_csc *J = &sim->J;
     int nn = m->nn, nb = m->nb, G = FF_ZB * nn;
-    double eps = 1e-8 * sim->R_star, *Fq = sim->Fz3;
+    double eps = 1e-8 * sim->R_star, *Fq = sim->rays.Fz3;
     const double *YcLy = z + G + 2;
     for (int col = 0; col < ry->n_color; col++)
         for (int c = 0; c < 2; c++) {
-            memcpy(sim->xp, sim->x_new, 2 * (size_t)nn * sizeof(double));
-            memcpy(sim->up, sim->u, 2 * (size_t)nn * sizeof(double));
+            memcpy(sim->rays.xp, sim->x_new, 2 * (size_t)nn * sizeof(double));
+            memcpy(sim->rays.up, sim->u, 2 * (size_t)nn * sizeof(double));
             for (int j = 0; j < nn; j++)
                 if (ry->color[j] == col) {
                     /* the step as represented (coordinates far from the
                      * origin round it), kept for the quotient */
                     double xj = sim->x_new[2 * j + c];
-                    sim->xp[2 * j + c] = xj + eps;
-                    sim->hx[j] = sim->xp[2 * j + c] - xj;
-                    sim->up[2 * j + c] += sim->hx[j] / dt;
+                    sim->rays.xp[2 * j + c] = xj + eps;
+                    sim->rays.hx[j] = sim->rays.xp[2 * j + c] - xj;
+                    sim->rays.up[2 * j + c] += sim->rays.hx[j] / dt;
                 }
-            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->xp,
-                                     sim->up, YcLy, Fq, err));
+            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->rays.xp,
+                                     sim->rays.up, YcLy, Fq, err));
             for (int j = 0; j < nn; j++) {
                 if (ry->color[j] != col) continue;
                 for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++) {
                     int i = ry->ring[p];
                     for (int e = 0; e < 3; e++)
                         set(J, FF_ZB * i + e, FF_ZB * j + 3 + c,
-                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->hx[j]);
+                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->rays.hx[j]);
                 }
             }
         }
@@ -330,14 +330,14 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
      * column (pressure, friction and density rows) by differences */
     if (sim->friction.uses_gradient && sim->friction.recover)
         for (int col = 0; col < ry->n_color; col++) {
-            memcpy(sim->rho_p, sim->rho_new, (size_t)nn * sizeof(double));
+            memcpy(sim->rays.rho_p, sim->rho_new, (size_t)nn * sizeof(double));
             for (int j = 0; j < nn; j++)
                 if (ry->color[j] == col) {
                     double rj = sim->rho_new[j];
-                    sim->rho_p[j] = rj + 1e-7 * rj;
-                    sim->hx[j] = sim->rho_p[j] - rj;
+                    sim->rays.rho_p[j] = rj + 1e-7 * rj;
+                    sim->rays.hx[j] = sim->rays.rho_p[j] - rj;
                 }
-            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_p, sim->x_new,
+            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rays.rho_p, sim->x_new,
                                      sim->u, YcLy, Fq, err));
             for (int j = 0; j < nn; j++) {
                 if (ry->color[j] != col) continue;
@@ -345,13 +345,13 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
                     int i = ry->ring[p];
                     for (int e = 0; e < 3; e++)
                         set(J, FF_ZB * i + e, FF_ZB * j + 2,
-                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->hx[j]);
+                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->rays.hx[j]);
                 }
             }
         }
     /* Yc and Ly: only the edge load responds (linear in Yc; central) */
     for (int c = 0; c < 2; c++) {
-        double *Fc[2] = {sim->Fd, sim->Fz3}, h = 1e-6 * fmax(1.0, fabs(YcLy[c]));
+        double *Fc[2] = {sim->rays.Fd, sim->rays.Fz3}, h = 1e-6 * fmax(1.0, fabs(YcLy[c]));
         for (int sgn = 0; sgn < 2; sgn++) {
             double p[2] = {YcLy[0], YcLy[1]};
             p[c] += sgn ? -h : h;
@@ -425,7 +425,7 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
     }
     /* origin and Yc rows: the polygon centroid's derivative, central
      * differences; Ly row: its extreme nodes */
-    double *x = sim->xp, Cp[2], Cm[2];
+    double *x = sim->rays.xp, Cp[2], Cm[2];
     memcpy(x, x_new, 2 * (size_t)nn * sizeof *x);
     for (int k = 0; k < nb; k++) {
         int i = m->bnd[k];
@@ -467,8 +467,8 @@ int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err)
 {
     FF_TRY(ff_assemble_coupled(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
                                sim->u, err));
-    /* the field residual at z (ff_coupled_residual left it in sim->Fp) */
-    FF_TRY(field_columns(sim, dt, z, sim->Fp, err));
+    /* the field residual at z (ff_coupled_residual left it in sim->rays.Fp) */
+    FF_TRY(field_columns(sim, dt, z, sim->rays.Fp, err));
     motion_jacobian(sim, dt, z, sim->x_new);
     return FF_OK;
 }
@@ -484,7 +484,16 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
     ry->ray = malloc(sizeof *ry->ray * 2 * (size_t)nb);
     ry->color = malloc(sizeof *ry->color * (size_t)nn);
     ry->klap = malloc(sizeof *ry->klap * 9 * (size_t)m->nt);
-    if (!ry->ray || !ry->color || !ry->klap)
+    ry->Fp = calloc(3 * (size_t)nn, sizeof(double));
+    ry->Fz3 = calloc(3 * (size_t)nn, sizeof(double));
+    ry->Fd = calloc(3 * (size_t)nn, sizeof(double));
+    ry->xp = calloc(2 * (size_t)nn, sizeof(double));
+    ry->up = calloc(2 * (size_t)nn, sizeof(double));
+    ry->hx = calloc((size_t)nn, sizeof(double));
+    ry->rho_p = calloc((size_t)nn, sizeof(double));
+    ry->R_rho = calloc((size_t)nn, sizeof(double));
+    if (!ry->ray || !ry->color || !ry->klap || !ry->Fp || !ry->Fz3 ||
+        !ry->Fd || !ry->xp || !ry->up || !ry->hx || !ry->rho_p || !ry->R_rho)
         return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
     polygon_centroid(m, m->x, ry->c);
     /* P1 stiffness on the reference mesh (exact: constant gradients) */
@@ -577,5 +586,7 @@ void ff_coupled_free(ff_rays *ry)
 {
     free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color);
     free(ry->klap);
+    free(ry->Fp); free(ry->Fz3); free(ry->Fd); free(ry->xp); free(ry->up);
+    free(ry->hx); free(ry->rho_p); free(ry->R_rho);
     memset(ry, 0, sizeof *ry);
 }

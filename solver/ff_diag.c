@@ -8,7 +8,7 @@
 #include "ff_geom.h"
 #include "ff_p1.h"
 #include "ff_quad.h"
-#include "ff_sim.h"
+#include "ff_parts.h"
 
 /* int_T a b for P1 fields with nodal values a[3], b[3] */
 static double p1_dot(double A, const double a[3], const double b[3])

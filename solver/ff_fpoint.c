@@ -9,7 +9,7 @@
 
 #include "ff_geom.h"
 #include "ff_p1.h"
-#include "ff_sim.h"
+#include "ff_parts.h"
 
 void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,
                   const int *tn, const double l[3], ff_fpoint *p)

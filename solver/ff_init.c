@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "ff_gmsh.h"
-#include "ff_sim.h"
+#include "ff_parts.h"
 #include "ff_state.h"
 
 typedef struct {
@@ -91,41 +91,25 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
     size_t nn = (size_t)sim->mesh.nn, nb = (size_t)sim->mesh.nb;
     sim->v = calloc(2 * nn, sizeof(double));
     sim->rho = malloc(nn * sizeof(double));
-    sim->work = calloc(3 * nn, sizeof(double));
     size_t nz = FF_ZB * nn + 4;
-    sim->v_it = calloc(nz, sizeof(double));
-    sim->g_it = calloc(nz, sizeof(double));
-    sim->dz = calloc(nz, sizeof(double));
-    sim->Fp = calloc(3 * nn, sizeof(double));
-    sim->Fz3 = calloc(3 * nn, sizeof(double));
-    sim->Fd = calloc(3 * nn, sizeof(double));
-    sim->hx = calloc(nn, sizeof(double));
-    sim->rho_p = calloc(nn, sizeof(double));
-    sim->xp = calloc(2 * nn, sizeof(double));
-    sim->up = calloc(2 * nn, sizeof(double));
     sim->v_step = calloc(2 * nn, sizeof(double));
-    sim->R_rho = calloc(nn, sizeof(double));
-    sim->Fz = calloc(nz, sizeof(double));
-    sim->z_ok = calloc(nz, sizeof(double));
     sim->R = calloc(2 * nn, sizeof(double));
     sim->g_node = calloc(nn, sizeof(double));
     sim->b_rho = calloc(nn, sizeof(double));
     sim->load = calloc(2 * nn, sizeof(double));
     sim->u = calloc(2 * nn, sizeof(double));
     sim->nrm = calloc(2 * nb, sizeof(double));
-    sim->tau = calloc(nb, sizeof(double));
     sim->x_old = calloc(2 * nn, sizeof(double));
     sim->rho_old = calloc(nn, sizeof(double));
     sim->x_new = calloc(2 * nn, sizeof(double));
     sim->rho_new = calloc(nn, sizeof(double));
     sim->dist = calloc(nn, sizeof(double));
     sim->grho = calloc(3 * nn, sizeof(double));
-    if (!sim->v || !sim->rho || !sim->work ||
-        !sim->load || !sim->u || !sim->nrm || !sim->tau || !sim->x_old ||
-        !sim->rho_old || !sim->x_new || !sim->rho_new || !sim->v_it ||
-        !sim->g_it || !sim->R || !sim->g_node || !sim->b_rho || !sim->dz ||
-        !sim->v_step || !sim->R_rho || !sim->Fz || !sim->z_ok || !sim->dist || !sim->grho ||
-        !sim->Fp || !sim->Fz3 || !sim->Fd || !sim->hx || !sim->rho_p || !sim->xp || !sim->up)
+    if (!sim->v || !sim->rho ||
+        !sim->load || !sim->u || !sim->nrm || !sim->x_old ||
+        !sim->rho_old || !sim->x_new || !sim->rho_new ||
+        !sim->R || !sim->g_node || !sim->b_rho ||
+        !sim->v_step || !sim->dist || !sim->grho)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
     for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
@@ -140,10 +124,8 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
         FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
     }
     FF_TRY(ff_lu_analyze(&sim->lu, &sim->D, err));
-    FF_TRY(ff_motion_init(sim, err));
+    if (s->solver == FF_SOLVER_SPD) FF_TRY(ff_motion_init(&sim->motion, &sim->ref, err));
     FF_TRY(ff_coupled_init(sim, err));
-    sim->rays.db = calloc(2 * nb, sizeof(double));
-    if (!sim->rays.db) return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     if (s->solver == FF_SOLVER_COUPLED) {
         FF_TRY(ff_coupled_pattern(sim, err));
         FF_TRY(ff_lu_analyze(&sim->lu_J, &sim->J, err));
@@ -152,7 +134,7 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
          * the solve time, measured on the Fig. 2(a) mesh) */
         ff_lu_refinement(&sim->lu_J, 0);
     }
-    FF_TRY(ff_accel_init(&sim->accel, (int)nz, s->anderson, err));
+    FF_TRY(ff_iter_init(&sim->it, nz, s->anderson, err));
     ff_diag_compute(sim, sim->rho, 0.0);
     return FF_OK;
 }
@@ -191,23 +173,20 @@ void ff_sim_free(ff_sim *sim)
 {
     ff_mesh_free(&sim->mesh);
     ff_mesh_free(&sim->ref);
-    free(sim->v); free(sim->rho);     free(sim->work); free(sim->load); free(sim->u); free(sim->nrm);
-    free(sim->tau); free(sim->x_old); free(sim->rho_old);
-    free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->grho); free(sim->v_it); free(sim->g_it);
-    free(sim->R); free(sim->g_node); free(sim->b_rho); free(sim->dz);
-    free(sim->v_step); free(sim->R_rho); free(sim->Fz); free(sim->z_ok);
-    free(sim->Fp); free(sim->Fz3); free(sim->Fd); free(sim->hx); free(sim->rho_p); free(sim->xp); free(sim->up);
-    free(sim->rays.db);
+    free(sim->v); free(sim->rho); free(sim->load); free(sim->u); free(sim->nrm);
+    free(sim->x_old); free(sim->rho_old);
+    free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->grho);
+    free(sim->R); free(sim->g_node); free(sim->b_rho);
+    free(sim->v_step);
     ff_coupled_free(&sim->rays);
     ff_cip_free(&sim->cip);
     ff_csc_free(&sim->K);
     ff_csc_free(&sim->D);
-    ff_csc_free(&sim->Lap);
+    ff_motion_free(&sim->motion);
     ff_csc_free(&sim->J);
     ff_lu_free(&sim->lu_J);
     ff_chol_free(&sim->chol);
-    ff_chol_free(&sim->lap_chol);
     ff_lu_free(&sim->lu);
-    ff_accel_free(&sim->accel);
+    ff_iter_free(&sim->it);
     memset(sim, 0, sizeof *sim);
 }

@@ -16,11 +16,13 @@
  * by the tangential flow is explicit: stable only for dt |v_t| < h_edge
  * where no tension damps it (README). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ff_geom.h"
+#include "ff_motion.h"
 #include "ff_p1.h"
-#include "ff_sim.h"
+#include "ff_parts.h"
 
 /* Tangential speeds tau_k that move each edge node a fraction `rate` of the
  * way to equal arc-length spacing within one step, with no net slide
@@ -46,10 +48,15 @@ static void redistribution(const ff_mesh *m, double rate, double dt,
 
 /* Reference Laplacian int grad phi_a . grad phi_b with identity rows and
  * columns at edge nodes (harmonic extension with Dirichlet data). */
-int ff_motion_init(ff_sim *sim, ff_err *err)
+int ff_motion_init(ff_motion *mo, const ff_mesh *m, ff_err *err)
 {
-    const ff_mesh *m = &sim->ref;
-    FF_TRY(ff_csc_mesh(&sim->Lap, m, 1, 1, err));
+    memset(mo, 0, sizeof *mo);
+    mo->work = calloc(3 * (size_t)m->nn, sizeof(double));
+    mo->tau = calloc((size_t)m->nb, sizeof(double));
+    mo->db = calloc(2 * (size_t)m->nb, sizeof(double));
+    if (!mo->work || !mo->tau || !mo->db)
+        return ff_err_set(err, FF_ENOMEM, "ff_motion_init: out of memory");
+    FF_TRY(ff_csc_mesh(&mo->lap, m, 1, 1, err));
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double g[3][2];
@@ -59,26 +66,35 @@ int ff_motion_init(ff_sim *sim, ff_err *err)
             for (int b = 0; b < 3; b++) {
                 if (m->bpos[tn[a]] >= 0 || m->bpos[tn[b]] >= 0) continue;
                 double k = A * (g[a][0] * g[b][0] + g[a][1] * g[b][1]);
-                ff_csc_add(&sim->Lap, tn[a], tn[b], k);
+                ff_csc_add(&mo->lap, tn[a], tn[b], k);
             }
     }
-    for (int k = 0; k < m->nb; k++) ff_csc_add(&sim->Lap, m->bnd[k], m->bnd[k], 1.0);
-    FF_TRY(ff_chol_init(&sim->lap_chol, err));
-    FF_TRY(ff_chol_analyze(&sim->lap_chol, &sim->Lap, err));
-    return ff_chol_factor(&sim->lap_chol, &sim->Lap, err);
+    for (int k = 0; k < m->nb; k++) ff_csc_add(&mo->lap, m->bnd[k], m->bnd[k], 1.0);
+    FF_TRY(ff_chol_init(&mo->chol, err));
+    FF_TRY(ff_chol_analyze(&mo->chol, &mo->lap, err));
+    return ff_chol_factor(&mo->chol, &mo->lap, err);
 }
 
-/* Harmonic extension of edge displacements db (2 nb, per edge position)
- * into dx (2 nn): each component solves the reference Laplacian with db as
- * Dirichlet data. */
-int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err)
+void ff_motion_free(ff_motion *mo)
 {
-    const ff_mesh *m = &sim->mesh, *r = &sim->ref;
-    double *ub = sim->work, *rhs = sim->work + m->nn, *sol = sim->work + 2 * m->nn;
+    ff_chol_free(&mo->chol);
+    ff_csc_free(&mo->lap);
+    free(mo->work);
+    free(mo->tau);
+    free(mo->db);
+    memset(mo, 0, sizeof *mo);
+}
+
+/* Each component solves the reference Laplacian with db as Dirichlet
+ * data. */
+int ff_motion_extend(ff_motion *mo, const ff_mesh *r, const double *db,
+                     double *dx, ff_err *err)
+{
+    double *ub = mo->work, *rhs = mo->work + r->nn, *sol = mo->work + 2 * r->nn;
     for (int c = 0; c < 2; c++) {
-        memset(rhs, 0, sizeof *rhs * (size_t)m->nn);
-        memset(ub, 0, sizeof *ub * (size_t)m->nn);
-        for (int k = 0; k < m->nb; k++) ub[m->bnd[k]] = db[2 * k + c];
+        memset(rhs, 0, sizeof *rhs * (size_t)r->nn);
+        memset(ub, 0, sizeof *ub * (size_t)r->nn);
+        for (int k = 0; k < r->nb; k++) ub[r->bnd[k]] = db[2 * k + c];
         for (int t = 0; t < r->nt; t++) {
             const int *tn = r->tri + 3 * t;
             if (r->bpos[tn[0]] < 0 && r->bpos[tn[1]] < 0 && r->bpos[tn[2]] < 0)
@@ -94,9 +110,9 @@ int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err)
                                       ub[tn[b]];
             }
         }
-        for (int k = 0; k < m->nb; k++) rhs[m->bnd[k]] = ub[m->bnd[k]];
-        FF_TRY(ff_chol_solve(&sim->lap_chol, rhs, sol, err));
-        for (int i = 0; i < m->nn; i++) dx[2 * i + c] = sol[i];
+        for (int k = 0; k < r->nb; k++) rhs[r->bnd[k]] = ub[r->bnd[k]];
+        FF_TRY(ff_chol_solve(&mo->chol, rhs, sol, err));
+        for (int i = 0; i < r->nn; i++) dx[2 * i + c] = sol[i];
     }
     return FF_OK;
 }
@@ -105,18 +121,19 @@ int ff_motion_velocity(ff_sim *sim, double dt, const double *v, double *u,
                        ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
-    double Vf = sim->Vf, *db = sim->rays.db;
+    ff_motion *mo = &sim->motion;
+    double Vf = sim->Vf, *db = mo->db;
     ff_geom_vertex_normals(m, m->x, sim->nrm);
-    redistribution(m, sim->scene->redist, dt, sim->tau);
+    redistribution(m, sim->scene->redist, dt, mo->tau);
     for (int k = 0; k < m->nb; k++) {
         int i = m->bnd[k];
         const double *n = sim->nrm + 2 * k;
         double t[2] = {-n[1], n[0]};
         double vn = n[0] * v[2 * i] + n[1] * (v[2 * i + 1] - Vf);
-        db[2 * k] = vn * n[0] + sim->tau[k] * t[0];
-        db[2 * k + 1] = vn * n[1] + sim->tau[k] * t[1];
+        db[2 * k] = vn * n[0] + mo->tau[k] * t[0];
+        db[2 * k + 1] = vn * n[1] + mo->tau[k] * t[1];
     }
-    FF_TRY(ff_motion_extend(sim, db, u, err));
+    FF_TRY(ff_motion_extend(mo, &sim->ref, db, u, err));
     for (int i = 0; i < m->nn; i++) u[2 * i + 1] += Vf;
     return FF_OK;
 }

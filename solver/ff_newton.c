@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "ff_p1.h"
+#include "ff_parts.h"
 #include "ff_quad.h"
 
 #define ARMIJO 1e-4
@@ -61,7 +62,7 @@ int ff_newton_velocity(ff_sim *sim, const double *x, const double *rho,
 {
     const ff_scene *s = sim->scene;
     size_t n = 2 * (size_t)sim->mesh.nn;
-    double *R = sim->R, *vt = sim->g_it, *d = sim->dz;
+    double *R = sim->R, *vt = sim->it.gz, *d = sim->it.dz;
     memset(rep, 0, sizeof *rep);
     /* the energy's friction potential reads the density from rho_new */
     if (rho != sim->rho_new) memcpy(sim->rho_new, rho, n / 2 * sizeof *rho);

@@ -1,8 +1,11 @@
 /* ff_sim: one simulation -- the model built from a scene, the moving mesh
- * and its fields, and the solver workspace.  The time step is in ff_step.c,
- * the weak forms in ff_assemble.c, the friction point data in ff_fpoint.c,
- * the mesh motion in ff_motion.c; all of them measure the mesh with
- * ff_geom.h and ff_p1.h. */
+ * and its fields, and the workspaces of the modules that advance it, each
+ * owned by its module (init/free there): the coupled step's rays, colours
+ * and scratch (ff_coupled.c), the SPD step's mesh motion (ff_motion.h), the
+ * density stabilisation's edges (ff_cip.h), the step's iteration state
+ * (ff_step.c).  What programs use is declared here; what the modules share
+ * with each other (assemblies, the coupled equations, friction point data)
+ * in ff_parts.h. */
 #ifndef FF_SIM_H
 #define FF_SIM_H
 
@@ -10,6 +13,7 @@
 #include "ff_mesh.h"
 #include "ff_model.h"
 #include "ff_cip.h"
+#include "ff_motion.h"
 #include "ff_scene.h"
 #include "ff_accel.h"
 #include "ff_sparse.h"
@@ -62,8 +66,23 @@ typedef struct {
     double *klap;    /* 9 nt: element stiffness int grad phi_a . grad phi_b
                         on the reference mesh, row a zeroed where node a is
                         on the edge (the harmonic-extension rows)          */
-    double *db;      /* 2 nb scratch (ff_motion_velocity)                  */
+    /* scratch of the residual and Jacobian */
+    double *Fp, *Fz3, *Fd;   /* 3 nn each: field rows at the iterate, and
+                                perturbed (Jacobian)                        */
+    double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
+    double *hx;              /* nn: difference steps as represented        */
+    double *rho_p;           /* nn: perturbed density (Jacobian)           */
+    double *R_rho;           /* nn: density residual                       */
 } ff_rays;
+
+/* The iteration state of a step (ff_step.c; sized for the coupled step,
+ * FF_ZB nn + 4 each): iterate z, its image gz = z - dz, update dz,
+ * residual F, last admissible iterate z_ok, Anderson history.  Free
+ * between steps (ff_newton.c borrows gz and dz). */
+typedef struct {
+    double *z, *gz, *dz, *F, *z_ok;
+    ff_accel accel;
+} ff_iter;
 
 typedef struct {
     const ff_scene *scene;
@@ -95,21 +114,10 @@ typedef struct {
     ff_lu lu;
     ff_csc J;                /* coupled (v, rho) Jacobian, 3 dofs a node   */
     ff_lu lu_J;
-    ff_csc Lap;              /* reference Laplacian on interior nodes      */
-    ff_chol lap_chol;
+    ff_motion motion;        /* SPD step: the mesh motion (ff_motion.h)   */
     ff_rays rays;            /* coupled step: rays and colouring           */
     ff_cip cip;              /* interior edges of the density stabilisation */
-    double *work;            /* scratch of ff_motion_velocity, 3 nn        */
-    double *v_it, *g_it, *dz;/* FF_ZB nn + 4: iterate, G(iterate), update  */
     double *v_step;          /* 2 nn: the step's velocity                  */
-    double *R_rho;           /* nn: density residual                       */
-    double *Fz;              /* FF_ZB nn + 4: coupled residual             */
-    double *z_ok;            /* FF_ZB nn + 4: last admissible iterate      */
-    double *Fp, *Fz3, *Fd;   /* 3 nn each: field rows at the iterate, and
-                                perturbed (Jacobian)                        */
-    double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
-    double *hx;              /* nn: difference steps as represented        */
-    double *rho_p;           /* nn: perturbed density (Jacobian)           */
     double *R, *load;        /* 2 nn each: residual, edge load             */
     double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
     double *u;               /* 2 nn mesh velocity                         */
@@ -119,10 +127,9 @@ typedef struct {
     double *grho;            /* 2 nn recovered density gradient (propelled)
                                 and nn of scratch, likewise                 */
     double *nrm;             /* 2 nb vertex normals                        */
-    double *tau;             /* nb tangential redistribution speeds        */
     double *x_new, *rho_new; /* the step's iterate: positions, density     */
     double *x_old, *rho_old; /* positions and density before the last step */
-    ff_accel accel;          /* Anderson acceleration of a step's iteration */
+    ff_iter it;              /* the step's iteration (ff_step.c)           */
     ff_timing time;
     ff_diag diag;
     int verbose;             /* >0: drivers trace their progress on stderr */
@@ -160,85 +167,13 @@ void ff_sim_recentre(ff_sim *sim);
 
 void ff_sim_free(ff_sim *sim);
 
-/* ---- pieces, exposed for the tests ------------------------------------ */
-
-/* alpha = 0 rest state: R* with g(1/R*^2) = -(1-lambda) nu / R* + lambda F0
- * (for the tension edge with p = 3/2 the cubic R*^3 + nu R*^2 - 1 = 0). */
-int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err);
+/* ---- setting a state from outside (restarts, sweeps) ----------------- */
 
 /* Observables of the current state after a step of length dt from
  * density rho_old (fills sim->diag). */
 void ff_diag_compute(ff_sim *sim, const double *rho_old, double dt);
-
-/* Velocity step on node positions x with density rho (ff_assemble.c):
- * residual R(v) (2 nn) for nodal pressure g_new and edge load load_new,
- * and, if with_matrix, the iteration matrix into sim->K. */
-int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
-                         double dt, const double *v, const double *g_new,
-                         const double *load_new, double *R, int with_matrix,
-                         ff_err *err);
-
-/* The coupled step (ff_coupled.c; layout of z and the rows there):
- * residual F (FF_ZB nn + 4) at z, leaving x_new, u, the field rows (in
- * sim->Fp), the nodal pressure and the edge load of z in sim. */
-int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
-                        ff_err *err);
-/* The whole Jacobian at the z of the last ff_coupled_residual into sim->J. */
-int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err);
-/* Positions x_new = x + sigma + y and mesh velocity u of z; FF_ENUM if a
- * triangle inverts. */
-int ff_coupled_place(ff_sim *sim, double dt, const double *z, double *x_new,
-                     double *u, ff_err *err);
-/* Momentum and density rows (3 nn, interleaved) at v, rho on positions x
- * with mesh velocity u and activity profile centre and extent YcLy. */
-int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
-                      const double *rho, const double *x, const double *u,
-                      const double YcLy[2], double *F, ff_err *err);
-/* Pattern of sim->J; rays, rings and colours (once per mesh). */
-int ff_coupled_pattern(ff_sim *sim, ff_err *err);
-int ff_coupled_init(ff_sim *sim, ff_err *err);
 /* Put the rays' origin on the centroid of the current mesh (after the
  * positions were set from outside, e.g. a saved state). */
 void ff_coupled_recentre(ff_sim *sim);
-void ff_coupled_free(ff_rays *ry);
-
-/* Fixed-geometry part of the coupled Jacobian into sim->J (ff_assemble.c). */
-int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
-                        const double *rho, const double *x_new,
-                        const double *u, ff_err *err);
-
-/* Edge load on the edge with node positions x: for each node, the discrete
- * sum_e gamma_e t_e . (w_b - w_a) - int_e F n . w ds (2 nn). */
-void ff_edge_load(const ff_sim *sim, const double *x, double *load);
-/* Same with the centre Yc and extent Ly of the activity profile given. */
-void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
-                     double *load);
-
-/* Density matrix M(x_new) - dt C(x_old, v - u) into sim->D and right-hand
- * side M(x_old) rho_old into b. */
-void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
-                         const double *x_new, const double *v, const double *u,
-                         const double *rho_old, double *b);
-
-/* Mesh velocity u (2 nn) for the velocity v (ff_motion.c). */
-int ff_motion_velocity(ff_sim *sim, double dt, const double *v, double *u,
-                       ff_err *err);
-/* Factorise the reference Laplacian used by ff_motion_velocity. */
-int ff_motion_init(ff_sim *sim, ff_err *err);
-/* Harmonic extension dx (2 nn) of edge displacements db (2 nb). */
-int ff_motion_extend(ff_sim *sim, const double *db, double *dx, ff_err *err);
-
-/* What the friction law needs of the positions x and nodal density rho
- * before it is evaluated (ff_fpoint.c): the nodal distance to the edge
- * (patterned, propelled) and the recovered nodal density gradient
- * (propelled). */
-void ff_fpoint_prepare(ff_sim *sim, const double *x, const double *rho);
-
-/* The friction law's data at barycentric coordinates l of triangle tn
- * (node positions x, nodal density rho), after ff_fpoint_prepare: the
- * density gradient is the recovered field's or, for recover = 0, the
- * element's. */
-void ff_fpoint_at(const ff_sim *sim, const double *x, const double *rho,
-                  const int *tn, const double l[3], ff_fpoint *p);
 
 #endif

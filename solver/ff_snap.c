@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "ff_geom.h"
+#include "ff_parts.h"
 
 /* The law evaluated pointwise at the nodes: f_i = f_fr(v_i; x_i, rho_i,
  * d_i, grad rho_i) and eta_t,i = d|f|/d|v| there, and the self-propulsion

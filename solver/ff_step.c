@@ -12,11 +12,12 @@
  * state left as before. */
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ff_clock.h"
 #include "ff_geom.h"
-#include "ff_sim.h"
+#include "ff_parts.h"
 
 #define BACKTRACK_MAX 12
 #define REFRESH_RATE 0.5
@@ -55,11 +56,31 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
 
 /* Coupled iteration on z (ff_coupled.c: velocity, density and displacement
  * per node; translation sigma, Yc, Ly), converged iterate left in
- * sim->g_it: Newton with the matrix refreshed on the first iteration,
+ * sim->it.gz: Newton with the matrix refreshed on the first iteration,
  * every time.refactor iterations and when the chord stalls,
  * Anderson-accelerated; ends with the exact density solve for the
  * converged velocity and positions, so N is conserved to roundoff. */
 #define STAGNATION 40
+
+int ff_iter_init(ff_iter *it, size_t nz, int depth, ff_err *err)
+{
+    memset(it, 0, sizeof *it);
+    it->z = calloc(nz, sizeof(double));
+    it->gz = calloc(nz, sizeof(double));
+    it->dz = calloc(nz, sizeof(double));
+    it->F = calloc(nz, sizeof(double));
+    it->z_ok = calloc(nz, sizeof(double));
+    if (!it->z || !it->gz || !it->dz || !it->F || !it->z_ok)
+        return ff_err_set(err, FF_ENOMEM, "ff_iter_init: out of memory");
+    return ff_accel_init(&it->accel, (int)nz, depth, err);
+}
+
+void ff_iter_free(ff_iter *it)
+{
+    free(it->z); free(it->gz); free(it->dz); free(it->F); free(it->z_ok);
+    ff_accel_free(&it->accel);
+    memset(it, 0, sizeof *it);
+}
 
 static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
 {
@@ -67,7 +88,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
     size_t nn = (size_t)m->nn, G = FF_ZB * nn;
     size_t nz = G + 4;
     const ff_scene *s = sim->scene;
-    double *z = sim->v_it, *gz = sim->g_it, *dz = sim->dz, *F = sim->Fz;
+    double *z = sim->it.z, *gz = sim->it.gz, *dz = sim->it.dz, *F = sim->it.F;
     double ctr[2], ymin, ymax;
     for (size_t i = 0; i < nn; i++) {
         z[FF_ZB * i] = sim->v[2 * i];
@@ -81,9 +102,9 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
     z[G + 2] = ctr[1] + z[G + 1];
     ff_geom_extent_y(m, m->x, &ymin, &ymax);
     z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
-    double *z_ok = sim->z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
+    double *z_ok = sim->it.z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
     int last_refresh = 0, stalled = 0, it_anchor = 0;
-    ff_accel_reset(&sim->accel, (int)nz);
+    ff_accel_reset(&sim->it.accel, (int)nz);
     for (int it = 1; it <= s->iter_max; it++) {
         /* an iterate that inverts the mesh or empties a node is pulled back
          * towards the last admissible one (halving), history forgotten */
@@ -92,7 +113,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         for (int half = 0; rc == FF_ENUM && it > 1 && half < BACKTRACK_MAX; half++) {
             for (size_t i = 0; i < nz; i++) z[i] = 0.5 * (z[i] + z_ok[i]);
             if (sim->verbose > 1) fprintf(stderr, "  backtrack %d at iteration %d: %s\n", half, it, err->msg);
-            ff_accel_reset(&sim->accel, (int)nz);
+            ff_accel_reset(&sim->it.accel, (int)nz);
             sim->diag.backtracks++;
             rc = ff_coupled_residual(sim, dt, z, F, err);
         }
@@ -164,7 +185,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
             }
             return advance_state(sim, dt, vk, gz, err);
         }
-        ff_accel_update(&sim->accel, z, gz);
+        ff_accel_update(&sim->it.accel, z, gz);
     }
     return ff_err_set(err, FF_ENUM, "no convergence in %d iterations "
                       "(time.iter_max)", s->iter_max);
@@ -175,10 +196,10 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
 static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
 {
     size_t nn = (size_t)sim->mesh.nn;
-    double *g = sim->g_node, *load = sim->load, *R = sim->R, *gk = sim->g_it;
+    double *g = sim->g_node, *load = sim->load, *R = sim->R, *gk = sim->it.gz;
     const ff_scene *s = sim->scene;
     memcpy(vk, sim->v, 2 * nn * sizeof *vk);
-    ff_accel_reset(&sim->accel, 2 * (int)nn);
+    ff_accel_reset(&sim->it.accel, 2 * (int)nn);
     for (int it = 1; it <= s->iter_max; it++) {
         FF_TRY(advance_state(sim, dt, vk, NULL, err));
         ff_edge_load(sim, sim->x_new, load);
@@ -208,7 +229,7 @@ static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
             memcpy(vk, gk, 2 * nn * sizeof *vk);
             return advance_state(sim, dt, vk, NULL, err);
         }
-        ff_accel_update(&sim->accel, vk, gk);
+        ff_accel_update(&sim->it.accel, vk, gk);
     }
     return ff_err_set(err, FF_ENUM, "no convergence in %d iterations "
                       "(time.iter_max)", s->iter_max);
@@ -228,8 +249,8 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
         return ff_err_prefix(err, where);
     }
     if (sim->scene->solver == FF_SOLVER_COUPLED) {
-        sim->rays.c[0] += sim->g_it[FF_ZB * nn];
-        sim->rays.c[1] += sim->g_it[FF_ZB * nn + 1];
+        sim->rays.c[0] += sim->it.gz[FF_ZB * nn];
+        sim->rays.c[1] += sim->it.gz[FF_ZB * nn + 1];
     }
     memcpy(sim->x_old, m->x, 2 * nn * sizeof(double));
     memcpy(sim->rho_old, sim->rho, nn * sizeof(double));

@@ -5,6 +5,8 @@
  * annihilates 1, x and y and penalises a kink by h^3 [d_n f]^2. */
 #include "tutil.h"
 
+#include "ff_parts.h"
+
 static const double X[3][2] = {{0.1, -0.2}, {1.3, 0.25}, {0.4, 0.9}};
 
 static void test_gradients(void **state)

@@ -4,6 +4,8 @@
  * gives R* = R0; lambda F0 >= 1 is refused. */
 #include "tutil.h"
 
+#include "ff_parts.h"
+
 static double rstar(const char *extra, const char *const *over, int expect_rc)
 {
     char ini[512];

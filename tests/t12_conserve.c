@@ -6,6 +6,8 @@
  * step's iteration: |int f_fr dS| / int |f_fr| dS < 10 time.tol_step. */
 #include "tutil.h"
 
+#include "ff_parts.h"
+
 static void test_conservation(void **state)
 {
     (void)state;

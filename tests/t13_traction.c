@@ -4,6 +4,8 @@
  * the disk formula -alpha F0/(eta R) to 1%; max|v_c| / |V| < 1e-3. */
 #include "tutil.h"
 
+#include "ff_parts.h"
+
 static void test_traction(void **state)
 {
     (void)state;

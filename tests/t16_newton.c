@@ -15,6 +15,8 @@
  *    ~ eta1 / (0.1 v*) (the slope falls by 1e4 over 0.1 v*); the residual
  *    histories are printed. */
 #include "tutil.h"
+
+#include "ff_parts.h"
 #include "ff_newton.h"
 
 static const char *ini =

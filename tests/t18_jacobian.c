@@ -15,6 +15,8 @@
  * distance to the edge is left out of the matrix, see below). */
 #include "tutil.h"
 
+#include "ff_parts.h"
+
 static const char *ini =
     "[model]\nnu = 0.2\nalpha = 1\nzeta = 1\n"
     "[friction]\nzeta_stick = 100\nzeta_slip = 0.01\nvstar = 3e-3\n"
