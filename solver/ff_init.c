@@ -159,6 +159,11 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
 
 int ff_sim_update_model(ff_sim *sim, ff_err *err)
 {
+    if ((sim->scene->cip > 0) != (sim->cip.ne > 0))
+        return ff_err_set(err, FF_EINPUT, "%s: time.cip changed between 0 and "
+                          "> 0 on a live simulation: the density pattern was "
+                          "built for the other (start it cold)",
+                          sim->scene->path);
     FF_TRY(ff_friction_init(&sim->friction, sim->scene, err));
     ff_edge_init(&sim->edge, sim->scene);
     sim->eos.p = sim->scene->eos_exp;

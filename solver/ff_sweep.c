@@ -340,6 +340,8 @@ int ff_sweep_cold(const ff_sweep *w)
     static const char *const warm[] = {"model.", "friction.", "time.",
                                        "steady."};
     if (w->start_cold || ff_scene_key_type(w->param) != FF_KEY_REAL) return 1;
+    /* time.cip = 0 builds no CIP edges and a narrower density pattern */
+    if (!strcmp(w->param, "time.cip")) return 1;
     for (size_t k = 0; k < sizeof warm / sizeof warm[0]; k++)
         if (!strncmp(w->param, warm[k], strlen(warm[k]))) return 0;
     return 1;

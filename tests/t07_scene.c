@@ -106,7 +106,8 @@ static void test_cold(void **state)
     (void)state;
     static ff_sweep w;
     const char *cold[] = {"mesh.h", "mesh.h_edge", "mesh.seed", "time.solver",
-                          "time.anderson", "model.friction", "friction.recover"};
+                          "time.anderson", "model.friction", "friction.recover",
+                          "time.cip"};
     const char *warm[] = {"model.zeta", "model.nu", "friction.vstar", "steady.dt_max",
                           "time.implicit"};
     for (size_t k = 0; k < sizeof cold / sizeof cold[0]; k++) {
