@@ -179,6 +179,9 @@ static const key_def keys[] = {
      0, NULL, "max normal edge speed in the cluster frame / radius"},
     {"steady", "tol_V", FF_KEY_REAL, OFF(st_tol_V), 0, 1e-8, 0, INF, 1, 0, NULL,
      "|dV/dt| / |V| at convergence"},
+    {"steady", "rate_time", FF_KEY_REAL, OFF(st_rate_time), 0, 1, 0, INF, 1, 0,
+     NULL, "a pseudo-time step longer than this counts its change of rho and "
+     "V as made over this time in tol_rho and tol_V (1e300: pure rates)"},
     {"steady", "V_floor", FF_KEY_REAL, OFF(st_V_floor), 0, 1e-12, 0, INF, 1, 0,
      NULL, "|V| below this counts as this in the relative V residual"},
     {"steady", "steps_max", FF_KEY_INT, OFF(st_steps_max), 0, 400, 1, 1e9, 0, 0,

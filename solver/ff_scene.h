@@ -78,7 +78,7 @@ typedef struct {
     double st_dt0, st_dt_max, st_dt_min, st_growth, st_shrink;
     ff_control_kind st_control;
     ff_flux_kind st_flux;
-    double st_tol_rho, st_tol_shape, st_tol_V, st_V_floor;
+    double st_tol_rho, st_tol_shape, st_tol_V, st_V_floor, st_rate_time;
     int st_steps_max;
     /* [output] */
     int series_every; /* write a time-series row every this many steps     */

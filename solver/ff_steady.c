@@ -8,14 +8,18 @@
 
 /* Relative residuals of the state after a step: density change per unit
  * time over mean density, normal edge speed in the cluster frame over the
- * radius, |dV/dt| over |V| (V at least v_floor). */
+ * radius, |dV/dt| over |V| (V at least v_floor).  The two rates count a
+ * step longer than T = steady.rate_time as taken over T: at large dt a
+ * step is a Newton step on the steady equations, and its change, not that
+ * change over dt, measures the distance to the steady state. */
 static void residuals(const ff_sim *sim, double r[3])
 {
     const ff_diag *d = &sim->diag;
     double Vs = fmax(fabs(d->V), sim->scene->st_V_floor);
-    r[0] = d->res_rho;
+    double f = fmax(1.0, d->dt / sim->scene->st_rate_time);
+    r[0] = d->res_rho * f;
     r[1] = d->res_shape / d->radius;
-    r[2] = d->res_V / Vs;
+    r[2] = d->res_V / Vs * f;
 }
 
 /* The step after an accepted step dt (the one before it: dt_prev) with

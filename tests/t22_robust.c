@@ -9,9 +9,10 @@
  *   1e-2 cold on the figure mesh (h 0.08, h_edge 0.025);
  *   self-propulsion v0 = -grad rho on every cell (beta = 1, zeta = 1);
  *   self-propulsion in the interior (Fig. 3(b): band 0.1, recovered
- *   gradient) at zeta = 10, beta = 0.2 with steady.control = ser on the
- *   figure mesh: with the fixed growth its residuals stall near 1e-5
- *   (README, weak points).
+ *   gradient) at zeta = 10 with the fixed growth: beta = 0.6 on the CI
+ *   mesh, within 1e-6 of V of the state converged to 1e-10 (the mid-step
+ *   density flux made those steps wander), and beta = 0.2 on the figure
+ *   mesh (its residuals stalled near 1e-5 before the CIP density step).
  * Each must converge; steps, iterations and factorisations are printed,
  * and the run must conserve N: the identity sum_a D_ab = int phi_b holds
  * exactly, so the drift is the density solve's roundoff, which grows with
@@ -29,7 +30,7 @@ static const char *ini =
     "[steady]\ndt0 = 0.5\ngrowth = 2\nsteps_max = 400\n"
     "tol_rho = 1e-6\ntol_shape = 1e-6\ntol_V = 1e-6\n";
 
-static void point(const char *name, const char *const *over)
+static double point(const char *name, const char *const *over)
 {
     ff_scene s;
     tu_scene(&s, ini, over);
@@ -48,8 +49,10 @@ static void point(const char *name, const char *const *over)
     assert_true(rep.converged);
     printf("    N drift %.2e\n", fabs(sim.diag.N - N0) / N0);
     assert_true(fabs(sim.diag.N - N0) < 1e-11 * N0);
+    double V = sim.diag.V;
     ff_sim_free(&sim);
     ff_scene_free(&s);
+    return V;
 }
 
 static void test_uniform(void **state)
@@ -105,12 +108,22 @@ static void test_propelled(void **state)
                        "friction.band=1e-6", "friction.transition=1e-6",
                        "friction.recover=0", NULL};
     point("propelled everywhere", p);
-    /* on the figure mesh: on the CI mesh the fixed growth converges too
-     * (12 steps, measured), on the figure mesh it stalls */
-    const char *q[] = {"model.friction=propelled", "friction.beta=0.2",
-                       "model.zeta=10", "steady.control=ser", "mesh.h=0.08",
-                       "mesh.h_edge=0.025", NULL};
-    point("band z10 ser fine", q);
+    /* in the band at zeta = 10 with the fixed growth: with the density flux
+     * on the mid-step mesh the large steps did not contract (V wandering by
+     * 1e-3 from step to step, a stop on a dip of res_shape 3.8e-4 away,
+     * README); now the point converges, and to the state of tolerances
+     * 1e-10 within 1e-6 of V */
+    const char *q[] = {"model.friction=propelled", "friction.beta=0.6",
+                       "model.zeta=10", NULL};
+    const char *qt[] = {"model.friction=propelled", "friction.beta=0.6",
+                        "model.zeta=10", "steady.tol_rho=1e-10",
+                        "steady.tol_shape=1e-10", "steady.tol_V=1e-10", NULL};
+    double V = point("band z10 beta 0.6", q), Vt = point("  same, tol 1e-10", qt);
+    printf("    |V - V(tol 1e-10)| / |V| = %.2e\n", fabs(V - Vt) / fabs(Vt));
+    assert_true(fabs(V - Vt) < 1e-6 * fabs(Vt));
+    const char *r[] = {"model.friction=propelled", "friction.beta=0.2",
+                       "model.zeta=10", "mesh.h=0.08", "mesh.h_edge=0.025", NULL};
+    point("band z10 beta 0.2 fine", r);
 }
 
 int main(void)
