@@ -226,12 +226,17 @@ static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
 }
 
 /* Density step, ALE conservative form with test functions moving with the
- * mesh:  int_{x_new} rho^{n+1} q - dt int_{x_mid} rho^{n+1} (v - u) . grad q
+ * mesh:  int_{x_new} rho^{n+1} q - dt int_{x_f} rho^{n+1} (v - u) . grad q
  *        = int_{x_old} rho^n q,
- * x_mid = (x_old + x_new)/2: areas change linearly in time along a linear
+ * on the flux mesh x_f = (1 - theta) x_old + theta x_new (ff_flux_point).
+ * Physical time, theta = 1/2: areas change linearly in time along a linear
  * mesh motion, so the midpoint flux keeps a uniform density uniform exactly
- * (geometric conservation; with the flux on x_old instead, the large-dt
- * steady state is unstable, measured).  The relative flux through the edge is zero (kinematic condition), and
+ * (geometric conservation).  The steady driver, theta = 1: at a steady
+ * state x_old and x_new differ by a translation, so the steady equations
+ * are the same, and the map between long pseudo-time steps contracts
+ * (with theta = 1/2 it kept half of the old shape at any dt and wandered;
+ * with theta = 0 the large-dt steady state is unstable; both measured,
+ * README).  The relative flux through the edge is zero (kinematic condition), and
  * sum_i grad phi_i = 0 makes q = 1 conserve N exactly.  Consistent mass
  * |T|/12 (1 + delta_ab); C_ab = grad phi_a . int_T phi_b (v - u), with
  * int_T phi_b phi_k = |T|/12 (1 + delta_bk).  With time.cip > 0 the
@@ -284,8 +289,9 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
  *                   density dependence (rho and, for self-propulsion, the
  *                   element gradient of rho; the recovered gradient's wider
  *                   stencil is approximated by the element's),
- *   d R_rho / d rho M(x^{n+1}) - dt C(x^{n+1/2}, v - u) (+ the CIP rows),
- *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x^{n+1/2}).
+ *   d R_rho / d rho M(x^{n+1}) - dt C(x_f, v - u) (+ the CIP rows),
+ *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x_f),
+ * x_f the flux mesh of ff_assemble_density.
  * The matrix is zeroed first.  Quadrature as for the residuals. */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,

@@ -370,7 +370,8 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
     }
     /* sigma in the density rows: the translation is a uniform mesh
      * velocity sigma/dt (geometry is translation invariant), so
-     * d R_rho,a / d sigma_c = int_{x^{n+1/2}} rho d_c phi_a */
+     * d R_rho,a / d sigma_c = int_{x_f} rho d_c phi_a, x_f the flux mesh
+     * (ff_flux_point) */
     const double *x_old = m->x;
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
