@@ -99,8 +99,8 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
         rep->dt_last = dt;
         if (sim->verbose)
             fprintf(stderr, "steady: step %3ld dt %9.3g iters %3d V %.9e "
-                    "res_rho %.2e res_shape %.2e res_V %.2e (relative rates, "
-                    "tolerances %.0e %.0e %.0e)\n", rep->steps, dt,
+                    "res_rho %.2e res_shape %.2e res_V %.2e (relative; tolerances "
+                    "%.0e %.0e %.0e)\n", rep->steps, dt,
                     sim->diag.iters, sim->diag.V, r[0], r[1], r[2],
                     s->st_tol_rho, s->st_tol_shape, s->st_tol_V);
         if (r[0] <= s->st_tol_rho && r[1] <= s->st_tol_shape && r[2] <= s->st_tol_V) {

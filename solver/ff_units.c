@@ -76,9 +76,11 @@ static const entry curve[] = {
     {"factorizations_coarse", {"1", "numeric factorisations (coarse mesh)"}},
     {"wall", {"s", "wall time of the point (panel mesh)"}},
     {"wall_coarse", {"s", "wall time of the point (coarse mesh)"}},
-    {"res_rho", {"k/mu", "final max |d rho/dt| / mean rho"}},
+    {"res_rho", {"k/mu", "final max |d rho| / mean rho over the last step, per "
+                            "min(dt, steady.rate_time)"}},
     {"res_shape", {"k/mu", "final max normal edge speed (cluster frame) / radius"}},
-    {"res_V", {"k/mu", "final |dV/dt| / |V|"}},
+    {"res_V", {"k/mu", "final |dV| / |V| over the last step, per min(dt, "
+                          "steady.rate_time)"}},
     {"origin", {"1", "0 grid point, 1 inserted by refinement, 2 by a search "
                      "for a maximum, 3 one state of a curve not using the "
                      "swept key"}},
