@@ -50,8 +50,8 @@ int ff_steady_solve(ff_sim *sim, ff_steady_report *rep, ff_err *err)
     return ff_steady_run(sim, NULL, rep, err);
 }
 
-int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
-                  ff_err *err)
+static int run_steps(ff_sim *sim, const ff_steady_opts *o,
+                     ff_steady_report *rep, ff_err *err)
 {
     const ff_scene *s = sim->scene;
     double t0 = ff_clock_now(), dt = o && o->dt0 > 0 ? o->dt0 : s->st_dt0;
@@ -59,13 +59,7 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
     double r_prev = 0;          /* last residual in tolerances, 0: none */
     double dt_ceil = HUGE_VAL;  /* steady.control = ser: learned ceiling */
     double dt_taken = 0;        /* the accepted step before this one      */
-    double theta_phys = sim->flux_theta;
     memset(rep, 0, sizeof *rep);
-    /* The density flux on the new mesh: at a steady state the old and new
-     * meshes differ by a translation, so the steady equations are those of
-     * the mid-step flux; away from it the mid-step flux makes the step map
-     * keep half of the old shape at any dt (README, the steady driver). */
-    sim->flux_theta = s->st_flux == FF_FLUX_NEW ? 1.0 : 0.5;
     while (rep->steps < s->st_steps_max) {
         ff_err e = {0, ""};
         int rc = ff_sim_step(sim, dt, &e);
@@ -84,7 +78,6 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
             continue;
         }
         if (rc) {
-            sim->flux_theta = theta_phys;
             *err = e;
             return rc;
         }
@@ -113,11 +106,7 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
         if (o && o->hook) {
             rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
             rep->wall = ff_clock_now() - t0;
-            int rh = o->hook(o->ctx, sim, rep, dt, err);
-            if (rh) {
-                sim->flux_theta = theta_phys;
-                return rh;
-            }
+            FF_TRY(o->hook(o->ctx, sim, rep, dt, err));
         }
     }
     if (!rep->converged && !rep->reason[0])
@@ -126,6 +115,21 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
                  rep->res_rho, rep->res_shape, rep->res_V);
     rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
     rep->wall = ff_clock_now() - t0;
-    sim->flux_theta = theta_phys;
     return FF_OK;
+}
+
+/* The steps take the density flux on the new mesh (steady.flux_mesh =
+ * new): at a steady state the old and new meshes differ by a translation,
+ * so the steady equations are those of the mid-step flux; away from it the
+ * mid-step flux makes the step map keep half of the old shape at any dt
+ * (README, the steady driver).  Physical time's flux mesh is restored on
+ * every return. */
+int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
+                  ff_err *err)
+{
+    double theta_phys = sim->flux_theta;
+    sim->flux_theta = sim->scene->st_flux == FF_FLUX_NEW ? 1.0 : 0.5;
+    int rc = run_steps(sim, o, rep, err);
+    sim->flux_theta = theta_phys;
+    return rc;
 }
