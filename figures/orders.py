@@ -4,12 +4,22 @@
 (c h, c = sweep.coarsen, both already in the panel HDF5) and a mesh finer
 by c (h / c, mesh.h and mesh.h_edge divided by c: a new solve).
 
-  orders.py solve FFSWEEP PARAMS.ini PANEL.h5 OUTDIR OUT.tsv [FFSWEEP_ARG]...
-      picks the points of every curve of PANEL.h5 (below), re-solves them on
-      the finer mesh (one ffsweep per curve, OUTDIR/CURVE.h5) and writes one
-      row per point to OUT.tsv (temporary name, renamed)
+  orders.py solve [--levels K] [--roles R,...] FFSWEEP PARAMS.ini PANEL.h5
+                  OUTDIR OUT.tsv [FFSWEEP_ARG]...
+      picks the points of every curve of PANEL.h5 (below; --roles: only the
+      points holding one of these roles), re-solves them on the mesh finer
+      by c^K (K = 1 unless --levels; one ffsweep per curve, OUTDIR/CURVE.h5)
+      and writes one row per point to OUT.tsv (temporary name, renamed)
   orders.py table [--noise X] OUT.tsv...
       the Markdown table of those rows on stdout (X: NOISE below)
+  orders.py rule [--noise X] [--check PARAMS_DIR] OUT.tsv...
+      from rows of one level (the mesh finer by c): each curve's order and
+      each panel's error floor by the rule below, as the lines of
+      params/PANEL.ini that hold them; --check: exit 1 unless
+      PARAMS_DIR/PANEL.ini holds exactly these values
+  orders.py bound [--noise X] OUT.tsv...
+      the table, then exit 1 if the panel's estimate is below the change to
+      the finer mesh at any point where that change is above the noise
 
 Points of a curve (among those converged on both panel meshes): its two
 ends, its optimum (largest E), the stiffest for the mesh (largest relative
@@ -36,7 +46,23 @@ mesh:  p = log(|Q_c - Q_0| / |Q_0 - Q_f|) / log(c); no order when the two
 changes have opposite signs (non-monotone) or one is zero.  Listed beside
 it: the panel's estimate Q_err (order sweep.order or the curve's order) and
 the actual change to the finer mesh |Q_0 - Q_f|, which the estimate must
-exceed if it bounds the panel mesh's error."""
+exceed if it bounds the panel mesh's error.
+
+The rule (orders.py rule) that turns these rows into the panels'
+estimates, err(Q) = max(|Q_h - Q_ch| / (c^p - 1), floor |Q_h|):
+  p of a curve: the smallest order established at any of its points, in V
+    or in E, rounded down to 0.1 and at most 2; p = 1 where no order is
+    established at any of its points;
+  floor of a panel: the largest relative change |Q_0 - Q_f| / |Q_0| (V or
+    E) at the points where no order is established (non-monotone,
+    growing, zero change), rounded up to one significant digit, and at
+    least NOISE: the irregular part of the error that the three
+    unstructured (not nested) meshes show where the regular part is
+    small, and the steady driver's own spread.
+Rows of a finer level (--levels 2: h / 2) test the estimate out of
+sample: with the orders and floors chosen from h / c, orders.py bound must
+find the estimate above |Q_0 - Q_{h/2}| at every point (make check).
+A TSV line starting with # is a comment (provenance)."""
 import math
 import os
 import re
@@ -52,8 +78,12 @@ except ImportError as e:  # the plain python3 may lack h5py
 ADAPTIVE = ("refine", "refine_min", "optimum", "optimum_tol", "max_added")
 IGNORED = ("mesh.h", "mesh.h_edge", "path", "given_keys")
 COLS = ["panel", "curve", "roles", "param", "value", "h", "h_edge", "coarsen",
-        "order", "conv_panel", "conv_fine", "V_c", "V_0", "V_f", "V_err",
+        "fine_div", "order", "err_floor", "conv_panel", "conv_fine", "V_c", "V_0", "V_f", "V_err",
         "E_c", "E_0", "E_f", "E_err", "steps_fine", "wall_fine"]
+
+
+# the columns before fine_div and err_floor (tables written until 2026-12-16)
+COLS_V1 = [c for c in COLS if c not in ("fine_div", "err_floor")]
 
 
 def die(msg):
@@ -205,7 +235,7 @@ def fine_point(out, cname, param, v):
         die("%s: cannot read /%s (%s)" % (out, cname, e))
 
 
-def solve(ffsweep, params, panel, outdir, out_tsv, flags):
+def solve(ffsweep, params, panel, outdir, out_tsv, flags, levels=1, roles_only=None):
     pname = os.path.splitext(os.path.basename(panel))[0]
     os.makedirs(outdir, exist_ok=True)
     rows = []
@@ -217,14 +247,19 @@ def solve(ffsweep, params, panel, outdir, out_tsv, flags):
         for cname in curves_of(pf, panel):
             g = pf[cname]
             pts = pick(g, panel)
+            if roles_only:
+                pts = [(i, r) for i, r in pts if set(r) & set(roles_only)]
+                if not pts:
+                    continue
             x = g["value"][()]
             values = [float(x[i]) for i, _ in pts]
             sc = g["scene"].attrs if "scene" in g else pf["scene"].attrs
             h, he = float(sc["mesh.h"]), float(sc["mesh.h_edge"])
             c = float(g.attrs["coarsen"])
+            div = c ** levels
             param = text(g.attrs["param"])
-            mesh = ["-s", "mesh.h=%.17g" % (h / c),
-                    "-s", "mesh.h_edge=%.17g" % (he / c)] + flags
+            mesh = ["-s", "mesh.h=%.17g" % (h / div),
+                    "-s", "mesh.h_edge=%.17g" % (he / div)] + flags
             ini = os.path.join(outdir, cname + ".ini")
             out = os.path.join(outdir, cname + ".h5")
             if not (fine_valid(out, cname, values) and
@@ -272,8 +307,9 @@ def solve(ffsweep, params, panel, outdir, out_tsv, flags):
                     check_scene(panel, g, src, fg, param)
                     rows.append([
                         pname, cname, ",".join(roles), param, "%.17g" % v,
-                        "%.17g" % h, "%.17g" % he, "%.17g" % c,
+                        "%.17g" % h, "%.17g" % he, "%.17g" % c, "%.17g" % div,
                         "%.17g" % float(g.attrs["order"]),
+                        "%.17g" % float(g.attrs.get("err_floor", 0.0)),
                         str(int(g["converged"][i])), str(int(fg["converged"][j])),
                         "%.17g" % g["V_coarse"][i], "%.17g" % g["V"][i],
                         "%.17g" % fg["V"][j], "%.17g" % g["V_err"][i],
@@ -310,70 +346,101 @@ def order(qc, q0, qf, c, noise):
     return p, "" if p > 0 else "growing"
 
 
-def table(files, noise=NOISE):
+def read_rows(files):
+    """The rows of orders.py solve tables (comment lines skipped; a table
+    of the older columns gets fine_div = coarsen, err_floor = 0)."""
     rows = []
     for path in files:
         try:
-            lines = open(path).read().rstrip("\n").split("\n")
+            lines = [ln for ln in open(path).read().rstrip("\n").split("\n")
+                     if not ln.startswith("#")]
         except OSError as e:
             die("%s: %s" % (path, e.strerror))
-        if lines[0].split("\t") != COLS:
+        if not lines:
+            die("%s: empty" % path)
+        head = lines[0].split("\t")
+        if head not in (COLS, COLS_V1):
             die("%s: not an orders.py solve table (header)" % path)
         for n, ln in enumerate(lines[1:], 2):
             r = ln.split("\t")
-            if len(r) != len(COLS):
-                die("%s:%d: %d fields, expected %d" % (path, n, len(r), len(COLS)))
-            rows.append(dict(zip(COLS, r)))
+            if len(r) != len(head):
+                die("%s:%d: %d fields, expected %d" % (path, n, len(r), len(head)))
+            d = dict(zip(head, r))
+            d.setdefault("fine_div", d["coarsen"])
+            d.setdefault("err_floor", "0")
+            rows.append(d)
     if not rows:
         die("no rows in %s" % " ".join(files))
+    return rows
+
+
+def one_level(r):
+    """The row's fine mesh is finer by c (three meshes in ratio c)."""
+    c, div = float(r["coarsen"]), float(r["fine_div"])
+    return abs(div - c) <= 1e-12 * c
+
+
+def assess(r, q, noise):
+    """(p, why, df, a, bound) for quantity q of row r."""
+    c = float(r["coarsen"])
+    qc, q0, qf = (float(r[q + s]) for s in ("_c", "_0", "_f"))
+    err = float(r[q + "_err"])
+    fine_ok = r["conv_fine"] == "1" and r["conv_panel"] == "1"
+    if not fine_ok:
+        p, why = None, "unconverged"
+    elif one_level(r):
+        p, why = order(qc, q0, qf, c, noise)
+    else:
+        p, why = None, "h / %.4g" % float(r["fine_div"])
+    a = abs(q0) if q0 != 0 else 1.0
+    df = abs(q0 - qf)
+    bound = ("-" if not fine_ok else "yes" if err >= df else
+             "(noise)" if df <= noise * a else "**no**")
+    return p, why, df, a, bound
+
+
+def table(files, noise=NOISE):
+    rows = read_rows(files)
     print("Observed order of V and E on three meshes: coarse (c h), panel (h), "
-          "fine (h / c), c = sqrt(2) (figures/orders.py).  p = log(|Q_c - Q_0| / "
+          "fine (h / c, or h / c^K where the fine column says so), c = sqrt(2) "
+          "(figures/orders.py).  p = log(|Q_c - Q_0| / "
           "|Q_0 - Q_f|) / log c, no order where the changes are non-monotone, "
           "growing (p <= 0) or both below %g |Q_0| (at noise: cold start vs "
-          "continuation); Q_err: the panel's estimate (order q); dQ_f = "
+          "continuation); Q_err: the panel's estimate (order q, floor f); dQ_f = "
           "|Q_0 - Q_f|: the actual change to the finer mesh; bound: Q_err >= "
           "dQ_f ((noise): it is not, but dQ_f is at noise).  Q_err and dQ_f in %% of |Q_0|; V_f, E_f in parentheses: the "
           "finer solve did not converge." % noise)
     print()
-    print("| panel | curve | point | value | h / h_edge | q | V_c | V_0 | V_f | "
+    print("| panel | curve | point | value | h / h_edge | fine | q | f | V_c | V_0 | V_f | "
           "p(V) | V_err % | dV_f % | bound | E_c | E_0 | E_f | p(E) | E_err % | "
           "dE_f % | bound |")
-    print("|" + "---|" * 20)
+    print("|" + "---|" * 22)
     stats = {"V": [], "E": []}
     for r in rows:
-        c = float(r["coarsen"])
         cells = [r["panel"], r["curve"], r["roles"], "%s = %.4g" % (
             r["param"].split(".")[-1], float(r["value"])),
             "%.4g / %.4g" % (float(r["h"]), float(r["h_edge"])),
-            "%g" % float(r["order"])]
+            "h / %.4g" % float(r["fine_div"]),
+            "%g" % float(r["order"]), "%g" % float(r["err_floor"])]
         for q in ("V", "E"):
-            qc, q0, qf = (float(r[q + s]) for s in ("_c", "_0", "_f"))
-            err = float(r[q + "_err"])
-            fine_ok = r["conv_fine"] == "1" and r["conv_panel"] == "1"
-            if fine_ok:
-                p, why = order(qc, q0, qf, c, noise)
-            else:
-                p, why = None, "unconverged"
-            a = abs(q0) if q0 != 0 else 1.0
-            df = abs(q0 - qf)
-            bound = ("-" if not fine_ok else "yes" if err >= df else
-                     "(noise)" if df <= noise * a else "**no**")
+            p, why, df, a, bound = assess(r, q, noise)
+            fine_ok = why != "unconverged"
             stats[q].append((p, why, bound))
-            cells += ["%.5g" % qc, "%.5g" % q0,
-                      ("%.5g" % qf) if fine_ok else "(%.5g)" % qf,
+            err = float(r[q + "_err"])
+            cells += ["%.5g" % float(r[q + "_c"]), "%.5g" % float(r[q + "_0"]),
+                      ("%.5g" % float(r[q + "_f"])) if fine_ok else
+                      "(%.5g)" % float(r[q + "_f"]),
                       ("%.2f" % p if not why else "**%.2f growing**" % p)
-                      if p is not None else "**%s**" % why,
+                      if p is not None else
+                      ("-" if why.startswith("h /") else "**%s**" % why),
                       "%.3g" % (100 * err / a), "%.3g" % (100 * df / a), bound]
         print("| " + " | ".join(cells) + " |")
     print()
     for q in ("V", "E"):
         s = stats[q]
         ps = sorted(p for p, w, _ in s if p is not None and not w)
-        ng = sum(1 for _, w, _ in s if w == "growing")
-        na = sum(1 for _, w, _ in s if w == "at noise")
-        nm = sum(1 for _, w, _ in s if w == "non-monotone")
-        nz = sum(1 for _, w, _ in s if w == "zero change")
-        nu = sum(1 for _, w, _ in s if w == "unconverged")
+        count = {k: sum(1 for _, w, _ in s if w == k) for k in
+                 ("growing", "at noise", "non-monotone", "zero change", "unconverged")}
         nb = sum(1 for _, _, b in s if b == "yes")
         nn = sum(1 for _, _, b in s if b == "**no**")
         nb_noise = sum(1 for _, _, b in s if b == "(noise)")
@@ -385,21 +452,180 @@ def table(files, noise=NOISE):
               "change to the finer mesh at %d, not at %d (and not at %d where that "
               "change is at noise)"
               % (q, len(s), len(ps), ps[0] if ps else float("nan"),
-                 ps[-1] if ps else float("nan"), med, ng, nm, na, nz, nu, nb, nn,
-                 nb_noise))
+                 ps[-1] if ps else float("nan"), med, count["growing"],
+                 count["non-monotone"], count["at noise"], count["zero change"],
+                 count["unconverged"], nb, nn, nb_noise))
+    return stats
+
+
+def round_up_1(x):
+    """x rounded up to one significant digit."""
+    if x <= 0:
+        return 0.0
+    e = math.floor(math.log10(x))
+    m = math.ceil(x / 10 ** e - 1e-9)
+    return m * 10.0 ** e
+
+
+def rule(files, noise=NOISE):
+    """{panel: (floor, {curve: (p, basis)})} from one-level rows."""
+    rows = read_rows(files)
+    for r in rows:
+        if not one_level(r):
+            die("%s /%s: a row of a mesh finer by %s: the rule reads rows of "
+                "the mesh finer by c only" % (r["panel"], r["curve"], r["fine_div"]))
+    floor = {}
+    for r in rows:  # the irregular level: no order, and the finer mesh moved more
+        f = floor.setdefault(r["panel"], noise)
+        for q in ("V", "E"):
+            p, why, df, a, _ = assess(r, q, noise)
+            d1 = abs(float(r[q + "_c"]) - float(r[q + "_0"]))
+            if why in ("non-monotone", "growing", "zero change") and d1 < df:
+                f = max(f, round_up_1(df / a))
+        floor[r["panel"]] = f
+    orders = {}
+    for r in rows:  # orders from changes above that level
+        cur = orders.setdefault(r["panel"], {}).setdefault(r["curve"], [])
+        for q in ("V", "E"):
+            p, why, df, a, _ = assess(r, q, noise)
+            d1 = abs(float(r[q + "_c"]) - float(r[q + "_0"]))
+            if p is not None and not why and max(d1, df) > floor[r["panel"]] * a:
+                cur.append((p, "%s at %s %s = %.4g" % (q, r["roles"], r["param"],
+                                                          float(r["value"]))))
+    res = {}
+    for panel, curves in orders.items():
+        cs = {}
+        for name, ps in curves.items():
+            if ps:
+                p, basis = min(ps)
+                cs[name] = (min(2.0, math.floor(10 * p + 1e-9) / 10),
+                            "smallest observed order %.2f (%s)" % (p, basis))
+            else:
+                cs[name] = (1.0, "no order established above the floor")
+        res[panel] = (floor[panel], cs)
+    return res
+
+
+def covered(files, res, noise=NOISE):
+    """Rows where max(|Q_h - Q_ch| / (c^p - 1), floor |Q_h|) with the rule's
+    p and floor is below |Q_0 - Q_f| (and that change above noise)."""
+    out = []
+    for r in read_rows(files):
+        floor, cs = res[r["panel"]]
+        p = cs[r["curve"]][0]
+        c = float(r["coarsen"])
+        if not (r["conv_fine"] == "1" and r["conv_panel"] == "1"):
+            continue
+        for q in ("V", "E"):
+            qc, q0, qf = (float(r[q + s]) for s in ("_c", "_0", "_f"))
+            a = abs(q0) if q0 != 0 else 1.0
+            est = max(abs(q0 - qc) / (c ** p - 1), floor * a)
+            if est < abs(q0 - qf) and abs(q0 - qf) > noise * a:
+                out.append("%s /%s %s %s = %.4g: %s estimate %.3g%%, change %.3g%%"
+                           % (r["panel"], r["curve"], r["roles"], r["param"],
+                              float(r["value"]), q, 100 * est / a,
+                              100 * abs(q0 - qf) / a))
+    return out
+
+
+def ini_values(path):
+    """(sweep.order, sweep.err_floor, {curve: order}) of a panel's params."""
+    import configparser
+    cp = configparser.ConfigParser(interpolation=None, strict=False,
+                                   inline_comment_prefixes=None)
+    try:
+        with open(path) as f:
+            cp.read_file(f)
+    except (OSError, configparser.Error) as e:
+        die("%s: %s" % (path, e))
+    sw = cp["sweep"] if cp.has_section("sweep") else {}
+    order0 = float(sw.get("order", 1.0))
+    floor = float(sw.get("err_floor", 0.0))
+    curves = {}
+    for sec in cp.sections():
+        if sec.startswith("curve "):
+            name = sec[len("curve "):].strip()
+            curves[name] = float(cp[sec].get("order", order0))
+    return order0, floor, curves
+
+
+def rule_main(files, noise, check_dir):
+    res = rule(files, noise)
+    miss = covered(files, res, noise)
+    print("orders.py: rule: with these values the estimate is below the change "
+          "to the finer mesh at %d value(s)%s" % (len(miss), "".join(
+              "\n  " + m for m in miss)))
+    bad = 0
+    for panel in sorted(res):
+        floor, cs = res[panel]
+        print("params/%s.ini: [sweep] err_floor = %g" % (panel, floor))
+        for name in sorted(cs):
+            print("params/%s.ini: [curve %s] order = %g   # %s"
+                  % (panel, name, cs[name][0], cs[name][1]))
+        if check_dir is None:
+            continue
+        path = os.path.join(check_dir, panel + ".ini")
+        _, f_ini, c_ini = ini_values(path)
+        if abs(f_ini - floor) > 1e-12 * max(floor, 1e-300):
+            print("orders.py: %s: sweep.err_floor = %g, the rule gives %g"
+                  % (path, f_ini, floor), file=sys.stderr)
+            bad += 1
+        for name, (p, _) in sorted(cs.items()):
+            if name not in c_ini:
+                print("orders.py: %s: no [curve %s]" % (path, name), file=sys.stderr)
+                bad += 1
+            elif abs(c_ini[name] - p) > 1e-12:
+                print("orders.py: %s: [curve %s] order = %g, the rule gives %g"
+                      % (path, name, c_ini[name], p), file=sys.stderr)
+                bad += 1
+    if check_dir is not None:
+        if bad:
+            sys.exit("orders.py: rule: %d value(s) of params/ differ from the "
+                     "rule applied to %s" % (bad, " ".join(files)))
+        print("orders.py: rule: every order and floor of params/ follows from "
+              "%s" % " ".join(files))
 
 
 def main(argv):
-    if len(argv) >= 7 and argv[1] == "solve":
-        solve(argv[2], argv[3], argv[4], argv[5], argv[6], argv[7:])
-    elif len(argv) >= 5 and argv[1] == "table" and argv[2] == "--noise":
+    args = argv[1:]
+    if not args:
+        sys.exit(__doc__.split("\n\n")[1])
+    cmd, args = args[0], args[1:]
+    noise, levels, roles, check_dir = NOISE, 1, None, None
+    while args and args[0].startswith("--"):
+        if len(args) < 2:
+            die("%s: missing value" % args[0])
+        opt, val, args = args[0], args[1], args[2:]
         try:
-            noise = float(argv[3])
+            if opt == "--noise" and cmd in ("table", "rule", "bound"):
+                noise = float(val)
+            elif opt == "--levels" and cmd == "solve":
+                levels = int(val)
+                if levels < 1:
+                    raise ValueError
+            elif opt == "--roles" and cmd == "solve":
+                roles = val.split(",")
+            elif opt == "--check" and cmd == "rule":
+                check_dir = val
+            else:
+                die("%s: unknown option %s" % (cmd, opt))
         except ValueError:
-            die("table --noise %s: not a number" % argv[3])
-        table(argv[4:], noise)
-    elif len(argv) >= 3 and argv[1] == "table":
-        table(argv[2:])
+            die("%s %s: not a valid value" % (opt, val))
+    if cmd == "solve" and len(args) >= 5:
+        solve(args[0], args[1], args[2], args[3], args[4], args[5:], levels, roles)
+    elif cmd == "table" and args:
+        table(args, noise)
+    elif cmd == "rule" and args:
+        rule_main(args, noise, check_dir)
+    elif cmd == "bound" and args:
+        stats = table(args, noise)
+        nn = sum(1 for q in stats for _, _, b in stats[q] if b == "**no**")
+        if nn:
+            sys.exit("orders.py: bound: at %d of %d values the panel's estimate "
+                     "is below the change to the finer mesh" %
+                     (nn, sum(len(v) for v in stats.values())))
+        print("orders.py: bound: the panels' estimates bound the change to the "
+              "finer mesh at every point (or that change is at noise)")
     else:
         sys.exit(__doc__.split("\n\n")[1])
 

@@ -124,6 +124,14 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             else w->coarsen = x, w->coarsen_line = line;
             return FF_OK;
         }
+        if (!strcmp(name, "err_floor")) {
+            double x = 0;
+            if (ff_parse_real(value, &x) || !(x >= 0 && x < 1))
+                return ff_err_set(err, FF_EINPUT, "%s:%d: sweep.err_floor: '%s' "
+                                  "must be a number in [0, 1)", file, line, value);
+            w->err_floor = x;
+            return FF_OK;
+        }
         if (!strcmp(name, "refine") || !strcmp(name, "refine_min") ||
             !strcmp(name, "optimum_tol") || !strcmp(name, "max_added")) {
             /* the strict number syntax of scene keys: an empty value, hex,

@@ -5,6 +5,10 @@
  *                  coarsen = mesh factor of the error-estimate solve
  *                  (> 1; 0: no coarse solve and no error estimate);
  *                  order = convergence order used to extrapolate it;
+ *                  err_floor = relative floor of the estimate (>= 0, 0
+ *                  the default): err(Q) >= err_floor |Q|, the irregular
+ *                  part of the error that the unstructured meshes show
+ *                  (figures/orders.py rule);
  *                  refine = fraction of the curve's ranges of log10 E and
  *                  of V above which a point is inserted between two
  *                  neighbours (0: no refinement, the default);
@@ -58,6 +62,7 @@ typedef struct {
     double coarsen;                    /* > 1, or 0: no estimate */
     int coarsen_line;
     double order;                      /* > 0                  */
+    double err_floor;                  /* >= 0, relative       */
     int log;                           /* values from logspace */
     double refine, refine_min;         /* ff_adapt_opts        */
     int optimum;                       /* bit 0: E, bit 1: |V| */

@@ -10,8 +10,9 @@
  * output and exit 128 + N.
  * Runs the curve twice, on the panel's mesh and on a mesh coarsened by
  * sweep.coarsen, and estimates the discretisation error of V and E at every
- * point by Richardson extrapolation with sweep.order:
- *     err(Q) = |Q_h - Q_{c h}| / (c^p - 1).
+ * point by Richardson extrapolation with sweep.order (or the curve's
+ * order), bounded below by the relative floor sweep.err_floor:
+ *     err(Q) = max(|Q_h - Q_{c h}| / (c^p - 1), err_floor |Q_h|).
  * sweep.coarsen = 0: only the panel's mesh, no estimate (V_err = E_err = 0,
  * V_coarse = E_coarse = NaN, wall_coarse = factorizations_coarse = 0).
  * A point that does not converge is kept, flagged (converged = 0) and its
@@ -20,7 +21,7 @@
  * Progress (ff_monitor.h): one line per point of both passes on stderr
  * (-q: none; -v: also the steady driver's trace of every pseudo-time step).
  * Output (one HDF5 file, group named after the curve):
- *   /NAME   attrs label, param, coarsen, order, reasons, nu, alpha, zeta,
+ *   /NAME   attrs label, param, coarsen, order, err_floor, reasons, nu, alpha, zeta,
  *           F0 (the curve's values; the swept one NaN: see value),
  *           complete, points_fine, points_coarse (a checkpoint holds the
  *           points done so far); datasets value,
@@ -231,7 +232,7 @@ static void curve_order(const sweep_run *r, int perm[FF_ADAPT_MAX])
 /* The curve group in h: the points done so far in curve order, fine
  * columns with the coarse pass's where it has reached them (the coarse
  * pass solves the points in curve order), the estimate
- *     err(Q) = |Q_h - Q_{c h}| / (c^p - 1)
+ *     err(Q) = max(|Q_h - Q_{c h}| / (c^p - 1), err_floor |Q_h|)
  * where both exist, the snapshots' index in the curve, the located maxima
  * once the fine pass is done, and the curve's attributes.  The result file
  * and every checkpoint are written by this one function. */
@@ -260,8 +261,10 @@ static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
         Ec[j] = have ? cp->res[C_E][j] : NAN;
         wc[j] = have ? cp->res[C_WALL][j] : 0;
         fc[j] = have ? cp->res[C_FACT][j] : 0;
-        Verr[j] = have ? fabs(col[C_V][j] - Vc[j]) / f : 0;
-        Eerr[j] = have ? fabs(col[C_E][j] - Ec[j]) / f : 0;
+        Verr[j] = have ? fmax(fabs(col[C_V][j] - Vc[j]) / f,
+                              w->err_floor * fabs(col[C_V][j])) : 0;
+        Eerr[j] = have ? fmax(fabs(col[C_E][j] - Ec[j]) / f,
+                              w->err_floor * fabs(col[C_E][j])) : 0;
         if (have) col[C_CONV][j] = col[C_CONV][j] && cp->res[C_CONV][j];
     }
     int complete = r->fine_done && (!est || nc == n);
@@ -317,6 +320,7 @@ static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
     FF_TRY(ff_h5_attr_str(h, g, "param", w->param, err));
     FF_TRY(ff_h5_attr_real(h, g, "coarsen", w->coarsen, err));
     FF_TRY(ff_h5_attr_real(h, g, "order", order, err));
+    FF_TRY(ff_h5_attr_real(h, g, "err_floor", est ? w->err_floor : 0.0, err));
     FF_TRY(ff_h5_attr_str(h, g, "reasons", r->reasons, err));
     FF_TRY(ff_h5_attr_int(h, g, "complete", complete, err));
     FF_TRY(ff_h5_attr_int(h, g, "points_fine", fp->pts.n, err));
