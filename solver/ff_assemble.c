@@ -84,7 +84,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
 {
     const ff_mesh *m = &sim->mesh;
     const double theta = sim->scene->implicit;
-    if (with_matrix) ff_csc_zero(&sim->K);
+    if (with_matrix) ff_csc_zero(&sim->vel.K);
     for (int i = 0; i < 2 * m->nn; i++) R[i] = load_new[i];
     ff_fpoint_prepare(sim, x, rho);
 
@@ -123,7 +123,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
             R[2 * tn[a]] += re[2 * a];
             R[2 * tn[a] + 1] += re[2 * a + 1];
         }
-        if (with_matrix) add_block(&sim->K, tn, 3, &Ke[0][0]);
+        if (with_matrix) add_block(&sim->vel.K, tn, 3, &Ke[0][0]);
     }
 
     /* implicit tension on each edge: theta dt gamma_e/|e| n_e n_e^T on the
@@ -150,7 +150,7 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
                     double sgn = ((i < 2) == (j < 2)) ? 1.0 : -1.0;
                     Ke[i][j] = sgn * s * nn[i % 2][j % 2];
                 }
-            add_block(&sim->K, e, 2, &Ke[0][0]);
+            add_block(&sim->vel.K, e, 2, &Ke[0][0]);
         }
     }
     for (int i = 0; i < 2 * m->nn; i++)
@@ -247,7 +247,7 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
                          const double *rho_old, double *b)
 {
     const ff_mesh *m = &sim->mesh;
-    ff_csc_zero(&sim->D);
+    ff_csc_zero(&sim->dens.D);
     memset(b, 0, sizeof *b * (size_t)m->nn);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
@@ -273,17 +273,17 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
                     iw[c] = Am / 12.0 *
                             (w[bb][c] + w[0][c] + w[1][c] + w[2][c]);
                 double cab = g[a][0] * iw[0] + g[a][1] * iw[1];
-                ff_csc_add(&sim->D, tn[a], tn[bb], An * mass - dt * cab);
+                ff_csc_add(&sim->dens.D, tn[a], tn[bb], An * mass - dt * cab);
             }
             b[tn[a]] += bo;
         }
     }
-    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, &sim->D, 1, 0);
+    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, &sim->dens.D, 1, 0);
 }
 
 /* The parts of the coupled step's Jacobian at fixed node positions
- * x^{n+1} (ff_coupled.c has the unknowns and the rest), into sim->J with
- * FF_ZB unknowns per node (v_x, v_y, rho first):
+ * x^{n+1} (ff_coupled.c has the unknowns and the rest), into
+ * sim->coupled.J with FF_ZB unknowns per node (v_x, v_y, rho first):
  *   d R_v / d v     viscous + friction tangent,
  *   d R_v / d rho_b g'(rho_b) int_T phi_b d_c phi_a + the friction's
  *                   density dependence (rho and, for self-propulsion, the
@@ -300,7 +300,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
     const ff_mesh *m = &sim->mesh;
     const double *x_old = m->x;
     const ff_friction *fr = &sim->friction;
-    ff_csc *J = &sim->J;
+    ff_csc *J = &sim->coupled.J;
     ff_csc_zero(J);
     ff_fpoint_prepare(sim, x_new, rho);
     const ff_quad_tri *q = ff_quad_tri_rule(4);

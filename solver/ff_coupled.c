@@ -104,13 +104,13 @@ int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
 {
     const ff_mesh *m = &sim->mesh;
     int nn = m->nn;
-    double *R = sim->R, *Rr = sim->rays.R_rho, *b = sim->b_rho;
-    ff_edge_load_at(sim, x, YcLy[0], YcLy[1], sim->load);
-    for (int i = 0; i < nn; i++) sim->g_node[i] = ff_eos_g(&sim->eos, rho[i]);
-    FF_TRY(ff_assemble_velocity(sim, x, rho, dt, v, sim->g_node, sim->load, R,
+    double *R = sim->vel.R, *Rr = sim->coupled.R_rho, *b = sim->dens.b;
+    ff_edge_load_at(sim, x, YcLy[0], YcLy[1], sim->vel.load);
+    for (int i = 0; i < nn; i++) sim->vel.g[i] = ff_eos_g(&sim->eos, rho[i]);
+    FF_TRY(ff_assemble_velocity(sim, x, rho, dt, v, sim->vel.g, sim->vel.load, R,
                                 0, err));
     ff_assemble_density(sim, dt, m->x, x, v, u, sim->rho, b);
-    ff_csc_mult(&sim->D, rho, Rr);
+    ff_csc_mult(&sim->dens.D, rho, Rr);
     for (int i = 0; i < nn; i++) {
         F[3 * i] = R[2 * i];
         F[3 * i + 1] = R[2 * i + 1];
@@ -149,12 +149,12 @@ static void motion_rows(ff_sim *sim, double dt, const double *z,
 {
     const ff_mesh *m = &sim->mesh, *r = &sim->ref;
     int nn = m->nn, nb = m->nb;
-    const double *sig = z + FF_ZB * nn, *d = sim->rays.ray;
+    const double *sig = z + FF_ZB * nn, *d = sim->coupled.ray;
     for (int i = 0; i < nn; i++) F[FF_ZB * i + 3] = F[FF_ZB * i + 4] = 0.0;
     /* (L y)_i on interior rows: int grad phi_i . grad y on the reference */
     for (int t = 0; t < r->nt; t++) {
         const int *tn = r->tri + 3 * t;
-        const double *kl = sim->rays.klap + 9 * t;
+        const double *kl = sim->coupled.klap + 9 * t;
         for (int a = 0; a < 3; a++)
             for (int b = 0; b < 3; b++) {
                 F[FF_ZB * tn[a] + 3] += kl[3 * a + b] * z[FF_ZB * tn[b] + 3];
@@ -172,8 +172,8 @@ static void motion_rows(ff_sim *sim, double dt, const double *z,
     polygon_centroid(m, x_new, C);
     extent_nodes(m, x_new, &kmin, &kmax);
     double *Fg = F + FF_ZB * nn;
-    Fg[0] = C[0] - sim->rays.c[0] - sig[0];
-    Fg[1] = C[1] - sim->rays.c[1] - sig[1];
+    Fg[0] = C[0] - sim->coupled.c[0] - sig[0];
+    Fg[1] = C[1] - sim->coupled.c[1] - sig[1];
     Fg[2] = sig[2] - C[1];
     Fg[3] = sig[3] - ff_edge_extent(&sim->edge, x_new[2 * m->bnd[kmin] + 1],
                                     x_new[2 * m->bnd[kmax] + 1], sig[2]);
@@ -184,7 +184,7 @@ int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
 {
     const ff_mesh *m = &sim->mesh;
     int nn = m->nn;
-    double *v = sim->v_step, *rho = sim->rho_new, *F3 = sim->rays.Fp;
+    double *v = sim->v_step, *rho = sim->rho_new, *F3 = sim->coupled.Fp;
     for (int i = 0; i < nn; i++) {
         v[2 * i] = z[FF_ZB * i];
         v[2 * i + 1] = z[FF_ZB * i + 1];
@@ -204,12 +204,13 @@ int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
 
 /* ---- pattern ------------------------------------------------------------ */
 
-int ff_coupled_pattern(ff_sim *sim, ff_err *err)
+/* Pattern of sim->coupled.J (once per mesh, after the rings). */
+static int pattern(ff_sim *sim, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
-    const ff_rays *ry = &sim->rays;
+    const ff_coupled *co = &sim->coupled;
     int nn = m->nn, nb = m->nb, n = FF_ZB * nn + 4, G = FF_ZB * nn;
-    long np = (long)m->nt * 9 * FF_ZB * FF_ZB + (long)ry->ring_ptr[nn] * 9 +
+    long np = (long)m->nt * 9 * FF_ZB * FF_ZB + (long)co->ring_ptr[nn] * 9 +
               40L * nb + 12L * nn + 16L * sim->cip.ne;
     int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
     if (!row || !col) {
@@ -234,11 +235,11 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
             for (int b = 0; b < 4; b++)
                 PUT(FF_ZB * sim->cip.node[4 * e + a] + 2, FF_ZB * sim->cip.node[4 * e + b] + 2);
     for (int j = 0; j < nn; j++)
-        for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++)
+        for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1]; p++)
             for (int c = 0; c < 3; c++) {
-                PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 3);
-                PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 4);
-                if (wide) PUT(FF_ZB * ry->ring[p] + c, FF_ZB * j + 2);
+                PUT(FF_ZB * co->ring[p] + c, FF_ZB * j + 3);
+                PUT(FF_ZB * co->ring[p] + c, FF_ZB * j + 4);
+                if (wide) PUT(FF_ZB * co->ring[p] + c, FF_ZB * j + 2);
             }
     for (int k = 0; k < nb; k++) {
         int i = m->bnd[k];
@@ -268,7 +269,7 @@ int ff_coupled_pattern(ff_sim *sim, ff_err *err)
     PUT(G + 3, G + 2);                          /* sigma_y and Yc      */
     PUT(G + 3, G + 3);
 #undef PUT
-    int rc = ff_csc_pairs(&sim->J, n, q, row, col, err);
+    int rc = ff_csc_pairs(&sim->coupled.J, n, q, row, col, err);
     free(row);
     free(col);
     return rc;
@@ -294,33 +295,33 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
                          const double *F3, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
-    const ff_rays *ry = &sim->rays;
-    ff_csc *J = &sim->J;
+    ff_coupled *co = &sim->coupled;
+    ff_csc *J = &co->J;
     int nn = m->nn, nb = m->nb, G = FF_ZB * nn;
-    double eps = 1e-8 * sim->R_star, *Fq = sim->rays.Fz3;
+    double eps = 1e-8 * sim->R_star, *Fq = co->Fz3;
     const double *YcLy = z + G + 2;
-    for (int col = 0; col < ry->n_color; col++)
+    for (int col = 0; col < co->n_color; col++)
         for (int c = 0; c < 2; c++) {
-            memcpy(sim->rays.xp, sim->x_new, 2 * (size_t)nn * sizeof(double));
-            memcpy(sim->rays.up, sim->u, 2 * (size_t)nn * sizeof(double));
+            memcpy(co->xp, sim->x_new, 2 * (size_t)nn * sizeof(double));
+            memcpy(co->up, sim->u, 2 * (size_t)nn * sizeof(double));
             for (int j = 0; j < nn; j++)
-                if (ry->color[j] == col) {
+                if (co->color[j] == col) {
                     /* the step as represented (coordinates far from the
                      * origin round it), kept for the quotient */
                     double xj = sim->x_new[2 * j + c];
-                    sim->rays.xp[2 * j + c] = xj + eps;
-                    sim->rays.hx[j] = sim->rays.xp[2 * j + c] - xj;
-                    sim->rays.up[2 * j + c] += sim->rays.hx[j] / dt;
+                    co->xp[2 * j + c] = xj + eps;
+                    co->hx[j] = co->xp[2 * j + c] - xj;
+                    co->up[2 * j + c] += co->hx[j] / dt;
                 }
-            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->rays.xp,
-                                     sim->rays.up, YcLy, Fq, err));
+            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, co->xp,
+                                     co->up, YcLy, Fq, err));
             for (int j = 0; j < nn; j++) {
-                if (ry->color[j] != col) continue;
-                for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++) {
-                    int i = ry->ring[p];
+                if (co->color[j] != col) continue;
+                for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1]; p++) {
+                    int i = co->ring[p];
                     for (int e = 0; e < 3; e++)
                         set(J, FF_ZB * i + e, FF_ZB * j + 3 + c,
-                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->rays.hx[j]);
+                            (Fq[3 * i + e] - F3[3 * i + e]) / co->hx[j]);
                 }
             }
         }
@@ -329,29 +330,29 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
      * element stencil ff_assemble_coupled differentiates; the whole
      * column (pressure, friction and density rows) by differences */
     if (sim->friction.uses_gradient && sim->friction.recover)
-        for (int col = 0; col < ry->n_color; col++) {
-            memcpy(sim->rays.rho_p, sim->rho_new, (size_t)nn * sizeof(double));
+        for (int col = 0; col < co->n_color; col++) {
+            memcpy(co->rho_p, sim->rho_new, (size_t)nn * sizeof(double));
             for (int j = 0; j < nn; j++)
-                if (ry->color[j] == col) {
+                if (co->color[j] == col) {
                     double rj = sim->rho_new[j];
-                    sim->rays.rho_p[j] = rj + 1e-7 * rj;
-                    sim->rays.hx[j] = sim->rays.rho_p[j] - rj;
+                    co->rho_p[j] = rj + 1e-7 * rj;
+                    co->hx[j] = co->rho_p[j] - rj;
                 }
-            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rays.rho_p, sim->x_new,
+            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, co->rho_p, sim->x_new,
                                      sim->u, YcLy, Fq, err));
             for (int j = 0; j < nn; j++) {
-                if (ry->color[j] != col) continue;
-                for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++) {
-                    int i = ry->ring[p];
+                if (co->color[j] != col) continue;
+                for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1]; p++) {
+                    int i = co->ring[p];
                     for (int e = 0; e < 3; e++)
                         set(J, FF_ZB * i + e, FF_ZB * j + 2,
-                            (Fq[3 * i + e] - F3[3 * i + e]) / sim->rays.hx[j]);
+                            (Fq[3 * i + e] - F3[3 * i + e]) / co->hx[j]);
                 }
             }
         }
     /* Yc and Ly: only the edge load responds (linear in Yc; central) */
     for (int c = 0; c < 2; c++) {
-        double *Fc[2] = {sim->rays.Fd, sim->rays.Fz3}, h = 1e-6 * fmax(1.0, fabs(YcLy[c]));
+        double *Fc[2] = {co->Fd, co->Fz3}, h = 1e-6 * fmax(1.0, fabs(YcLy[c]));
         for (int sgn = 0; sgn < 2; sgn++) {
             double p[2] = {YcLy[0], YcLy[1]};
             p[c] += sgn ? -h : h;
@@ -393,12 +394,12 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
                             const double *x_new)
 {
     const ff_mesh *m = &sim->mesh, *r = &sim->ref;
-    ff_csc *J = &sim->J;
+    ff_csc *J = &sim->coupled.J;
     int nn = m->nn, nb = m->nb, G = FF_ZB * nn;
-    const double *d = sim->rays.ray;
+    const double *d = sim->coupled.ray;
     for (int t = 0; t < r->nt; t++) {
         const int *tn = r->tri + 3 * t;
-        const double *kl = sim->rays.klap + 9 * t;
+        const double *kl = sim->coupled.klap + 9 * t;
         for (int a = 0; a < 3; a++) {
             if (r->bpos[tn[a]] >= 0) continue;
             for (int b = 0; b < 3; b++) {
@@ -426,7 +427,7 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
     }
     /* origin and Yc rows: the polygon centroid's derivative, central
      * differences; Ly row: its extreme nodes */
-    double *x = sim->rays.xp, Cp[2], Cm[2];
+    double *x = sim->coupled.xp, Cp[2], Cm[2];
     memcpy(x, x_new, 2 * (size_t)nn * sizeof *x);
     for (int k = 0; k < nb; k++) {
         int i = m->bnd[k];
@@ -468,8 +469,8 @@ int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err)
 {
     FF_TRY(ff_assemble_coupled(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
                                sim->u, err));
-    /* the field residual at z (ff_coupled_residual left it in sim->rays.Fp) */
-    FF_TRY(field_columns(sim, dt, z, sim->rays.Fp, err));
+    /* the field residual at z (ff_coupled_residual left it in sim->coupled.Fp) */
+    FF_TRY(field_columns(sim, dt, z, sim->coupled.Fp, err));
     motion_jacobian(sim, dt, z, sim->x_new);
     return FF_OK;
 }
@@ -479,28 +480,29 @@ int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err)
 int ff_coupled_init(ff_sim *sim, ff_err *err)
 {
     const ff_mesh *m = &sim->ref;
-    ff_rays *ry = &sim->rays;
+    ff_coupled *co = &sim->coupled;
     int nb = m->nb, nn = m->nn;
+    memset(co, 0, sizeof *co);
     int wide = sim->friction.uses_gradient && sim->friction.recover;
-    ry->ray = malloc(sizeof *ry->ray * 2 * (size_t)nb);
-    ry->color = malloc(sizeof *ry->color * (size_t)nn);
-    ry->klap = malloc(sizeof *ry->klap * 9 * (size_t)m->nt);
-    ry->Fp = calloc(3 * (size_t)nn, sizeof(double));
-    ry->Fz3 = calloc(3 * (size_t)nn, sizeof(double));
-    ry->Fd = calloc(3 * (size_t)nn, sizeof(double));
-    ry->xp = calloc(2 * (size_t)nn, sizeof(double));
-    ry->up = calloc(2 * (size_t)nn, sizeof(double));
-    ry->hx = calloc((size_t)nn, sizeof(double));
-    ry->rho_p = calloc((size_t)nn, sizeof(double));
-    ry->R_rho = calloc((size_t)nn, sizeof(double));
-    if (!ry->ray || !ry->color || !ry->klap || !ry->Fp || !ry->Fz3 ||
-        !ry->Fd || !ry->xp || !ry->up || !ry->hx || !ry->rho_p || !ry->R_rho)
+    co->ray = malloc(sizeof *co->ray * 2 * (size_t)nb);
+    co->color = malloc(sizeof *co->color * (size_t)nn);
+    co->klap = malloc(sizeof *co->klap * 9 * (size_t)m->nt);
+    co->Fp = calloc(3 * (size_t)nn, sizeof(double));
+    co->Fz3 = calloc(3 * (size_t)nn, sizeof(double));
+    co->Fd = calloc(3 * (size_t)nn, sizeof(double));
+    co->xp = calloc(2 * (size_t)nn, sizeof(double));
+    co->up = calloc(2 * (size_t)nn, sizeof(double));
+    co->hx = calloc((size_t)nn, sizeof(double));
+    co->rho_p = calloc((size_t)nn, sizeof(double));
+    co->R_rho = calloc((size_t)nn, sizeof(double));
+    if (!co->ray || !co->color || !co->klap || !co->Fp || !co->Fz3 ||
+        !co->Fd || !co->xp || !co->up || !co->hx || !co->rho_p || !co->R_rho)
         return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
-    polygon_centroid(m, m->x, ry->c);
+    polygon_centroid(m, m->x, co->c);
     /* P1 stiffness on the reference mesh (exact: constant gradients) */
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
-        double g[3][2], *kl = ry->klap + 9 * t;
+        double g[3][2], *kl = co->klap + 9 * t;
         double A = ff_p1_gradients(m->x + 2 * tn[0], m->x + 2 * tn[1],
                                    m->x + 2 * tn[2], g);
         for (int a = 0; a < 3; a++)
@@ -510,9 +512,9 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
     }
     for (int k = 0; k < nb; k++) {
         const double *x = m->x + 2 * m->bnd[k];
-        double e[2] = {x[0] - ry->c[0], x[1] - ry->c[1]}, L = hypot(e[0], e[1]);
-        ry->ray[2 * k] = e[0] / L;
-        ry->ray[2 * k + 1] = e[1] / L;
+        double e[2] = {x[0] - co->c[0], x[1] - co->c[1]}, L = hypot(e[0], e[1]);
+        co->ray[2 * k] = e[0] / L;
+        co->ray[2 * k + 1] = e[1] / L;
     }
     /* node graph (sorted adjacency with self) */
     ff_csc A;
@@ -520,10 +522,10 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
     /* ring(j): the rows a move of node j reaches: its neighbours (one ring
      * more for the recovered gradient) */
     int *mark = calloc((size_t)nn, sizeof *mark), *list = malloc(sizeof *list * (size_t)nn);
-    ry->ring_ptr = calloc((size_t)nn + 1, sizeof *ry->ring_ptr);
+    co->ring_ptr = calloc((size_t)nn + 1, sizeof *co->ring_ptr);
     long cap = (long)A.p[nn] * (wide ? 8 : 1) + nn, used = 0;
-    ry->ring = malloc(sizeof *ry->ring * (size_t)cap);
-    if (!mark || !list || !ry->ring_ptr || !ry->ring) {
+    co->ring = malloc(sizeof *co->ring * (size_t)cap);
+    if (!mark || !list || !co->ring_ptr || !co->ring) {
         free(mark); free(list); ff_csc_free(&A);
         return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
     }
@@ -540,54 +542,63 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
         }
         if (used + cnt > cap) {
             cap = 2 * (used + cnt);
-            int *g = realloc(ry->ring, sizeof *g * (size_t)cap);
+            int *g = realloc(co->ring, sizeof *g * (size_t)cap);
             if (!g) { free(mark); free(list); ff_csc_free(&A);
                       return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory"); }
-            ry->ring = g;
+            co->ring = g;
         }
-        memcpy(ry->ring + used, list, sizeof *list * (size_t)cnt);
+        memcpy(co->ring + used, list, sizeof *list * (size_t)cnt);
         used += cnt;
-        ry->ring_ptr[j + 1] = (int)used;
+        co->ring_ptr[j + 1] = (int)used;
     }
     /* greedy colouring: j and j' clash when their rings share a node */
     int maxc = 256;
     unsigned char *owner = calloc((size_t)nn * (size_t)maxc, 1);
     if (!owner) { free(mark); free(list); ff_csc_free(&A);
                   return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory"); }
-    ry->n_color = 0;
+    co->n_color = 0;
     int rc = FF_OK;
     for (int j = 0; j < nn && !rc; j++) {
         int col = 0;
         for (; col < maxc; col++) {
             int clash = 0;
-            for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1] && !clash; p++)
-                clash = owner[(size_t)ry->ring[p] * maxc + col];
+            for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1] && !clash; p++)
+                clash = owner[(size_t)co->ring[p] * maxc + col];
             if (!clash) break;
         }
         if (col == maxc) {
             rc = ff_err_set(err, FF_ENUM, "ff_coupled_init: more than %d colours", maxc);
             break;
         }
-        ry->color[j] = col;
-        if (col + 1 > ry->n_color) ry->n_color = col + 1;
-        for (int p = ry->ring_ptr[j]; p < ry->ring_ptr[j + 1]; p++)
-            owner[(size_t)ry->ring[p] * maxc + col] = 1;
+        co->color[j] = col;
+        if (col + 1 > co->n_color) co->n_color = col + 1;
+        for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1]; p++)
+            owner[(size_t)co->ring[p] * maxc + col] = 1;
     }
     free(owner); free(mark); free(list);
     ff_csc_free(&A);
-    return rc;
+    if (rc || sim->scene->solver != FF_SOLVER_COUPLED) return rc;
+    FF_TRY(pattern(sim, err));
+    FF_TRY(ff_lu_analyze(&co->lu, &co->J, err));
+    /* no iterative refinement of the Newton solves: the outer iteration
+     * corrects them (UMFPACK's default 2 steps took 3/4 of the solve
+     * time, measured on the Fig. 2(a) mesh) */
+    ff_lu_refinement(&co->lu, 0);
+    return FF_OK;
 }
 
 void ff_coupled_recentre(ff_sim *sim)
 {
-    polygon_centroid(&sim->mesh, sim->mesh.x, sim->rays.c);
+    polygon_centroid(&sim->mesh, sim->mesh.x, sim->coupled.c);
 }
 
-void ff_coupled_free(ff_rays *ry)
+void ff_coupled_free(ff_coupled *co)
 {
-    free(ry->ray); free(ry->ring_ptr); free(ry->ring); free(ry->color);
-    free(ry->klap);
-    free(ry->Fp); free(ry->Fz3); free(ry->Fd); free(ry->xp); free(ry->up);
-    free(ry->hx); free(ry->rho_p); free(ry->R_rho);
-    memset(ry, 0, sizeof *ry);
+    ff_lu_free(&co->lu);
+    ff_csc_free(&co->J);
+    free(co->ray); free(co->ring_ptr); free(co->ring); free(co->color);
+    free(co->klap);
+    free(co->Fp); free(co->Fz3); free(co->Fd); free(co->xp); free(co->up);
+    free(co->hx); free(co->rho_p); free(co->R_rho);
+    memset(co, 0, sizeof *co);
 }

@@ -118,9 +118,10 @@ void ff_diag_compute(ff_sim *sim, const double *rho_old, double dt)
                               fabs(sim->rho[i] - rho_old[i]) / (dt * rmean));
     }
     d->res_shape = 0;
-    ff_geom_vertex_normals(m, m->x, sim->nrm);
     for (int k = 0; k < m->nb; k++) {
-        const double *vi = sim->v + 2 * m->bnd[k], *n = sim->nrm + 2 * k;
+        const double *vi = sim->v + 2 * m->bnd[k];
+        double n[2];
+        ff_geom_vertex_normal(m, m->x, k, n);
         d->res_shape = fmax(d->res_shape,
                             fabs(n[0] * vi[0] + n[1] * (vi[1] - d->V)));
     }

@@ -109,16 +109,20 @@ void ff_geom_edge_lengths(const ff_mesh *m, const double *x, double *hmean,
 }
 
 /* n_k = (d_y, -d_x) / |d|, d = x(bnd[k+1]) - x(bnd[k-1]). */
+void ff_geom_vertex_normal(const ff_mesh *m, const double *x, int k,
+                           double n[2])
+{
+    const double *xp = x + 2 * m->bnd[(k + m->nb - 1) % m->nb];
+    const double *xn = x + 2 * m->bnd[(k + 1) % m->nb];
+    double d[2] = {xn[0] - xp[0], xn[1] - xp[1]};
+    double L = hypot(d[0], d[1]);
+    n[0] = d[1] / L;
+    n[1] = -d[0] / L;
+}
+
 void ff_geom_vertex_normals(const ff_mesh *m, const double *x, double *nrm)
 {
-    for (int k = 0; k < m->nb; k++) {
-        const double *xp = x + 2 * m->bnd[(k + m->nb - 1) % m->nb];
-        const double *xn = x + 2 * m->bnd[(k + 1) % m->nb];
-        double d[2] = {xn[0] - xp[0], xn[1] - xp[1]};
-        double L = hypot(d[0], d[1]);
-        nrm[2 * k] = d[1] / L;
-        nrm[2 * k + 1] = -d[0] / L;
-    }
+    for (int k = 0; k < m->nb; k++) ff_geom_vertex_normal(m, x, k, nrm + 2 * k);
 }
 
 /* G_i = sum_{T ni i} |T| sum_a rho_a g_a|_T / sum_{T ni i} |T|. */

@@ -35,8 +35,11 @@ void ff_geom_edge_distance(const ff_mesh *m, const double *x, double *d);
 void ff_geom_edge_lengths(const ff_mesh *m, const double *x, double *hmean,
                           double *hmax);
 
-/* Outward unit vertex normals of the edge loop (2 nb): at edge node k the
- * chord from node k-1 to node k+1 turned by -90 degrees, normalised. */
+/* Outward unit vertex normal n of the edge loop at edge node k: the chord
+ * from node k-1 to node k+1 turned by -90 degrees, normalised; and all nb
+ * of them (2 nb). */
+void ff_geom_vertex_normal(const ff_mesh *m, const double *x, int k,
+                           double n[2]);
 void ff_geom_vertex_normals(const ff_mesh *m, const double *x, double *nrm);
 
 /* Recovered nodal gradient of the P1 field rho (nn values) on positions x:

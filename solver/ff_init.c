@@ -88,52 +88,28 @@ static int sim_build(ff_sim *sim, const ff_scene *s, const ff_state *st,
     FF_TRY(ff_gmsh_disk(&spec, &sim->mesh, err));
     FF_TRY(ff_mesh_copy(&sim->mesh, &sim->ref, err));
 
-    size_t nn = (size_t)sim->mesh.nn, nb = (size_t)sim->mesh.nb;
+    size_t nn = (size_t)sim->mesh.nn;
     sim->v = calloc(2 * nn, sizeof(double));
     sim->rho = malloc(nn * sizeof(double));
     size_t nz = FF_ZB * nn + 4;
     sim->v_step = calloc(2 * nn, sizeof(double));
-    sim->R = calloc(2 * nn, sizeof(double));
-    sim->g_node = calloc(nn, sizeof(double));
-    sim->b_rho = calloc(nn, sizeof(double));
-    sim->load = calloc(2 * nn, sizeof(double));
     sim->u = calloc(2 * nn, sizeof(double));
-    sim->nrm = calloc(2 * nb, sizeof(double));
-    sim->x_old = calloc(2 * nn, sizeof(double));
     sim->rho_old = calloc(nn, sizeof(double));
     sim->x_new = calloc(2 * nn, sizeof(double));
     sim->rho_new = calloc(nn, sizeof(double));
-    sim->dist = calloc(nn, sizeof(double));
-    sim->grho = calloc(3 * nn, sizeof(double));
-    if (!sim->v || !sim->rho ||
-        !sim->load || !sim->u || !sim->nrm || !sim->x_old ||
-        !sim->rho_old || !sim->x_new || !sim->rho_new ||
-        !sim->R || !sim->g_node || !sim->b_rho ||
-        !sim->v_step || !sim->dist || !sim->grho)
+    if (!sim->v || !sim->rho || !sim->u || !sim->rho_old || !sim->x_new ||
+        !sim->rho_new || !sim->v_step)
         return ff_err_set(err, FF_ENOMEM, "ff_sim_init: out of memory");
     double rho0 = rest ? sim->rho_star : 1.0;
     for (size_t i = 0; i < nn; i++) sim->rho[i] = rho0;
 
-    FF_TRY(ff_csc_mesh(&sim->K, &sim->mesh, 2, 1, err));
-    FF_TRY(ff_chol_init(&sim->chol, err));
-    FF_TRY(ff_chol_analyze(&sim->chol, &sim->K, err));
-    if (s->cip > 0) {
-        FF_TRY(ff_cip_init(&sim->cip, &sim->mesh, err));
-        FF_TRY(ff_cip_pattern(&sim->cip, &sim->mesh, &sim->D, err));
-    } else {
-        FF_TRY(ff_csc_mesh(&sim->D, &sim->mesh, 1, 0, err));
-    }
-    FF_TRY(ff_lu_analyze(&sim->lu, &sim->D, err));
+    FF_TRY(ff_fpoint_init(&sim->fp, sim->mesh.nn, err));
+    FF_TRY(ff_velocity_init(&sim->vel, &sim->mesh, err));
+    if (s->cip > 0) FF_TRY(ff_cip_init(&sim->cip, &sim->mesh, err));
+    FF_TRY(ff_density_init(&sim->dens, &sim->mesh, s->cip > 0 ? &sim->cip : NULL,
+                           err));
     if (s->solver == FF_SOLVER_SPD) FF_TRY(ff_motion_init(&sim->motion, &sim->ref, err));
     FF_TRY(ff_coupled_init(sim, err));
-    if (s->solver == FF_SOLVER_COUPLED) {
-        FF_TRY(ff_coupled_pattern(sim, err));
-        FF_TRY(ff_lu_analyze(&sim->lu_J, &sim->J, err));
-        /* no iterative refinement of the Newton solves: the outer
-         * iteration corrects them (UMFPACK's default 2 steps took 3/4 of
-         * the solve time, measured on the Fig. 2(a) mesh) */
-        ff_lu_refinement(&sim->lu_J, 0);
-    }
     FF_TRY(ff_iter_init(&sim->it, nz, s->anderson, err));
     ff_diag_compute(sim, sim->rho, 0.0);
     return FF_OK;
@@ -178,20 +154,15 @@ void ff_sim_free(ff_sim *sim)
 {
     ff_mesh_free(&sim->mesh);
     ff_mesh_free(&sim->ref);
-    free(sim->v); free(sim->rho); free(sim->load); free(sim->u); free(sim->nrm);
-    free(sim->x_old); free(sim->rho_old);
-    free(sim->x_new); free(sim->rho_new); free(sim->dist); free(sim->grho);
-    free(sim->R); free(sim->g_node); free(sim->b_rho);
-    free(sim->v_step);
-    ff_coupled_free(&sim->rays);
+    free(sim->v); free(sim->rho);
+    free(sim->v_step); free(sim->u); free(sim->x_new); free(sim->rho_new);
+    free(sim->rho_old);
+    ff_fpoint_free(&sim->fp);
+    ff_velocity_free(&sim->vel);
+    ff_density_free(&sim->dens);
     ff_cip_free(&sim->cip);
-    ff_csc_free(&sim->K);
-    ff_csc_free(&sim->D);
     ff_motion_free(&sim->motion);
-    ff_csc_free(&sim->J);
-    ff_lu_free(&sim->lu_J);
-    ff_chol_free(&sim->chol);
-    ff_lu_free(&sim->lu);
+    ff_coupled_free(&sim->coupled);
     ff_iter_free(&sim->it);
     memset(sim, 0, sizeof *sim);
 }

@@ -54,7 +54,8 @@ int ff_motion_init(ff_motion *mo, const ff_mesh *m, ff_err *err)
     mo->work = calloc(3 * (size_t)m->nn, sizeof(double));
     mo->tau = calloc((size_t)m->nb, sizeof(double));
     mo->db = calloc(2 * (size_t)m->nb, sizeof(double));
-    if (!mo->work || !mo->tau || !mo->db)
+    mo->nrm = calloc(2 * (size_t)m->nb, sizeof(double));
+    if (!mo->work || !mo->tau || !mo->db || !mo->nrm)
         return ff_err_set(err, FF_ENOMEM, "ff_motion_init: out of memory");
     FF_TRY(ff_csc_mesh(&mo->lap, m, 1, 1, err));
     for (int t = 0; t < m->nt; t++) {
@@ -82,6 +83,7 @@ void ff_motion_free(ff_motion *mo)
     free(mo->work);
     free(mo->tau);
     free(mo->db);
+    free(mo->nrm);
     memset(mo, 0, sizeof *mo);
 }
 
@@ -123,11 +125,11 @@ int ff_motion_velocity(ff_sim *sim, double dt, const double *v, double *u,
     const ff_mesh *m = &sim->mesh;
     ff_motion *mo = &sim->motion;
     double Vf = sim->Vf, *db = mo->db;
-    ff_geom_vertex_normals(m, m->x, sim->nrm);
+    ff_geom_vertex_normals(m, m->x, mo->nrm);
     redistribution(m, sim->scene->redist, dt, mo->tau);
     for (int k = 0; k < m->nb; k++) {
         int i = m->bnd[k];
-        const double *n = sim->nrm + 2 * k;
+        const double *n = mo->nrm + 2 * k;
         double t[2] = {-n[1], n[0]};
         double vn = n[0] * v[2 * i] + n[1] * (v[2 * i + 1] - Vf);
         db[2 * k] = vn * n[0] + mo->tau[k] * t[0];

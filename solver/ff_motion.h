@@ -15,6 +15,7 @@ typedef struct {
     double *work;    /* 3 nn: Dirichlet data, right-hand side, solution  */
     double *tau;     /* nb tangential redistribution speeds              */
     double *db;      /* 2 nb edge displacement rates                     */
+    double *nrm;     /* 2 nb vertex normals of the old edge              */
 } ff_motion;
 
 /* Assemble and factorise the Laplacian of the reference mesh ref. */

@@ -62,7 +62,7 @@ int ff_newton_velocity(ff_sim *sim, const double *x, const double *rho,
 {
     const ff_scene *s = sim->scene;
     size_t n = 2 * (size_t)sim->mesh.nn;
-    double *R = sim->R, *vt = sim->it.gz, *d = sim->it.dz;
+    double *R = sim->vel.R, *vt = sim->it.gz, *d = sim->it.dz;
     memset(rep, 0, sizeof *rep);
     /* the energy's friction potential reads the density from rho_new */
     if (rho != sim->rho_new) memcpy(sim->rho_new, rho, n / 2 * sizeof *rho);
@@ -72,8 +72,8 @@ int ff_newton_velocity(ff_sim *sim, const double *x, const double *rho,
     double Pi = ff_newton_energy(sim, x, g, load, v);
     for (int it = 0; it < s->iter_max; it++) {
         FF_TRY(ff_assemble_velocity(sim, x, rho, 0.0, v, g, load, R, 1, err));
-        FF_TRY(ff_chol_factor(&sim->chol, &sim->K, err));
-        FF_TRY(ff_chol_solve(&sim->chol, R, d, err));
+        FF_TRY(ff_chol_factor(&sim->vel.chol, &sim->vel.K, err));
+        FF_TRY(ff_chol_solve(&sim->vel.chol, R, d, err));
         double r2 = 0, slope = 0, nv = 0, nd = 0;
         for (size_t i = 0; i < n; i++) {
             r2 += R[i] * R[i];

@@ -19,7 +19,7 @@ int ff_rest_radius(const ff_scene *s, double *R_star, ff_err *err);
 
 /* Velocity step on node positions x with density rho (ff_assemble.c):
  * residual R(v) (2 nn) for nodal pressure g_new and edge load load_new,
- * and, if with_matrix, the iteration matrix into sim->K. */
+ * and, if with_matrix, the iteration matrix into sim->vel.K. */
 int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
                          double dt, const double *v, const double *g_new,
                          const double *load_new, double *R, int with_matrix,
@@ -27,10 +27,11 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
 
 /* The coupled step (ff_coupled.c; layout of z and the rows there):
  * residual F (FF_ZB nn + 4) at z, leaving x_new, u, the field rows (in
- * sim->Fp), the nodal pressure and the edge load of z in sim. */
+ * sim->coupled.Fp), the nodal pressure and the edge load of z in sim->vel. */
 int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
                         ff_err *err);
-/* The whole Jacobian at the z of the last ff_coupled_residual into sim->J. */
+/* The whole Jacobian at the z of the last ff_coupled_residual into
+ * sim->coupled.J. */
 int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err);
 /* Positions x_new = x + sigma + y and mesh velocity u of z; FF_ENUM if a
  * triangle inverts. */
@@ -41,12 +42,13 @@ int ff_coupled_place(ff_sim *sim, double dt, const double *z, double *x_new,
 int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
                       const double *rho, const double *x, const double *u,
                       const double YcLy[2], double *F, ff_err *err);
-/* Pattern of sim->J; rays, rings and colours (once per mesh). */
-int ff_coupled_pattern(ff_sim *sim, ff_err *err);
+/* The coupled step's workspace sim->coupled (once per mesh): rays, rings
+ * and colours on the reference mesh, and for time.solver = coupled the
+ * pattern of J and its LU set-up (ff_coupled_free in ff_coupled.h). */
 int ff_coupled_init(ff_sim *sim, ff_err *err);
-void ff_coupled_free(ff_rays *ry);
 
-/* Fixed-geometry part of the coupled Jacobian into sim->J (ff_assemble.c). */
+/* Fixed-geometry part of the coupled Jacobian into sim->coupled.J
+ * (ff_assemble.c). */
 int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err);
@@ -59,8 +61,7 @@ void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
                      double *load);
 
 /* Density matrix M(x_new) - dt C(x_flux, v - u) (x_flux: ff_flux_point)
- * into sim->D and right-hand
- * side M(x_old) rho_old into b. */
+ * into sim->dens.D and right-hand side M(x_old) rho_old into b. */
 void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
                          const double *x_new, const double *v, const double *u,
                          const double *rho_old, double *b);

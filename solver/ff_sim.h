@@ -1,22 +1,28 @@
 /* ff_sim: one simulation -- the model built from a scene, the moving mesh
- * and its fields, and the workspaces of the modules that advance it, each
- * owned by its module (init/free there): the coupled step's rays, colours
- * and scratch (ff_coupled.c), the SPD step's mesh motion (ff_motion.h), the
- * density stabilisation's edges (ff_cip.h), the step's iteration state
- * (ff_step.c).  What programs use is declared here; what the modules share
- * with each other (assemblies, the coupled equations, friction point data)
- * in ff_parts.h. */
+ * and its fields, the step's iterate, and the workspaces of the modules
+ * that advance it, each owned by its module (init/free there): the
+ * velocity problem's matrix and vectors (ff_velocity.h), the density
+ * step's (ff_density.h), the coupled step's rays, Jacobian and scratch
+ * (ff_coupled.h), the SPD step's mesh motion (ff_motion.h), the density
+ * stabilisation's edges (ff_cip.h), the friction point data at the nodes
+ * (ff_fpoint.h), the step's iteration state (ff_step.c).  ff_init.c
+ * composes them.  What programs use is declared here; what the modules
+ * share with each other (assemblies, the coupled equations, friction
+ * point data) in ff_parts.h. */
 #ifndef FF_SIM_H
 #define FF_SIM_H
 
 #include "ff_err.h"
 #include "ff_mesh.h"
 #include "ff_model.h"
+#include "ff_accel.h"
 #include "ff_cip.h"
+#include "ff_coupled.h"
+#include "ff_density.h"
+#include "ff_fpoint.h"
 #include "ff_motion.h"
 #include "ff_scene.h"
-#include "ff_accel.h"
-#include "ff_sparse.h"
+#include "ff_velocity.h"
 
 /* Observables of the state after a step (ff_diag.c). */
 typedef struct {
@@ -48,32 +54,6 @@ typedef struct {
 typedef struct {
     double assemble, factor, solve, mesh, density, diag;
 } ff_timing;
-
-/* Unknowns per node of the coupled step (ff_coupled.c): v_x, v_y, rho,
- * and the node's displacement y_x, y_y. */
-#define FF_ZB 5
-
-/* The coupled step's mesh-motion data (ff_coupled.c): the edge nodes' rays
- * and the colouring of the nodes for the position columns. */
-typedef struct {
-    double *ray;     /* 2 nb unit direction d_k of edge node k's ray       */
-    double c[2];     /* the rays' common origin, on the area centroid      */
-    int *ring_ptr;   /* nn + 1: ring(j) = ring[ring_ptr[j] .. ring_ptr[j+1]) */
-    int *ring;       /* the nodes whose rows a move of node j changes      */
-    int *color;      /* nn: colour of node j; nodes of one colour have
-                        disjoint rings                                     */
-    int n_color;
-    double *klap;    /* 9 nt: element stiffness int grad phi_a . grad phi_b
-                        on the reference mesh, row a zeroed where node a is
-                        on the edge (the harmonic-extension rows)          */
-    /* scratch of the residual and Jacobian */
-    double *Fp, *Fz3, *Fd;   /* 3 nn each: field rows at the iterate, and
-                                perturbed (Jacobian)                        */
-    double *xp, *up;         /* 2 nn each: perturbed positions, mesh speed */
-    double *hx;              /* nn: difference steps as represented        */
-    double *rho_p;           /* nn: perturbed density (Jacobian)           */
-    double *R_rho;           /* nn: density residual                       */
-} ff_rays;
 
 /* The iteration state of a step (ff_step.c; sized for the coupled step,
  * FF_ZB nn + 4 each): iterate z, its image gz = z - dz, update dz,
@@ -107,28 +87,29 @@ typedef struct {
                                 physical time (geometric conservation), set
                                 by the steady driver from steady.flux_mesh */
 
-    /* workspace */
-    ff_csc K;                /* velocity Jacobian (upper, 2x2 blocks)      */
-    ff_chol chol;
-    ff_csc D;                /* density matrix (full)                      */
-    ff_lu lu;
-    ff_csc J;                /* coupled (v, rho) Jacobian, 3 dofs a node   */
-    ff_lu lu_J;
+    /* the modules' workspaces, each built and freed by its module */
+    ff_velocity vel;         /* velocity problem: K, chol, R, load, g
+                                (ff_velocity.h)                            */
+    ff_density dens;         /* density step: D, lu, b (ff_density.h)      */
+    ff_coupled coupled;      /* coupled step: rays, colouring, J, lu
+                                (ff_coupled.h)                             */
     ff_motion motion;        /* SPD step: the mesh motion (ff_motion.h)   */
-    ff_rays rays;            /* coupled step: rays and colouring           */
     ff_cip cip;              /* interior edges of the density stabilisation */
-    double *v_step;          /* 2 nn: the step's velocity                  */
-    double *R, *load;        /* 2 nn each: residual, edge load             */
-    double *g_node, *b_rho;  /* nn each: nodal pressure, density rhs       */
-    double *u;               /* 2 nn mesh velocity                         */
-    double *dist;            /* nn distance to the edge (friction laws with
-                                uses_distance), of the positions last
-                                passed to ff_fpoint_prepare                 */
-    double *grho;            /* 2 nn recovered density gradient (propelled)
-                                and nn of scratch, likewise                 */
-    double *nrm;             /* 2 nb vertex normals                        */
-    double *x_new, *rho_new; /* the step's iterate: positions, density     */
-    double *x_old, *rho_old; /* positions and density before the last step */
+    ff_fpoint_nodal fp;      /* friction point data at the nodes
+                                (ff_fpoint.h)                              */
+    /* The step's iterate in nodal form: the velocity, the positions and
+     * density that follow from it and the mesh velocity.  State of the
+     * step, not of one module: the coupled step fills it from z
+     * (ff_coupled_residual), the SPD step from its velocity (ff_step.c),
+     * and the assemblies, the Jacobian, the Newton minimisation
+     * (ff_newton.c reads rho_new) and ff_sim_step (which accepts it as
+     * the new state) all read it. */
+    double *v_step;          /* 2 nn velocity                              */
+    double *x_new, *rho_new; /* positions, density                         */
+    double *u;               /* 2 nn mesh velocity (x_new - x) / dt        */
+    double *rho_old;         /* density before the last step: what the
+                                observables' res_rho compare with
+                                (ff_sim_step; a restart sets the saved one) */
     ff_iter it;              /* the step's iteration (ff_step.c)           */
     ff_timing time;
     ff_diag diag;
@@ -140,6 +121,13 @@ typedef struct {
 static inline double ff_flux_point(const ff_sim *sim, double x_old, double x_new)
 {
     return (1 - sim->flux_theta) * x_old + sim->flux_theta * x_new;
+}
+
+/* Numeric factorisations so far of the step's matrices (the SPD step's
+ * and Newton's K, the coupled step's J). */
+static inline long ff_sim_factorizations(const ff_sim *sim)
+{
+    return sim->vel.chol.n_factor + sim->coupled.lu.n_factor;
 }
 
 /* Build the model, mesh the rest disk with gmsh, set the initial state.

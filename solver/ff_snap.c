@@ -15,11 +15,11 @@ void ff_snap_friction(ff_sim *sim, double *f, double *eta_t, double *v0)
 {
     ff_fpoint_prepare(sim, sim->mesh.x, sim->rho);
     if (sim->friction.uses_gradient && !sim->friction.recover)
-        ff_geom_recover_gradient(&sim->mesh, sim->mesh.x, sim->rho, sim->grho,
-                                 sim->grho + 2 * sim->mesh.nn);
+        ff_geom_recover_gradient(&sim->mesh, sim->mesh.x, sim->rho, sim->fp.grho,
+                                 sim->fp.wsum);
     for (int i = 0; i < sim->mesh.nn; i++) {
         ff_fpoint p = {sim->mesh.x[2 * i], sim->mesh.x[2 * i + 1], sim->rho[i],
-                       sim->dist[i], {sim->grho[2 * i], sim->grho[2 * i + 1]}};
+                       sim->fp.dist[i], {sim->fp.grho[2 * i], sim->fp.grho[2 * i + 1]}};
         double K[4];
         sim->friction.eval(&sim->friction, &p, sim->v + 2 * i, f + 2 * i, K);
         eta_t[i] = sim->friction.coef(&sim->friction, &p, sim->v + 2 * i);
@@ -82,8 +82,8 @@ static int write_all(ff_h5 *h, const char *group, ff_sim *sim, double *f,
     FF_TRY(ff_h5_attr_real(h, group, "rho_star", sim->rho_star, err));
     FF_TRY(ff_h5_attr_int(h, group, "step", sim->step, err));
     FF_TRY(ff_h5_attr_real(h, group, "Vf", sim->Vf, err));
-    FF_TRY(ff_h5_attr_real(h, group, "origin_x", sim->rays.c[0], err));
-    FF_TRY(ff_h5_attr_real(h, group, "origin_y", sim->rays.c[1], err));
+    FF_TRY(ff_h5_attr_real(h, group, "origin_x", sim->coupled.c[0], err));
+    FF_TRY(ff_h5_attr_real(h, group, "origin_y", sim->coupled.c[1], err));
     return ff_h5_attr_real(h, group, "R_ref", sim->R_ref, err);
 }
 

@@ -178,15 +178,14 @@ int ff_state_apply(ff_sim *sim, const ff_state *st, ff_err *err)
     }
     size_t nn = (size_t)m->nn;
     memcpy(m->x, st->x, 2 * nn * sizeof(double));
-    memcpy(sim->x_old, st->x, 2 * nn * sizeof(double));
     memcpy(sim->v, st->v, 2 * nn * sizeof(double));
     memcpy(sim->rho, st->rho, nn * sizeof(double));
     memcpy(sim->rho_old, st->rho, nn * sizeof(double));
     sim->t = st->t;
     sim->step = st->step;
     if (isfinite(st->origin[0]) && isfinite(st->origin[1])) {
-        sim->rays.c[0] = st->origin[0];
-        sim->rays.c[1] = st->origin[1];
+        sim->coupled.c[0] = st->origin[0];
+        sim->coupled.c[1] = st->origin[1];
     } else {
         ff_coupled_recentre(sim);
     }

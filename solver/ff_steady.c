@@ -55,7 +55,7 @@ static int run_steps(ff_sim *sim, const ff_steady_opts *o,
 {
     const ff_scene *s = sim->scene;
     double t0 = ff_clock_now(), dt = o && o->dt0 > 0 ? o->dt0 : s->st_dt0;
-    long f0 = sim->chol.n_factor + sim->lu_J.n_factor;
+    long f0 = ff_sim_factorizations(sim);
     double r_prev = 0;          /* last residual in tolerances, 0: none */
     double dt_ceil = HUGE_VAL;  /* steady.control = ser: learned ceiling */
     double dt_taken = 0;        /* the accepted step before this one      */
@@ -104,7 +104,7 @@ static int run_steps(ff_sim *sim, const ff_steady_opts *o,
         dt_taken = dt;
         dt = dt_next;
         if (o && o->hook) {
-            rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
+            rep->factorizations = ff_sim_factorizations(sim) - f0;
             rep->wall = ff_clock_now() - t0;
             FF_TRY(o->hook(o->ctx, sim, rep, dt, err));
         }
@@ -113,7 +113,7 @@ static int run_steps(ff_sim *sim, const ff_steady_opts *o,
         snprintf(rep->reason, sizeof rep->reason, "steady.steps_max = %d steps "
                  "reached; residuals rho %.2e shape %.2e V %.2e", s->st_steps_max,
                  rep->res_rho, rep->res_shape, rep->res_V);
-    rep->factorizations = sim->chol.n_factor + sim->lu_J.n_factor - f0;
+    rep->factorizations = ff_sim_factorizations(sim) - f0;
     rep->wall = ff_clock_now() - t0;
     return FF_OK;
 }

@@ -40,10 +40,9 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
                                   "mesh motion", t);
     }
     double t1 = ff_clock_now();
-    double *b = sim->b_rho;
-    ff_assemble_density(sim, dt, m->x, sim->x_new, v, sim->u, sim->rho, b);
-    FF_TRY(ff_lu_factor(&sim->lu, &sim->D, err));
-    FF_TRY(ff_lu_solve(&sim->lu, &sim->D, b, sim->rho_new, err));
+    ff_assemble_density(sim, dt, m->x, sim->x_new, v, sim->u, sim->rho,
+                        sim->dens.b);
+    FF_TRY(ff_density_solve(&sim->dens, sim->rho_new, err));
     for (int i = 0; i < m->nn; i++)
         if (!(sim->rho_new[i] > 0) || !isfinite(sim->rho_new[i]))
             return ff_err_set(err, FF_ENUM, "density %g at node %d (%g, %g) "
@@ -134,9 +133,9 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
             last_refresh = it;
         }
         double t2 = ff_clock_now();
-        if (refresh) FF_TRY(ff_lu_factor(&sim->lu_J, &sim->J, err));
+        if (refresh) FF_TRY(ff_lu_factor(&sim->coupled.lu, &sim->coupled.J, err));
         double t3 = ff_clock_now();
-        FF_TRY(ff_lu_solve(&sim->lu_J, &sim->J, F, dz, err));
+        FF_TRY(ff_lu_solve(&sim->coupled.lu, &sim->coupled.J, F, dz, err));
         sim->time.assemble += t2 - t0;
         sim->time.factor += t3 - t2;
         sim->time.solve += ff_clock_now() - t3;
@@ -196,7 +195,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
 static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
 {
     size_t nn = (size_t)sim->mesh.nn;
-    double *g = sim->g_node, *load = sim->load, *R = sim->R, *gk = sim->it.gz;
+    double *g = sim->vel.g, *load = sim->vel.load, *R = sim->vel.R, *gk = sim->it.gz;
     const ff_scene *s = sim->scene;
     memcpy(vk, sim->v, 2 * nn * sizeof *vk);
     ff_accel_reset(&sim->it.accel, 2 * (int)nn);
@@ -209,9 +208,9 @@ static int iterate(ff_sim *sim, double dt, double *vk, ff_err *err)
         FF_TRY(ff_assemble_velocity(sim, sim->x_new, sim->rho_new, dt, vk, g,
                                     load, R, with_matrix, err));
         double t1 = ff_clock_now();
-        if (with_matrix) FF_TRY(ff_chol_factor(&sim->chol, &sim->K, err));
+        if (with_matrix) FF_TRY(ff_chol_factor(&sim->vel.chol, &sim->vel.K, err));
         double t2 = ff_clock_now();
-        FF_TRY(ff_chol_solve(&sim->chol, R, R, err));
+        FF_TRY(ff_chol_solve(&sim->vel.chol, R, R, err));
         sim->time.assemble += t1 - t0;
         sim->time.factor += t2 - t1;
         sim->time.solve += ff_clock_now() - t2;
@@ -249,10 +248,9 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
         return ff_err_prefix(err, where);
     }
     if (sim->scene->solver == FF_SOLVER_COUPLED) {
-        sim->rays.c[0] += sim->it.gz[FF_ZB * nn];
-        sim->rays.c[1] += sim->it.gz[FF_ZB * nn + 1];
+        sim->coupled.c[0] += sim->it.gz[FF_ZB * nn];
+        sim->coupled.c[1] += sim->it.gz[FF_ZB * nn + 1];
     }
-    memcpy(sim->x_old, m->x, 2 * nn * sizeof(double));
     memcpy(sim->rho_old, sim->rho, nn * sizeof(double));
     memcpy(m->x, sim->x_new, 2 * nn * sizeof(double));
     memcpy(sim->rho, sim->rho_new, nn * sizeof(double));
@@ -287,12 +285,9 @@ void ff_sim_recentre(ff_sim *sim)
     double ctr[2];
     ff_geom_area(m, m->x, ctr);
     for (int i = 0; i < m->nn; i++)
-        for (int c = 0; c < 2; c++) {
-            m->x[2 * i + c] -= ctr[c];
-            sim->x_old[2 * i + c] -= ctr[c];
-        }
-    sim->rays.c[0] -= ctr[0];
-    sim->rays.c[1] -= ctr[1];
+        for (int c = 0; c < 2; c++) m->x[2 * i + c] -= ctr[c];
+    sim->coupled.c[0] -= ctr[0];
+    sim->coupled.c[1] -= ctr[1];
     sim->diag.Xc -= ctr[0];
     sim->diag.Yc -= ctr[1];
 }

@@ -28,7 +28,7 @@ static void steady(double dt, double *V, double *E)
            "|dV/dt|/|V| = %.2e, max|Vx|/|V| = %.2e, res_rho = %.2e, "
            "%ld steps, %ld factorisations\n",
            dt, g->V, g->Vgeo, g->E, g->res_V / fabs(g->V), Vx_max / fabs(g->V),
-           g->res_rho, sim.step, sim.chol.n_factor + sim.lu_J.n_factor);
+           g->res_rho, sim.step, ff_sim_factorizations(&sim));
     assert_true(g->V < 0);
     assert_true(g->res_V < 1e-6 * fabs(g->V));
     assert_true(Vx_max < 1e-3 * fabs(g->V));

@@ -63,7 +63,7 @@ static double check(const char *law, const char *const *over, double dt,
     z[FF_ZB * nn + 3] = ff_geom_extent_y(&sim.mesh, sim.mesh.x, &ymin, &ymax);
     if (ff_coupled_residual(&sim, dt, z, F, &err)) fail_msg("%s", err.msg);
     if (ff_coupled_jacobian(&sim, dt, z, &err)) fail_msg("%s", err.msg);
-    ff_csc J = sim.J; /* the residual calls below do not touch J */
+    ff_csc J = sim.coupled.J; /* the residual calls below do not touch J */
     double worst[4] = {0, 0, 0, 0};
     for (int kind = 0; kind < 4; kind++) {
         for (int q = 0; q < (kind == 3 ? 4 : 12); q++) {

@@ -86,7 +86,7 @@ static int write_final(ff_h5 *h, ff_sim *sim, ff_err *err)
     FF_TRY(ff_h5_attr_real(h, "timing", "mesh", tm->mesh, err));
     FF_TRY(ff_h5_attr_real(h, "timing", "density", tm->density, err));
     FF_TRY(ff_h5_attr_int(h, "timing", "factorizations",
-                          sim->chol.n_factor + sim->lu_J.n_factor, err));
+                          ff_sim_factorizations(sim), err));
     return FF_OK;
 }
 
