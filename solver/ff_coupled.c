@@ -215,7 +215,8 @@ static int pattern(ff_sim *sim, ff_err *err)
     int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
     if (!row || !col) {
         free(row); free(col);
-        return ff_err_set(err, FF_ENOMEM, "ff_coupled_pattern: out of memory");
+        return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory "
+                          "(pattern of J)");
     }
     long q = 0;
 #define PUT(r_, c_) (row[q] = (r_), col[q++] = (c_))
