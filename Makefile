@@ -33,8 +33,17 @@
 #                   present, else CI; PANELS=ci: CI only); after make figures
 #   make paper-deps only the report's packages (LaTeX)
 #
+# The body below follows this list: toolchain and packages, the library
+# (solver/), the programs (solver/programs/), the renderers (figures/), the
+# tests and make check, then the pipelines: where the solver runs (SLURM),
+# figure panels and figures, studies beyond the paper (map, robustness,
+# readings, convergence, bench), movies, row studies (stability, tail,
+# order), observed orders, the report; last housekeeping.  One rule (or
+# one macro call) per panel and per movie.
+#
 # Everything generated goes under build/.
 
+# ==== toolchain =============================================================
 BUILD   := build
 .DEFAULT_GOAL := all
 CC      ?= gcc
@@ -48,6 +57,12 @@ GIT_COMMIT := $(shell git describe --always --dirty --long 2>/dev/null || echo u
 LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
            -lhdf5 -lhdf5_hl -lgsl -lgslcblas -linih -lm
 
+.PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
+        claims-fig3a claims-fig3b claims-eos clean stability orders orders-full figures map slurm-check deps-slurm \
+        convergence bench movies movie-stills robustness robustness-cold readings tail-study \
+        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
+
+# ==== Debian packages =======================================================
 # Debian packages the build and the tests need.
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
@@ -61,18 +76,155 @@ DEB_PKGS_SLURM := slurm-wlm munge
 # needed by make check.
 PAPER_PKGS := texlive-latex-base texlive-latex-recommended texlive-fonts-recommended \
               lmodern poppler-utils python3-h5py
+deps:
+	@sh tests/deps.sh $(DEB_PKGS)
+deps-slurm: deps
+	@sh tests/deps.sh $(DEB_PKGS_SLURM)
+paper-deps:
+	@sh tests/deps.sh $(PAPER_PKGS)
 
-# the library: every solver/*.c; the programs on it: solver/programs/NAME.c
+# ==== the library: every solver/*.c ========================================
 LIB_SRC := $(wildcard solver/*.c)
 LIB_OBJ := $(patsubst solver/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
+
+$(BUILD)/obj/%.o: solver/%.c $(wildcard solver/*.h) | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/obj/ff_h5.o: FF_CFLAGS += -DFF_GIT_COMMIT='"$(GIT_COMMIT)"'
+
+$(BUILD)/libff.a: $(LIB_OBJ)
+	ar rcs $@ $^
+
+$(BUILD)/obj $(BUILD)/tests:
+	mkdir -p $@
+
+# ==== the programs on it: solver/programs/NAME.c -> build/NAME ==============
+$(BUILD)/obj/%.o: solver/programs/%.c $(wildcard solver/*.h) | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+all: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf
+
+$(BUILD)/ffsim: $(BUILD)/obj/ffsim.o $(BUILD)/libff.a
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
+
+$(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
+
+$(BUILD)/ffxdmf: $(BUILD)/obj/ffxdmf.o $(BUILD)/libff.a
+	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
+
+# work-precision diagram and benchmark program (make convergence, make bench)
+$(BUILD)/ffconv: $(BUILD)/obj/ffconv.o $(BUILD)/libff.a
+	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
+
+# ==== the renderers: figures/ -> build/ffplot, build/ffmovie, build/ffheat ==
+# the drawing layer both ffplot and ffmovie draw with (figures/README.md)
+DRAW_SRC := figures/plot.c figures/page.c figures/fields.c figures/sample.c figures/map.c \
+            figures/curves.c figures/panel.c
+FFPLOT_SRC := figures/ffplot.c $(DRAW_SRC) figures/axes.c figures/snapmaps.c figures/workprec.c
+$(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
+	    $(LDLIBS) -lplplot -o $@
+
+MOVIE_SRC := figures/ffmovie.c $(DRAW_SRC) figures/movie.c figures/ppm.c figures/vtk.c
+$(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
+
+# heat maps of a 2-D study (make map)
+$(BUILD)/ffheat: figures/ffheat.c figures/plot.c figures/plot.h | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffheat.c figures/plot.c \
+	    $(LDLIBS) -lplplot -o $@
+
+# ==== tests and make check ==================================================
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
-        claims-fig3a claims-fig3b claims-eos clean stability orders orders-full figures map slurm-check deps-slurm \
-        convergence bench movies movie-stills robustness robustness-cold readings tail-study \
-        sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
+$(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
+	$(CC) $(ALL_CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
 
+# the movie and XDMF tests parse the VTK and XDMF files with libxml2 and
+# run the programs
+$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: FF_CFLAGS += -I/usr/include/libxml2
+$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: LDLIBS += -lxml2
+
+# Unit and physics tests (cmocka), then the command-line checks.
+check: deps deps-slurm
+	@$(MAKE) --no-print-directory unit
+	@$(MAKE) --no-print-directory sanitize-quick
+	@$(MAKE) --no-print-directory -j2 claims
+	@$(MAKE) --no-print-directory slurm-check
+
+# Figure layout (also in make unit): each figure kind drawn from its small
+# fixture $(BUILD)/figure_layout/data/KIND.h5; no text box may overlap
+# another or a frame, or leave the page (tests/figures.sh, tests/boxes.awk).
+# The fixtures are the CI panels reduced to what a figure reads
+# (tests/make_fixtures.py), plus a layout-only work-precision stand-in.
+LAYOUT_DATA := $(BUILD)/figure_layout/data
+$(LAYOUT_DATA)/made: tests/make_fixtures.py $(foreach k,fig2a fig2b fig2c fig3a fig3b eos,$(BUILD)/ci_$(k).h5)
+	@mkdir -p $(@D)
+	/usr/bin/python3 tests/make_fixtures.py $(BUILD) $(@D) && touch $@
+figure-layout: $(BUILD)/ffplot $(LAYOUT_DATA)/made
+	@sh tests/figures.sh $(BUILD)
+
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene $(LAYOUT_DATA)/made
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
+	@sh tests/figures.sh $(BUILD)
+	@sh tests/cli.sh $(BUILD)/ffsim
+	@sh tests/viewers.sh $(BUILD)
+	@sh tests/estimate.sh $(BUILD)
+	@sh tests/robust.sh $(BUILD)
+	@sh tests/heat.sh $(BUILD)
+	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
+
+# The paper's claims, tested on the cheap panels.
+claims: claims-fig2a claims-fig2b claims-fig2c claims-fig3a claims-fig3b claims-eos
+claims-fig2a: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
+	$(BUILD)/claims_fig2a paper/claims_fig2a.tsv $(BUILD)/ci_fig2a.h5
+claims-fig2b: $(BUILD)/claims_fig2b $(BUILD)/ci_fig2b.h5
+	$(BUILD)/claims_fig2b paper/claims_fig2b.tsv $(BUILD)/ci_fig2b.h5
+claims-fig2c: $(BUILD)/claims_fig2c $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
+	$(BUILD)/claims_fig2c paper/claims_fig2c.tsv $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
+claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.h5
+	$(BUILD)/claims_$* paper/claims_$*.tsv $(BUILD)/ci_$*.h5
+
+$(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
+	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
+
+# ---- sanitizers ---------------------------------------------------------
+# make sanitize: the unit suite, the CLI and robustness checks and short
+# runs (every friction law, a sweep, a movie frame) built with ASan and
+# UBSan under build/san/; any report fails (tests/sanitize.sh; leaks inside
+# libraries are listed, with reasons, in tests/lsan.supp).  Slow (about 3x
+# the unit suite).  make sanitize-quick (part of make check): the CLI and
+# robustness checks only.
+SAN_CFLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+              -fno-sanitize-recover=all
+SAN_BUILD := $(BUILD)/san
+sanitize: deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs san-tests
+	@sh tests/sanitize.sh $(SAN_BUILD) full
+sanitize-quick: deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs
+	@sh tests/sanitize.sh $(SAN_BUILD) quick
+san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
+san-tests: $(TEST_BIN)
+
+# ---- scene-file fuzzing ----------------------------------------------------
+# Mutated copies of the committed params files (seeded, deterministic),
+# judged by an oracle that knows what each mutation does: a valid file
+# runs, an invalid one stops with exit 2 and FILE:LINE, leaving nothing.
+$(BUILD)/tests/fuzz_scene: tests/fuzz_scene.c | $(BUILD)/tests
+	$(CC) $(ALL_CFLAGS) $< -o $@
+fuzz: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/tests/fuzz_scene
+	$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
+FUZZ_SEED ?= 12
+FUZZ_CASES ?= 200
+
+# The SLURM back end on a single-node cluster started for the test (root).
+slurm-check: deps deps-slurm $(BUILD)/ffsweep $(BUILD)/ffxdmf
+	@sh tests/slurm.sh $(BUILD)
+
+# ==== pipelines =============================================================
 # ---- where the solver runs -----------------------------------------------
 # LAUNCH prefixes every solver command (ffsweep per curve, ffsim per movie
 # and per stability row); empty, they run here.  SLURM=1 makes each one
@@ -139,28 +291,48 @@ $(foreach f,$(FIGURES),$(eval $(call figure,$(f))))
 
 figures: deps $(foreach f,$(FIGURES),$(BUILD)/figures/$(f).pdf) $(BUILD)/fig2c_ncc.h5
 
-# the drawing layer both ffplot and ffmovie draw with (figures/README.md)
-DRAW_SRC := figures/plot.c figures/page.c figures/fields.c figures/sample.c figures/map.c \
-            figures/curves.c figures/panel.c
-FFPLOT_SRC := figures/ffplot.c $(DRAW_SRC) figures/axes.c figures/snapmaps.c figures/workprec.c
-$(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
-	    $(LDLIBS) -lplplot -o $@
 # ---- studies beyond the paper -----------------------------------------------
 # A map: a panel whose curves differ in one model number, drawn as heat
 # maps of E and |V| over (swept key) x (that number) by ffheat, with the
 # per-row maximum of E as a table (.txt).  make map: E over zeta x alpha,
 # uniform friction (params/map_uniform.ini): the study to scale up on a
 # cluster (README "Running on a SLURM cluster").
-$(BUILD)/ffheat: figures/ffheat.c figures/plot.c figures/plot.h | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffheat.c figures/plot.c \
-	    $(LDLIBS) -lplplot -o $@
 MAPS := map_uniform
 $(foreach m,$(MAPS),$(BUILD)/figures/$(m).pdf): $(BUILD)/figures/%.pdf: $(BUILD)/%.h5 $(BUILD)/ffheat
 	@mkdir -p $(@D)
 	$(BUILD)/ffheat $< $(BUILD)/figures/$*
 map: deps $(foreach m,$(MAPS),$(BUILD)/figures/$(m).pdf)
 	@for m in $(MAPS); do echo "== $$m"; cat $(BUILD)/figures/$$m.txt; done
+
+# Robustness of the steady driver: the hard points of issue 10 as sweeps
+# (fine + coarse mesh, continuation); prints the converged count per curve.
+ROBUST := robust_uniform robust_stickslip robust_propelled
+robustness: deps $(foreach r,$(ROBUST),$(BUILD)/$(r).h5) $(BUILD)/ffplot
+	@for r in $(ROBUST); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
+
+# The same points, each from the rest state (ffsweep --cold): what the
+# continuation saves, and that every steady state is reachable without one.
+$(foreach r,$(ROBUST),$(eval $(call panel_as,$(r),$(r)_cold,--cold )))
+robustness-cold: deps $(foreach r,$(ROBUST),$(BUILD)/$(r)_cold.h5) $(BUILD)/ffplot
+	@for r in $(ROBUST); do echo "== $$r (cold)"; $(BUILD)/ffplot stats $(BUILD)/$${r}_cold.h5; done
+
+# Readings the paper leaves open that could change a DISAGREES verdict
+# (paper/claims_*.tsv): the neural-crest point's band width, the stick-slip
+# corner; prints the panels' numbers.
+READINGS := readings_ncc_band readings_stickslip
+readings: deps $(foreach r,$(READINGS),$(BUILD)/$(r).h5) $(BUILD)/ffplot
+	@for r in $(READINGS); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
+
+# Work-precision diagram (ffconv, figures/workprec.c), and the benchmark
+# (see README).
+convergence: deps $(BUILD)/ffconv $(BUILD)/ffplot
+	@mkdir -p $(BUILD)/figures
+	$(BUILD)/ffconv convergence params/convergence.ini $(BUILD)/figures/convergence
+	$(BUILD)/ffplot convergence $(BUILD)/figures/convergence.h5 $(BUILD)/figures/convergence
+
+bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
+	$(BUILD)/ffconv bench params/convergence.ini
+	@sh figures/bench.sh $(MAKE) $(BUILD) $(FIGURES) fig2c_ncc
 
 # ---- movies --------------------------------------------------------------
 # MOVIES: what `make movies` makes (movie6 uses the self-propelled friction).
@@ -194,59 +366,7 @@ movie-stills:
 	@mkdir -p movies/stills
 	@for m in $(MOVIES); do cp $(BUILD)/movies/$$m/$$m.png movies/stills/; done
 
-MOVIE_SRC := figures/ffmovie.c $(DRAW_SRC) figures/movie.c figures/ppm.c figures/vtk.c
-$(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
-
-all: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf
-
-deps:
-	@sh tests/deps.sh $(DEB_PKGS)
-deps-slurm: deps
-	@sh tests/deps.sh $(DEB_PKGS_SLURM)
-
-$(BUILD)/obj/%.o: solver/%.c $(wildcard solver/*.h) | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
-
-$(BUILD)/obj/%.o: solver/programs/%.c $(wildcard solver/*.h) | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
-
-$(BUILD)/obj/ff_h5.o: FF_CFLAGS += -DFF_GIT_COMMIT='"$(GIT_COMMIT)"'
-
-$(BUILD)/libff.a: $(LIB_OBJ)
-	ar rcs $@ $^
-
-$(BUILD)/ffsim: $(BUILD)/obj/ffsim.o $(BUILD)/libff.a
-	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
-
-$(BUILD)/ffsweep: $(BUILD)/obj/ffsweep.o $(BUILD)/libff.a
-	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
-
-$(BUILD)/ffxdmf: $(BUILD)/obj/ffxdmf.o $(BUILD)/libff.a
-	$(CC) $(CFLAGS) $^ $(LDLIBS) -o $@
-
-$(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
-	$(CC) $(ALL_CFLAGS) $< $(BUILD)/libff.a $(LDLIBS) -lcmocka -o $@
-
-# the movie and XDMF tests parse the VTK and XDMF files with libxml2 and
-# run the programs
-$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: FF_CFLAGS += -I/usr/include/libxml2
-$(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: LDLIBS += -lxml2
-
-$(BUILD)/obj $(BUILD)/tests:
-	mkdir -p $@
-
-# Unit and physics tests (cmocka), then the command-line checks.
-check: deps deps-slurm
-	@$(MAKE) --no-print-directory unit
-	@$(MAKE) --no-print-directory sanitize-quick
-	@$(MAKE) --no-print-directory -j2 claims
-	@$(MAKE) --no-print-directory slurm-check
-
-# The SLURM back end on a single-node cluster started for the test (root).
-slurm-check: deps deps-slurm $(BUILD)/ffsweep $(BUILD)/ffxdmf
-	@sh tests/slurm.sh $(BUILD)
-
+# ---- row studies: stability, tail, order -----------------------------------
 # Row studies: one ffsim run per row of a table (name, what, overrides of
 # params/stability.ini; figures/stability_row.sh), one make rule each, so
 # rows run in parallel under -j.  $(call row_runs,DIR,TABLE,TIMEOUT_S)
@@ -283,6 +403,7 @@ $(BUILD)/order_study.md: params/order_sequences.tsv figures/order_table.sh $(for
 order-study: deps $(BUILD)/order_study.md
 	@cat $(BUILD)/order_study.md
 
+# ---- observed orders -------------------------------------------------------
 # Observed order on three meshes (issue 11 item 5): for each panel, the
 # ends, the optimum (largest E) and the stiffest points of every curve
 # (figures/orders.py) re-solved on a mesh finer by sweep.coarsen (mesh.h,
@@ -311,93 +432,6 @@ orders: deps $(BUILD)/orders.md
 orders-full: deps $(BUILD)/orders_full.md
 	@cat $(BUILD)/orders_full.md
 
-# Robustness of the steady driver: the hard points of issue 10 as sweeps
-# (fine + coarse mesh, continuation); prints the converged count per curve.
-ROBUST := robust_uniform robust_stickslip robust_propelled
-robustness: deps $(foreach r,$(ROBUST),$(BUILD)/$(r).h5) $(BUILD)/ffplot
-	@for r in $(ROBUST); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
-
-# The same points, each from the rest state (ffsweep --cold): what the
-# continuation saves, and that every steady state is reachable without one.
-$(foreach r,$(ROBUST),$(eval $(call panel_as,$(r),$(r)_cold,--cold )))
-robustness-cold: deps $(foreach r,$(ROBUST),$(BUILD)/$(r)_cold.h5) $(BUILD)/ffplot
-	@for r in $(ROBUST); do echo "== $$r (cold)"; $(BUILD)/ffplot stats $(BUILD)/$${r}_cold.h5; done
-
-# Readings the paper leaves open that could change a DISAGREES verdict
-# (paper/claims_*.tsv): the neural-crest point's band width, the stick-slip
-# corner; prints the panels' numbers.
-READINGS := readings_ncc_band readings_stickslip
-readings: deps $(foreach r,$(READINGS),$(BUILD)/$(r).h5) $(BUILD)/ffplot
-	@for r in $(READINGS); do echo "== $$r"; $(BUILD)/ffplot stats $(BUILD)/$$r.h5; done
-
-# Work-precision diagram, and the benchmark (see README).
-$(BUILD)/ffconv: $(BUILD)/obj/ffconv.o $(BUILD)/libff.a
-	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
-
-convergence: deps $(BUILD)/ffconv $(BUILD)/ffplot
-	@mkdir -p $(BUILD)/figures
-	$(BUILD)/ffconv convergence params/convergence.ini $(BUILD)/figures/convergence
-	$(BUILD)/ffplot convergence $(BUILD)/figures/convergence.h5 $(BUILD)/figures/convergence
-
-bench: deps $(BUILD)/ffconv $(BUILD)/ffsweep $(BUILD)/ffplot
-	$(BUILD)/ffconv bench params/convergence.ini
-	@sh figures/bench.sh $(MAKE) $(BUILD) $(FIGURES) fig2c_ncc
-
-# Figure layout (also in make unit): each figure kind drawn from its small
-# fixture $(BUILD)/figure_layout/data/KIND.h5; no text box may overlap
-# another or a frame, or leave the page (tests/figures.sh, tests/boxes.awk).
-# The fixtures are the CI panels reduced to what a figure reads
-# (tests/make_fixtures.py), plus a layout-only work-precision stand-in.
-LAYOUT_DATA := $(BUILD)/figure_layout/data
-$(LAYOUT_DATA)/made: tests/make_fixtures.py $(foreach k,fig2a fig2b fig2c fig3a fig3b eos,$(BUILD)/ci_$(k).h5)
-	@mkdir -p $(@D)
-	/usr/bin/python3 tests/make_fixtures.py $(BUILD) $(@D) && touch $@
-figure-layout: $(BUILD)/ffplot $(LAYOUT_DATA)/made
-	@sh tests/figures.sh $(BUILD)
-
-# The paper's claims, tested on the cheap panels.
-claims: claims-fig2a claims-fig2b claims-fig2c claims-fig3a claims-fig3b claims-eos
-claims-fig2a: $(BUILD)/claims_fig2a $(BUILD)/ci_fig2a.h5
-	$(BUILD)/claims_fig2a paper/claims_fig2a.tsv $(BUILD)/ci_fig2a.h5
-claims-fig2b: $(BUILD)/claims_fig2b $(BUILD)/ci_fig2b.h5
-	$(BUILD)/claims_fig2b paper/claims_fig2b.tsv $(BUILD)/ci_fig2b.h5
-claims-fig2c: $(BUILD)/claims_fig2c $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
-	$(BUILD)/claims_fig2c paper/claims_fig2c.tsv $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h5
-claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.h5
-	$(BUILD)/claims_$* paper/claims_$*.tsv $(BUILD)/ci_$*.h5
-
-$(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
-	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
-
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene $(LAYOUT_DATA)/made
-	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
-	@sh tests/figures.sh $(BUILD)
-	@sh tests/cli.sh $(BUILD)/ffsim
-	@sh tests/viewers.sh $(BUILD)
-	@sh tests/estimate.sh $(BUILD)
-	@sh tests/robust.sh $(BUILD)
-	@sh tests/heat.sh $(BUILD)
-	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
-
-# ---- sanitizers ---------------------------------------------------------
-# make sanitize: the unit suite, the CLI and robustness checks and short
-# runs (every friction law, a sweep, a movie frame) built with ASan and
-# UBSan under build/san/; any report fails (tests/sanitize.sh; leaks inside
-# libraries are listed, with reasons, in tests/lsan.supp).  Slow (about 3x
-# the unit suite).  make sanitize-quick (part of make check): the CLI and
-# robustness checks only.
-SAN_CFLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
-              -fno-sanitize-recover=all
-SAN_BUILD := $(BUILD)/san
-sanitize: deps
-	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs san-tests
-	@sh tests/sanitize.sh $(SAN_BUILD) full
-sanitize-quick: deps
-	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs
-	@sh tests/sanitize.sh $(SAN_BUILD) quick
-san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
-san-tests: $(TEST_BIN)
-
 # ---- the reproduction report ---------------------------------------------
 # paper/gen.py writes every number, table and figure of the report under
 # build/paper/gen/ from the panels (HDF5) and the claims programs' output;
@@ -406,8 +440,6 @@ san-tests: $(TEST_BIN)
 # PNG (build/paper/pages/page-N.png, 80 dpi) to look at.
 PANELS ?= full
 CLAIM_PROGS := $(foreach k,fig2a fig2b fig2c fig3a fig3b eos,$(BUILD)/claims_$(k))
-paper-deps:
-	@sh tests/deps.sh $(PAPER_PKGS)
 paper: deps paper-deps $(BUILD)/ffplot $(CLAIM_PROGS)
 	@mkdir -p $(BUILD)/paper/pages
 	/usr/bin/python3 paper/gen.py $(BUILD) $(PANELS) $(BUILD)/paper/gen
@@ -420,17 +452,7 @@ paper: deps paper-deps $(BUILD)/ffplot $(CLAIM_PROGS)
 	pdftoppm -png -r 80 $(BUILD)/paper/reproduction.pdf $(BUILD)/paper/pages/page
 	@echo "paper: $(BUILD)/paper/reproduction.pdf ($$(ls $(BUILD)/paper/pages | wc -l) pages)"
 
-# ---- scene-file fuzzing ----------------------------------------------------
-# Mutated copies of the committed params files (seeded, deterministic),
-# judged by an oracle that knows what each mutation does: a valid file
-# runs, an invalid one stops with exit 2 and FILE:LINE, leaving nothing.
-$(BUILD)/tests/fuzz_scene: tests/fuzz_scene.c | $(BUILD)/tests
-	$(CC) $(ALL_CFLAGS) $< -o $@
-fuzz: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/tests/fuzz_scene
-	$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
-FUZZ_SEED ?= 12
-FUZZ_CASES ?= 200
-
+# ==== housekeeping ===========================================================
 # Temporaries of runs killed by SIGKILL (OUT.tmp.PID next to OUT; SIGINT,
 # SIGTERM and SIGHUP remove their own): make clean-tmp removes them under
 # build/ and keeps the results.
