@@ -187,8 +187,12 @@ claims-fig2c: $(BUILD)/claims_fig2c $(BUILD)/ci_fig2c.h5 $(BUILD)/ci_fig2c_ncc.h
 claims-fig3a claims-fig3b claims-eos: claims-%: $(BUILD)/claims_% $(BUILD)/ci_%.h5
 	$(BUILD)/claims_$* paper/claims_$*.tsv $(BUILD)/ci_$*.h5
 
-$(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h
-	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(LDLIBS) -o $@
+# a claims program: tests/claims_NAME.c on the shared driver (tests/claims.c),
+# the panel reader (figures/panel.c) and the library's mesh geometry
+$(BUILD)/claims_%: tests/claims_%.c tests/claims.c tests/claims.h figures/panel.c figures/panel.h \
+                   $(BUILD)/libff.a
+	$(CC) $(ALL_CFLAGS) -Ifigures -Itests $< tests/claims.c figures/panel.c $(BUILD)/libff.a \
+	    $(LDLIBS) -o $@
 
 # ---- sanitizers ---------------------------------------------------------
 # make sanitize: the unit suite, the CLI and robustness checks and short

@@ -19,6 +19,11 @@ double claims_at(const curve *c, double z, int which, int logx)
     return NAN;
 }
 
+double claims_slope(const curve *c, double z0, double z1)
+{
+    return log(claims_at(c, z1, 0, 1) / claims_at(c, z0, 0, 1)) / log(z1 / z0);
+}
+
 int claims_need(const curve *cs, int nc, const char *name, const char *file)
 {
     for (int k = 0; k < nc; k++)
@@ -48,7 +53,67 @@ double claims_vc_max(const snapshot *s)
     return m;
 }
 
-int claims_run(const char *tsv, claims_eval eval)
+void claims_need_all(const claims_panel *p, int n, const char *const *names, int *k)
+{
+    for (int j = 0; j < n; j++) k[j] = claims_need(p->cs, p->nc, names[j], p->file);
+}
+
+ff_mesh claims_mesh(const snapshot *s)
+{
+    ff_mesh m = {.nn = s->nn, .nt = s->nt, .nb = s->nb, .x = s->x, .tri = s->tri,
+                 .bnd = s->bnd, .bpos = malloc((size_t)s->nn * sizeof(int))};
+    if (!m.bpos) {
+        fprintf(stderr, "claims: out of memory\n");
+        exit(1);
+    }
+    for (int i = 0; i < s->nn; i++) m.bpos[i] = -1;
+    for (int k = 0; k < s->nb; k++) m.bpos[s->bnd[k]] = k;
+    return m;
+}
+
+void claims_mesh_free(ff_mesh *m)
+{
+    free(m->bpos);
+    m->bpos = NULL;
+}
+
+void claims_args(int argc, int nargs, const char *usage)
+{
+    if (argc != nargs) {
+        fprintf(stderr, "usage: %s\n", usage);
+        exit(2);
+    }
+}
+
+void claims_open(claims_panel *p, const char *file)
+{
+    p->file = file;
+    p->f = panel_open(file);
+    p->nc = panel_curves(p->f, file, p->cs);
+}
+
+void claims_close(claims_panel *p) { H5Fclose(p->f); }
+
+void claims_zeta_series(const claims_panel *p, int k[3], const char *prog,
+                        const char *what)
+{
+    static const char *const names[3] = {"z0.1", "z1", "z10"};
+    claims_need_all(p, 3, names, k);
+    if (p->cs[k[1]].n_snap < 2) {
+        fprintf(stderr, "%s: %s: curve z1 needs %s\n", prog, p->file, what);
+        exit(1);
+    }
+}
+
+int claims_finish(const char *tsv, claims_eval eval, void *ctx,
+                  int unconverged, const char *where)
+{
+    int fails = claims_run(tsv, eval, ctx);
+    printf("%d unconverged points%s; %d claim(s) failed\n", unconverged, where, fails);
+    return fails || unconverged ? 1 : 0;
+}
+
+int claims_run(const char *tsv, claims_eval eval, void *ctx)
 {
     FILE *cf = fopen(tsv, "r");
     if (!cf) {
@@ -78,7 +143,7 @@ int claims_run(const char *tsv, claims_eval eval)
         }
         double m = NAN;
         int pass = 0;
-        if (eval(field[0], atof(field[4]), &m, &pass)) {
+        if (eval(field[0], atof(field[4]), &m, &pass, ctx)) {
             fprintf(stderr, "%s:%d: claim '%s' has no test\n", tsv, lineno, field[0]);
             fclose(cf);
             return -1;

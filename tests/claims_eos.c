@@ -10,16 +10,16 @@
 
 #include "claims.h"
 
-static curve cs[MAXC];
-static int nc, kg[2];
+typedef struct {
+    claims_panel p;
+    int kg[2]; /* curves g and g2 */
+} eos;
 
-static double slope(const curve *c, double z0, double z1)
+static int eval(const char *id, double tol, double *m, int *pass, void *ctx)
 {
-    return log(claims_at(c, z1, 0, 1) / claims_at(c, z0, 0, 1)) / log(z1 / z0);
-}
-
-static int eval(const char *id, double tol, double *m, int *pass)
-{
+    const eos *q = ctx;
+    const curve *cs = q->p.cs;
+    const int *kg = q->kg;
     const curve *g = &cs[kg[0]], *g2 = &cs[kg[1]];
     if (!strcmp(id, "same_sign")) {
         *m = -HUGE_VAL;
@@ -28,11 +28,11 @@ static int eval(const char *id, double tol, double *m, int *pass)
                 *m = fmax(*m, cs[kg[j]].V[i] + cs[kg[j]].Ve[i]);
         *pass = *m < tol;
     } else if (!strcmp(id, "plateau_low")) {
-        *m = fmax(fabs(slope(g, 0.01, 0.1)), fabs(slope(g2, 0.01, 0.1)));
+        *m = fmax(fabs(claims_slope(g, 0.01, 0.1)), fabs(claims_slope(g2, 0.01, 0.1)));
         *pass = *m < tol;
     } else if (!strcmp(id, "powerlaw_high")) {
         /* largest distance of the slope over [10, 100] from -0.8 */
-        *m = fmax(fabs(slope(g, 10, 100) + 0.8), fabs(slope(g2, 10, 100) + 0.8));
+        *m = fmax(fabs(claims_slope(g, 10, 100) + 0.8), fabs(claims_slope(g2, 10, 100) + 0.8));
         *pass = *m < tol;
     } else if (!strcmp(id, "quantitative_only")) {
         /* largest |log10 E_g2 / E_g| over zeta: differs, by less than a decade */
@@ -47,17 +47,12 @@ static int eval(const char *id, double tol, double *m, int *pass)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        fprintf(stderr, "usage: claims_eos CLAIMS.tsv PANEL.h5\n");
-        return 2;
-    }
-    hid_t f = panel_open(argv[2]);
-    nc = panel_curves(f, argv[2], cs);
-    kg[0] = claims_need(cs, nc, "g", argv[2]);
-    kg[1] = claims_need(cs, nc, "g2", argv[2]);
-    int unconverged = claims_unconverged_all(cs, nc);
-    int fails = claims_run(argv[1], eval);
-    printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
-    H5Fclose(f);
-    return fails || unconverged ? 1 : 0;
+    static eos q;
+    claims_args(argc, 3, "claims_eos CLAIMS.tsv PANEL.h5");
+    claims_open(&q.p, argv[2]);
+    static const char *const names[2] = {"g", "g2"};
+    claims_need_all(&q.p, 2, names, q.kg);
+    int status = claims_finish(argv[1], eval, &q, claims_unconverged_all(q.p.cs, q.p.nc), "");
+    claims_close(&q.p);
+    return status;
 }

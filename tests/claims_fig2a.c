@@ -14,15 +14,10 @@
 
 #include "claims.h"
 
-static curve cs[MAXC];
-static int nc;
-
-static double at(int k, double z, int which) { return claims_at(&cs[k], z, which, 1); }
-
-static double slope(int k, double z0, double z1)
-{
-    return log(at(k, z1, 0) / at(k, z0, 0)) / log(z1 / z0);
-}
+typedef struct {
+    claims_panel p;
+    snapshot lo, hi; /* curve nu 0.2, alpha 1 at its two snapshots */
+} fig2a;
 
 static int need(int k, const char *what)
 {
@@ -91,11 +86,12 @@ static double rear(const snapshot *s)
     return (s->x[2 * best + 1] - 0.5 * (ymin + ymax)) / (0.5 * (ymax - ymin));
 }
 
-static snapshot lo, hi;
-static int a1;
-
-static int eval(const char *id, double tol, double *m, int *pass)
+static int eval(const char *id, double tol, double *m, int *pass, void *ctx)
 {
+    const fig2a *q = ctx;
+    const curve *cs = q->p.cs;
+    int nc = q->p.nc;
+    const snapshot *lo = &q->lo, *hi = &q->hi;
     if (!strcmp(id, "V_negative")) {
         *m = -1e300;
         for (int k = 0; k < nc; k++)
@@ -104,11 +100,11 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *pass = *m < tol;
     } else if (!strcmp(id, "E_flat_low")) {
         *m = 0;
-        for (int k = 0; k < nc; k++) *m = fmax(*m, fabs(slope(k, 0.01, 0.1)));
+        for (int k = 0; k < nc; k++) *m = fmax(*m, fabs(claims_slope(&cs[k], 0.01, 0.1)));
         *pass = *m < tol;
     } else if (!strcmp(id, "E_powerlaw_high")) {
         double s = 0;
-        for (int k = 0; k < nc; k++) s += slope(k, 10, 100) / nc;
+        for (int k = 0; k < nc; k++) s += claims_slope(&cs[k], 10, 100) / nc;
         *m = s;
         *pass = fabs(s + 0.8) <= tol;
     } else if (!strcmp(id, "E_nu_fourfold") || !strcmp(id, "E_alpha_fourfold")) {
@@ -139,32 +135,32 @@ static int eval(const char *id, double tol, double *m, int *pass)
         double nus[4] = {0.1, 0.2, 0.4, 0.8};
         for (int j = 0; j < 4; j++) {
             int k = need(panel_find(cs, nc, nus[j], 0.5), "nu series alpha 0.5");
-            double q = fabs(at(k, 0.025, isV));
-            double out = q < lo_b ? log10(lo_b / q) : q > hi_b ? log10(q / hi_b) : 0;
+            double qk = fabs(claims_at(&cs[k], 0.025, isV, 1));
+            double out = qk < lo_b ? log10(lo_b / qk) : qk > hi_b ? log10(qk / hi_b) : 0;
             *m = fmax(*m, out);
         }
         *pass = *m <= tol;
     } else if (!strcmp(id, "two_vortices_low")) {
         double frac;
         int three;
-        midline(&lo, &frac, &three);
+        midline(lo, &frac, &three);
         *m = three ? frac : -frac;
         *pass = three && frac >= tol;
     } else if (!strcmp(id, "edge_layer_high")) {
         double f0, f1;
         int t0, t1;
-        midline(&lo, &f0, &t0);
-        midline(&hi, &f1, &t1);
+        midline(lo, &f0, &t0);
+        midline(hi, &f1, &t1);
         *m = f1 / f0;
         *pass = *m < tol;
     } else if (!strcmp(id, "speeds_fall")) {
-        *m = claims_vc_max(&hi) / claims_vc_max(&lo);
+        *m = claims_vc_max(hi) / claims_vc_max(lo);
         *pass = *m < tol;
     } else if (!strcmp(id, "density_gradient_low")) {
-        *m = spread(&hi) / spread(&lo);
+        *m = spread(hi) / spread(lo);
         *pass = *m < tol;
     } else if (!strcmp(id, "density_rear")) {
-        *m = fmin(rear(&lo), rear(&hi));
+        *m = fmin(rear(lo), rear(hi));
         *pass = *m > tol;
     } else {
         return -1;
@@ -174,19 +170,16 @@ static int eval(const char *id, double tol, double *m, int *pass)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        fprintf(stderr, "usage: claims_fig2a CLAIMS.tsv PANEL.h5\n");
-        return 2;
-    }
-    hid_t f = panel_open(argv[2]);
-    nc = panel_curves(f, argv[2], cs);
-    a1 = need(panel_find(cs, nc, 0.2, 1.0), "nu 0.2 alpha 1");
-    panel_snapshot(f, argv[2], cs[a1].name, 0, &lo);
-    panel_snapshot(f, argv[2], cs[a1].name, 1, &hi);
-    int unconverged = claims_unconverged_all(cs, nc);
-    int fails = claims_run(argv[1], eval);
-    printf("%d unconverged points in the panel; %d claim(s) failed\n", unconverged, fails);
-    panel_snapshot_free(&lo);
-    panel_snapshot_free(&hi);
-    return fails || unconverged ? 1 : 0;
+    static fig2a q;
+    claims_args(argc, 3, "claims_fig2a CLAIMS.tsv PANEL.h5");
+    claims_open(&q.p, argv[2]);
+    int a1 = need(panel_find(q.p.cs, q.p.nc, 0.2, 1.0), "nu 0.2 alpha 1");
+    panel_snapshot(q.p.f, argv[2], q.p.cs[a1].name, 0, &q.lo);
+    panel_snapshot(q.p.f, argv[2], q.p.cs[a1].name, 1, &q.hi);
+    int status = claims_finish(argv[1], eval, &q, claims_unconverged_all(q.p.cs, q.p.nc),
+                               " in the panel");
+    panel_snapshot_free(&q.lo);
+    panel_snapshot_free(&q.hi);
+    claims_close(&q.p);
+    return status;
 }

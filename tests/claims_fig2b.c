@@ -17,9 +17,13 @@
 
 #include "claims.h"
 
-static curve cs[MAXC];
-static int nc, use[MAXC], nuse, k02, klo, khi;
-static snapshot best;
+enum { NU02, REF_LOW, REF_HIGH };
+typedef struct {
+    claims_panel p;
+    int use[MAXC], nuse;  /* the complete stick-slip curves */
+    int k[3];             /* curves nu0.2, ref_low, ref_high */
+    snapshot best;        /* nu0.2 at its largest E */
+} fig2b;
 
 static int argmax(const curve *c, int absV)
 {
@@ -49,9 +53,12 @@ static void coef_edge_centre(const snapshot *s, double *edge, double *centre)
 
 static double rel(double a, double b) { return fabs(a / b - 1); }
 
-static int eval(const char *id, double tol, double *m, int *pass)
+static int eval(const char *id, double tol, double *m, int *pass, void *ctx)
 {
-    const curve *c2 = &cs[k02], *lo = &cs[klo], *hi = &cs[khi];
+    const fig2b *q = ctx;
+    const curve *cs = q->p.cs;
+    const int *use = q->use, nuse = q->nuse;
+    const curve *c2 = &cs[q->k[NU02]], *lo = &cs[q->k[REF_LOW]], *hi = &cs[q->k[REF_HIGH]];
     if (!strcmp(id, "limit_low") || !strcmp(id, "limit_high")) {
         /* the end of the stick-slip curve against the reference law at the
          * same end (a reference curve holds its one state at both ends) */
@@ -107,7 +114,7 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *pass = *m > tol;
     } else if (!strcmp(id, "eta_t_edge_low")) {
         double e, ce;
-        coef_edge_centre(&best, &e, &ce);
+        coef_edge_centre(&q->best, &e, &ce);
         *m = e / ce;
         *pass = *m < tol;
     } else if (!strcmp(id, "optimum_insensitive")) {
@@ -130,39 +137,35 @@ static int eval(const char *id, double tol, double *m, int *pass)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        fprintf(stderr, "usage: claims_fig2b CLAIMS.tsv PANEL.h5\n");
-        return 2;
-    }
-    hid_t f = panel_open(argv[2]);
-    nc = panel_curves(f, argv[2], cs);
-    k02 = claims_need(cs, nc, "nu0.2", argv[2]);
-    klo = claims_need(cs, nc, "ref_low", argv[2]);
-    khi = claims_need(cs, nc, "ref_high", argv[2]);
+    static fig2b q;
+    claims_args(argc, 3, "claims_fig2b CLAIMS.tsv PANEL.h5");
+    claims_open(&q.p, argv[2]);
+    static const char *const names[3] = {"nu0.2", "ref_low", "ref_high"};
+    claims_need_all(&q.p, 3, names, q.k);
+    const curve *cs = q.p.cs, *nu02 = &cs[q.k[NU02]];
     int unconverged = 0;
-    for (int k = 0; k < nc; k++) {
+    for (int k = 0; k < q.p.nc; k++) {
         int u = claims_unconverged(&cs[k]);
-        if (strncmp(cs[k].name, "ref", 3) && !u) use[nuse++] = k;
+        if (strncmp(cs[k].name, "ref", 3) && !u) q.use[q.nuse++] = k;
         if (u) printf("curve %s: %d unconverged point(s), left out of the claims\n",
                       cs[k].name, u);
-        if (u && (k == k02 || k == klo || k == khi)) unconverged += u;
+        if (u && (k == q.k[NU02] || k == q.k[REF_LOW] || k == q.k[REF_HIGH])) unconverged += u;
     }
     int kb = -1;
-    for (int j = 0; j < cs[k02].n_snap && kb < 0; j++) {
-        panel_snapshot(f, argv[2], cs[k02].name, j, &best);
-        if (best.best && best.eta_t) kb = j;
-        else panel_snapshot_free(&best);
+    for (int j = 0; j < nu02->n_snap && kb < 0; j++) {
+        panel_snapshot(q.p.f, argv[2], nu02->name, j, &q.best);
+        if (q.best.best && q.best.eta_t) kb = j;
+        else panel_snapshot_free(&q.best);
     }
-    if (kb < 0 || nuse < 2) {
+    if (kb < 0 || q.nuse < 2) {
         fprintf(stderr, "claims_fig2b: %s: needs the best-E snapshot of nu0.2 and two "
-                "complete stick-slip curves (has %d)\n", argv[2], nuse);
+                "complete stick-slip curves (has %d)\n", argv[2], q.nuse);
         return 1;
     }
-    printf("optimum snapshot of nu0.2 at v* = %g (E = %.3g)\n", best.value, best.E);
-    int fails = claims_run(argv[1], eval);
-    printf("%d unconverged points in the curves the claims need; %d claim(s) failed\n",
-           unconverged, fails);
-    panel_snapshot_free(&best);
-    H5Fclose(f);
-    return fails || unconverged ? 1 : 0;
+    printf("optimum snapshot of nu0.2 at v* = %g (E = %.3g)\n", q.best.value, q.best.E);
+    int status = claims_finish(argv[1], eval, &q, unconverged,
+                               " in the curves the claims need");
+    panel_snapshot_free(&q.best);
+    claims_close(&q.p);
+    return status;
 }

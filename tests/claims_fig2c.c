@@ -14,39 +14,31 @@
 #include <string.h>
 
 #include "claims.h"
+#include "ff_geom.h"
 
-static curve cs[MAXC], ncc[MAXC];
-static int nc, n_ncc, k01, k02, k04, ka1, kref;
-static snapshot s_lo, s_hi;
-static double band = 0.1; /* friction.band of the panel (scene attribute) */
+enum { NU01, NU02, NU04, A1, REF };
+typedef struct {
+    claims_panel p, ncc;        /* the panel and the neural-crest point */
+    int k[5];                   /* curves nu0.1, nu0.2, nu0.4, a1, ref */
+    snapshot s_lo, s_hi;        /* curve a1 at its two contrasts */
+} fig2c;
 
-static double E_at(int k, double c) { return claims_at(&cs[k], c, 0, 1); }
-static double V_at(int k, double c) { return claims_at(&cs[k], c, 1, 1); }
+static const double band = 0.1; /* friction.band of the panels (params/ci_fig2c.ini) */
 
-/* Distance of node i to the snapshot's boundary polygon. */
-static double edge_distance(const snapshot *s, int i)
-{
-    const double *p = s->x + 2 * i;
-    double best = HUGE_VAL;
-    for (int k = 0; k < s->nb; k++) {
-        const double *a = s->x + 2 * s->bnd[k], *b = s->x + 2 * s->bnd[(k + 1) % s->nb];
-        double e[2] = {b[0] - a[0], b[1] - a[1]}, w[2] = {p[0] - a[0], p[1] - a[1]};
-        double t = (w[0] * e[0] + w[1] * e[1]) / (e[0] * e[0] + e[1] * e[1]);
-        t = t < 0 ? 0 : t > 1 ? 1 : t;
-        best = fmin(best, hypot(w[0] - t * e[0], w[1] - t * e[1]));
-    }
-    return best;
-}
-
-/* Share of int |f_fr| dS carried within the band (triangle means). */
+/* Share of int |f_fr| dS carried within the band (triangle means; the
+ * distance to the edge polygon from the geometry layer). */
 static double band_share(const snapshot *s)
 {
+    ff_mesh msh = claims_mesh(s);
     double *d = malloc((size_t)s->nn * sizeof *d), in = 0, all = 0;
-    for (int i = 0; i < s->nn; i++) d[i] = edge_distance(s, i);
+    if (!d) {
+        fprintf(stderr, "claims_fig2c: out of memory\n");
+        exit(1);
+    }
+    ff_geom_edge_distance(&msh, msh.x, d);
     for (int t = 0; t < s->nt; t++) {
         const int *n = s->tri + 3 * t;
-        const double *a = s->x + 2 * n[0], *b = s->x + 2 * n[1], *c = s->x + 2 * n[2];
-        double A = 0.5 * fabs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+        double A = fabs(ff_geom_tri_area(&msh, msh.x, t));
         double fm = 0, dm = 0;
         for (int j = 0; j < 3; j++) {
             fm += hypot(s->f_fr[2 * n[j]], s->f_fr[2 * n[j] + 1]) / 3;
@@ -56,11 +48,18 @@ static double band_share(const snapshot *s)
         if (dm < band) in += A * fm;
     }
     free(d);
+    claims_mesh_free(&msh);
     return in / all;
 }
 
-static int eval(const char *id, double tol, double *m, int *pass)
+static double E_at(const curve *c, double z) { return claims_at(c, z, 0, 1); }
+static double V_at(const curve *c, double z) { return claims_at(c, z, 1, 1); }
+
+static int eval(const char *id, double tol, double *m, int *pass, void *ctx)
 {
+    const fig2c *q = ctx;
+    const curve *cs = q->p.cs, *ncc = q->ncc.cs;
+    int k01 = q->k[NU01], k02 = q->k[NU02], k04 = q->k[NU04], ka1 = q->k[A1], kref = q->k[REF];
     int ks[4] = {k01, k02, k04, ka1};
     if (!strcmp(id, "V_negative")) {
         *m = -HUGE_VAL;
@@ -70,19 +69,19 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *pass = *m < tol;
     } else if (!strcmp(id, "contrast1_is_uniform")) {
         double c0 = cs[k02].x[0];
-        *m = fmax(fabs(E_at(k02, c0) / E_at(kref, c0) - 1),
-                  fabs(V_at(k02, c0) / V_at(kref, c0) - 1));
+        *m = fmax(fabs(E_at(&cs[k02], c0) / E_at(&cs[kref], c0) - 1),
+                  fabs(V_at(&cs[k02], c0) / V_at(&cs[kref], c0) - 1));
         *pass = c0 == 1.0 && *m < tol;
     } else if (!strcmp(id, "E_rises")) {
         /* smallest E(contrast 100) / E(contrast 1) over the curves */
         *m = HUGE_VAL;
-        for (int j = 0; j < 4; j++) *m = fmin(*m, E_at(ks[j], 100) / E_at(ks[j], 1));
+        for (int j = 0; j < 4; j++) *m = fmin(*m, E_at(&cs[ks[j]], 100) / E_at(&cs[ks[j]], 1));
         *pass = *m > tol;
     } else if (!strcmp(id, "E_plateau")) {
         /* largest |log10 E(1e4) - log10 E(1e3)| */
         *m = 0;
         for (int j = 0; j < 4; j++)
-            *m = fmax(*m, fabs(log10(E_at(ks[j], 1e4) / E_at(ks[j], 1e3))));
+            *m = fmax(*m, fabs(log10(E_at(&cs[ks[j]], 1e4) / E_at(&cs[ks[j]], 1e3))));
         *pass = *m < tol;
     } else if (!strcmp(id, "E_high")) {
         /* smallest E + err(E) over the curves at the largest contrast */
@@ -96,8 +95,8 @@ static int eval(const char *id, double tol, double *m, int *pass)
         /* spread of log10 E across curves at contrast 1e3 over that at 1 */
         double lo1 = HUGE_VAL, hi1 = -HUGE_VAL, lo3 = HUGE_VAL, hi3 = -HUGE_VAL;
         for (int j = 0; j < 4; j++) {
-            lo1 = fmin(lo1, log10(E_at(ks[j], 1))); hi1 = fmax(hi1, log10(E_at(ks[j], 1)));
-            lo3 = fmin(lo3, log10(E_at(ks[j], 1e3))); hi3 = fmax(hi3, log10(E_at(ks[j], 1e3)));
+            lo1 = fmin(lo1, log10(E_at(&cs[ks[j]], 1))); hi1 = fmax(hi1, log10(E_at(&cs[ks[j]], 1)));
+            lo3 = fmin(lo3, log10(E_at(&cs[ks[j]], 1e3))); hi3 = fmax(hi3, log10(E_at(&cs[ks[j]], 1e3)));
         }
         *m = (hi3 - lo3) / (hi1 - lo1);
         *pass = *m < tol;
@@ -114,8 +113,8 @@ static int eval(const char *id, double tol, double *m, int *pass)
     } else if (!strcmp(id, "V_grows_nu_alpha")) {
         /* smallest ratio of |V| at contrast 100 along nu 0.1 -> 0.2 -> 0.4
          * and alpha 0.5 -> 1 */
-        double v1 = fabs(V_at(k01, 100)), v2 = fabs(V_at(k02, 100));
-        double v4 = fabs(V_at(k04, 100)), va = fabs(V_at(ka1, 100));
+        double v1 = fabs(V_at(&cs[k01], 100)), v2 = fabs(V_at(&cs[k02], 100));
+        double v4 = fabs(V_at(&cs[k04], 100)), va = fabs(V_at(&cs[ka1], 100));
         *m = fmin(fmin(v2 / v1, v4 / v2), va / v2);
         *pass = *m > tol;
     } else if (!strcmp(id, "E_ncc")) {
@@ -138,10 +137,10 @@ static int eval(const char *id, double tol, double *m, int *pass)
         }
         *pass = *m <= tol;
     } else if (!strcmp(id, "tractions_peripheral")) {
-        *m = band_share(&s_hi) / band_share(&s_lo);
+        *m = band_share(&q->s_hi) / band_share(&q->s_lo);
         *pass = *m > tol;
     } else if (!strcmp(id, "speeds_fall")) {
-        *m = claims_vc_max(&s_hi) / claims_vc_max(&s_lo);
+        *m = claims_vc_max(&q->s_hi) / claims_vc_max(&q->s_lo);
         *pass = *m < tol;
     } else {
         return -1;
@@ -151,36 +150,30 @@ static int eval(const char *id, double tol, double *m, int *pass)
 
 int main(int argc, char **argv)
 {
-    if (argc != 4) {
-        fprintf(stderr, "usage: claims_fig2c CLAIMS.tsv PANEL.h5 NCC.h5\n");
-        return 2;
-    }
-    hid_t f = panel_open(argv[2]), g = panel_open(argv[3]);
-    nc = panel_curves(f, argv[2], cs);
-    n_ncc = panel_curves(g, argv[3], ncc);
-    k01 = claims_need(cs, nc, "nu0.1", argv[2]);
-    k02 = claims_need(cs, nc, "nu0.2", argv[2]);
-    k04 = claims_need(cs, nc, "nu0.4", argv[2]);
-    ka1 = claims_need(cs, nc, "a1", argv[2]);
-    kref = claims_need(cs, nc, "ref", argv[2]);
-    if (cs[ka1].n_snap < 2) {
+    static fig2c q;
+    claims_args(argc, 4, "claims_fig2c CLAIMS.tsv PANEL.h5 NCC.h5");
+    claims_open(&q.p, argv[2]);
+    claims_open(&q.ncc, argv[3]);
+    static const char *const names[5] = {"nu0.1", "nu0.2", "nu0.4", "a1", "ref"};
+    claims_need_all(&q.p, 5, names, q.k);
+    const curve *cs = q.p.cs, *a1 = &cs[q.k[A1]];
+    if (a1->n_snap < 2) {
         fprintf(stderr, "claims_fig2c: %s: curve a1 needs two snapshots\n", argv[2]);
         return 1;
     }
-    panel_snapshot(f, argv[2], cs[ka1].name, 0, &s_lo);
-    panel_snapshot(f, argv[2], cs[ka1].name, 1, &s_hi);
-    if (!s_lo.f_fr || !s_hi.f_fr) {
+    panel_snapshot(q.p.f, argv[2], a1->name, 0, &q.s_lo);
+    panel_snapshot(q.p.f, argv[2], a1->name, 1, &q.s_hi);
+    if (!q.s_lo.f_fr || !q.s_hi.f_fr) {
         fprintf(stderr, "claims_fig2c: %s: snapshots without f_fr\n", argv[2]);
         return 1;
     }
-    int unconverged = claims_unconverged(&ncc[0]);
-    unconverged += claims_unconverged_all(cs, nc);
-    printf("snapshots at contrast %g and %g\n", s_lo.value, s_hi.value);
-    int fails = claims_run(argv[1], eval);
-    printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
-    panel_snapshot_free(&s_lo);
-    panel_snapshot_free(&s_hi);
-    H5Fclose(f);
-    H5Fclose(g);
-    return fails || unconverged ? 1 : 0;
+    int unconverged = claims_unconverged(&q.ncc.cs[0]);
+    unconverged += claims_unconverged_all(cs, q.p.nc);
+    printf("snapshots at contrast %g and %g\n", q.s_lo.value, q.s_hi.value);
+    int status = claims_finish(argv[1], eval, &q, unconverged, "");
+    panel_snapshot_free(&q.s_lo);
+    panel_snapshot_free(&q.s_hi);
+    claims_close(&q.p);
+    claims_close(&q.ncc);
+    return status;
 }

@@ -11,32 +11,28 @@
 #include <string.h>
 
 #include "claims.h"
+#include "ff_geom.h"
 
-static curve cs[MAXC];
-static int nc, kz[3];
-static snapshot s0, s1;
-static int symmetric; /* the run's L_y: 2 max |y - Yc| (model.extent) */
+typedef struct {
+    claims_panel p;
+    int kz[3];       /* curves z0.1, z1, z10 */
+    snapshot s0, s1; /* curve z1 at lambda = 0 and 1 */
+    int symmetric;   /* the run's L_y: 2 max |y - Yc| (model.extent) */
+} fig3a;
 
 /* V of a rigid translation under the traction edge alone:
  * (1/(eta A)) sum_e n_y,e int_e F ds, F = lambda F0 [1 - 2 alpha (y - Yc)/Ly]
  * linear along each edge (trapezoid exact), Yc the area centroid, Ly as
  * the run defined it (the span, or 2 max |y - Yc|). */
-static double V_rigid(const snapshot *s, double lambda, double F0, double alpha, double eta)
+static double V_rigid(const snapshot *s, int symmetric, double lambda, double F0,
+                      double alpha, double eta)
 {
-    double A = 0, Ay = 0, ymin = HUGE_VAL, ymax = -HUGE_VAL;
-    for (int t = 0; t < s->nt; t++) {
-        const double *a = s->x + 2 * s->tri[3 * t], *b = s->x + 2 * s->tri[3 * t + 1],
-                     *c = s->x + 2 * s->tri[3 * t + 2];
-        double At = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
-        A += At;
-        Ay += At * (a[1] + b[1] + c[1]) / 3;
-    }
-    for (int k = 0; k < s->nb; k++) {
-        double y = s->x[2 * s->bnd[k] + 1];
-        ymin = fmin(ymin, y);
-        ymax = fmax(ymax, y);
-    }
-    double Yc = Ay / A, Ly = ymax - ymin, Fy = 0;
+    ff_mesh m = claims_mesh(s);
+    double centre[2], ymin, ymax;
+    double A = ff_geom_area(&m, m.x, centre);
+    double Ly = ff_geom_extent_y(&m, m.x, &ymin, &ymax);
+    claims_mesh_free(&m);
+    double Yc = centre[1], Fy = 0;
     if (symmetric) Ly = 2 * fmax(ymax - Yc, Yc - ymin);
     for (int k = 0; k < s->nb; k++) {
         const double *a = s->x + 2 * s->bnd[k], *b = s->x + 2 * s->bnd[(k + 1) % s->nb];
@@ -48,16 +44,20 @@ static double V_rigid(const snapshot *s, double lambda, double F0, double alpha,
     return Fy / (eta * A);
 }
 
-static int eval(const char *id, double tol, double *m, int *pass)
+static int eval(const char *id, double tol, double *m, int *pass, void *ctx)
 {
+    const fig3a *q = ctx;
+    const curve *cs = q->p.cs;
+    const int *kz = q->kz;
+    const snapshot *s0 = &q->s0, *s1 = &q->s1;
     if (!strcmp(id, "rigid_lambda1")) {
-        *m = claims_vc_max(&s1) / fabs(s1.V);
+        *m = claims_vc_max(s1) / fabs(s1->V);
         *pass = *m < tol;
     } else if (!strcmp(id, "V_net_force_lambda1")) {
         const curve *c = &cs[kz[1]];
-        double Vr = V_rigid(&s1, s1.value, c->F0, c->alpha, c->zeta);
-        *m = fabs(s1.V / Vr - 1);
-        *pass = s1.value == 1.0 && *m < tol;
+        double Vr = V_rigid(s1, q->symmetric, s1->value, c->F0, c->alpha, c->zeta);
+        *m = fabs(s1->V / Vr - 1);
+        *pass = s1->value == 1.0 && *m < tol;
     } else if (!strcmp(id, "zetaV_line")) {
         /* largest |zeta V + lambda alpha F0| / (alpha F0) */
         *m = 0;
@@ -96,7 +96,7 @@ static int eval(const char *id, double tol, double *m, int *pass)
         *m = fmin(cs[kz[0]].E[1] / cs[kz[1]].E[1], cs[kz[1]].E[1] / cs[kz[2]].E[1]);
         *pass = *m > tol;
     } else if (!strcmp(id, "fountain_fades")) {
-        *m = claims_vc_max(&s1) / claims_vc_max(&s0);
+        *m = claims_vc_max(s1) / claims_vc_max(s0);
         *pass = *m < tol;
     } else {
         return -1;
@@ -106,30 +106,21 @@ static int eval(const char *id, double tol, double *m, int *pass)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        fprintf(stderr, "usage: claims_fig3a CLAIMS.tsv PANEL.h5\n");
-        return 2;
-    }
-    hid_t f = panel_open(argv[2]);
-    nc = panel_curves(f, argv[2], cs);
-    const char *names[3] = {"z0.1", "z1", "z10"};
-    for (int j = 0; j < 3; j++) kz[j] = claims_need(cs, nc, names[j], argv[2]);
-    if (cs[kz[1]].n_snap < 2) {
-        fprintf(stderr, "claims_fig3a: %s: curve z1 needs snapshots at lambda 0 and 1\n", argv[2]);
-        return 1;
-    }
+    static fig3a q;
+    claims_args(argc, 3, "claims_fig3a CLAIMS.tsv PANEL.h5");
+    claims_open(&q.p, argv[2]);
+    claims_zeta_series(&q.p, q.kz, "claims_fig3a", "snapshots at lambda 0 and 1");
     /* the curve's scene; files from before model.extent existed: span */
+    const char *z1 = q.p.cs[q.kz[1]].name;
     char scene[96], ext[32];
-    snprintf(scene, sizeof scene, "/%s/scene", cs[kz[1]].name);
-    symmetric = panel_attr_str(f, scene, "model.extent", ext, sizeof ext) == 0 &&
-                !strcmp(ext, "symmetric");
-    panel_snapshot(f, argv[2], cs[kz[1]].name, 0, &s0);
-    panel_snapshot(f, argv[2], cs[kz[1]].name, 1, &s1);
-    int unconverged = claims_unconverged_all(cs, nc);
-    int fails = claims_run(argv[1], eval);
-    printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
-    panel_snapshot_free(&s0);
-    panel_snapshot_free(&s1);
-    H5Fclose(f);
-    return fails || unconverged ? 1 : 0;
+    snprintf(scene, sizeof scene, "/%s/scene", z1);
+    q.symmetric = panel_attr_str(q.p.f, scene, "model.extent", ext, sizeof ext) == 0 &&
+                  !strcmp(ext, "symmetric");
+    panel_snapshot(q.p.f, argv[2], z1, 0, &q.s0);
+    panel_snapshot(q.p.f, argv[2], z1, 1, &q.s1);
+    int status = claims_finish(argv[1], eval, &q, claims_unconverged_all(q.p.cs, q.p.nc), "");
+    panel_snapshot_free(&q.s0);
+    panel_snapshot_free(&q.s1);
+    claims_close(&q.p);
+    return status;
 }

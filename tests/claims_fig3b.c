@@ -12,19 +12,25 @@
 
 #include "claims.h"
 
-static curve cs[MAXC];
-static int nc, kz[3];
-static snapshot s_hi;
+typedef struct {
+    claims_panel p;
+    int kz[3];     /* curves z0.1, z1, z10 */
+    snapshot s_hi; /* curve z1 at its large beta */
+} fig3b;
 
-static int eval(const char *id, double tol, double *m, int *pass)
+static int eval(const char *id, double tol, double *m, int *pass, void *ctx)
 {
+    const fig3b *q = ctx;
+    const curve *cs = q->p.cs;
+    const int *kz = q->kz;
+    const snapshot *s_hi = &q->s_hi;
     if (!strcmp(id, "interior_polarised")) {
         /* mean v0_y over the mean |v0| at the large-beta snapshot: -1 when
          * every interior cell crawls against the tension gradient (-y) */
         double sy = 0, sa = 0;
-        for (int i = 0; i < s_hi.nn; i++) {
-            sy += s_hi.v0[2 * i + 1];
-            sa += hypot(s_hi.v0[2 * i], s_hi.v0[2 * i + 1]);
+        for (int i = 0; i < s_hi->nn; i++) {
+            sy += s_hi->v0[2 * i + 1];
+            sa += hypot(s_hi->v0[2 * i], s_hi->v0[2 * i + 1]);
         }
         *m = sy / sa;
         *pass = *m < tol;
@@ -75,28 +81,19 @@ static int eval(const char *id, double tol, double *m, int *pass)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        fprintf(stderr, "usage: claims_fig3b CLAIMS.tsv PANEL.h5\n");
-        return 2;
-    }
-    hid_t f = panel_open(argv[2]);
-    nc = panel_curves(f, argv[2], cs);
-    const char *names[3] = {"z0.1", "z1", "z10"};
-    for (int j = 0; j < 3; j++) kz[j] = claims_need(cs, nc, names[j], argv[2]);
-    if (cs[kz[1]].n_snap < 2) {
-        fprintf(stderr, "claims_fig3b: %s: curve z1 needs two snapshots\n", argv[2]);
-        return 1;
-    }
-    panel_snapshot(f, argv[2], cs[kz[1]].name, 1, &s_hi);
-    if (!s_hi.v0) {
+    static fig3b q;
+    claims_args(argc, 3, "claims_fig3b CLAIMS.tsv PANEL.h5");
+    claims_open(&q.p, argv[2]);
+    claims_zeta_series(&q.p, q.kz, "claims_fig3b", "two snapshots");
+    panel_snapshot(q.p.f, argv[2], q.p.cs[q.kz[1]].name, 1, &q.s_hi);
+    if (!q.s_hi.v0) {
         fprintf(stderr, "claims_fig3b: %s: snapshot without v0\n", argv[2]);
         return 1;
     }
-    int unconverged = claims_unconverged_all(cs, nc);
-    printf("large-beta snapshot at beta = %g\n", s_hi.value);
-    int fails = claims_run(argv[1], eval);
-    printf("%d unconverged points; %d claim(s) failed\n", unconverged, fails);
-    panel_snapshot_free(&s_hi);
-    H5Fclose(f);
-    return fails || unconverged ? 1 : 0;
+    int unconverged = claims_unconverged_all(q.p.cs, q.p.nc);
+    printf("large-beta snapshot at beta = %g\n", q.s_hi.value);
+    int status = claims_finish(argv[1], eval, &q, unconverged, "");
+    panel_snapshot_free(&q.s_hi);
+    claims_close(&q.p);
+    return status;
 }
