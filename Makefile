@@ -14,6 +14,8 @@
 #                   optimum and stiffest points of every CI panel:
 #                   build/orders.md (make orders-full: the figure panels,
 #                   build/orders_full.md; ORDERS_IN=DIR reads the panels there)
+#   make orders-rule  params/ orders and floors against paper/orders_*.tsv
+#   make bounds     the CI panels' estimates against a mesh finer by 2 (in check)
 #   make robustness the steady driver on the hard points (sweeps)
 #   make robustness-cold  the same points, each from the rest state
 #   make sanitize   the unit suite and short runs under ASan + UBSan (slow)
@@ -58,7 +60,7 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
            -lhdf5 -lhdf5_hl -lgsl -lgslcblas -linih -lm
 
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
-        claims-fig3a claims-fig3b claims-eos clean stability orders orders-full figures map slurm-check deps-slurm \
+        claims-fig3a claims-fig3b claims-eos clean stability orders orders-full orders-rule bounds figures map slurm-check deps-slurm \
         convergence bench movies movie-stills robustness robustness-cold readings tail-study \
         sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
 
@@ -152,6 +154,8 @@ check: deps deps-slurm
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory sanitize-quick
 	@$(MAKE) --no-print-directory -j2 claims
+	@$(MAKE) --no-print-directory orders-rule
+	@$(MAKE) --no-print-directory -j2 bounds
 	@$(MAKE) --no-print-directory slurm-check
 
 # Figure layout (also in make unit): each figure kind drawn from its small
@@ -435,6 +439,30 @@ orders: deps $(BUILD)/orders.md
 	@cat $(BUILD)/orders.md
 orders-full: deps $(BUILD)/orders_full.md
 	@cat $(BUILD)/orders_full.md
+
+# The error estimates' orders and floors in params/ follow from measured
+# rows by figures/orders.py rule: paper/orders_full.tsv (make orders-full)
+# and paper/orders_ci.tsv (make orders), committed with the commit that
+# measured them.  make check verifies params/ against them (orders-rule)
+# and tests the estimate out of sample (bounds): the stiffest point for the
+# mesh of every CI curve re-solved on a mesh finer by c^2 = 2, where the
+# panel's estimate must be at least |Q_h - Q_{h/2}| (orders.py bound;
+# build/bounds.md).  One rule per panel ($(BUILD)/bounds/PANEL.tsv).
+ORDERS_EVIDENCE := paper/orders_full.tsv paper/orders_ci.tsv
+orders-rule: figures/orders.py $(ORDERS_EVIDENCE)
+	@mkdir -p $(BUILD) && /usr/bin/python3 figures/orders.py rule --check params \
+	    $(ORDERS_EVIDENCE) > $(BUILD)/orders_rule.txt; s=$$?; \
+	    tail -n 1 $(BUILD)/orders_rule.txt; exit $$s
+define bound_panel
+$(BUILD)/bounds/$(1).tsv: $(BUILD)/$(1).h5 params/$(1).ini $(BUILD)/ffsweep figures/orders.py
+	@mkdir -p $(BUILD)/bounds
+	$$(LAUNCH) /usr/bin/python3 figures/orders.py solve --levels 2 --roles stiff-mesh \
+	    $(BUILD)/ffsweep params/$(1).ini $$< $(BUILD)/bounds/$(1) $$@ -q
+endef
+$(foreach p,$(ORDERS_CI),$(eval $(call bound_panel,$(p))))
+bounds: $(foreach p,$(ORDERS_CI),$(BUILD)/bounds/$(p).tsv)
+	@/usr/bin/python3 figures/orders.py bound $^ > $(BUILD)/bounds.md.tmp; \
+	    s=$$?; mv $(BUILD)/bounds.md.tmp $(BUILD)/bounds.md; tail -n 3 $(BUILD)/bounds.md; exit $$s
 
 # ---- the reproduction report ---------------------------------------------
 # paper/gen.py writes every number, table and figure of the report under
