@@ -225,6 +225,19 @@ static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
     }
 }
 
+/* Triangle tn on the density flux's mesh (ff_flux_point): its vertices xm
+ * and the velocity relative to the mesh, w = v - u, at its vertices. */
+static void flux_element(const ff_sim *sim, const int *tn, const double *x_old,
+                         const double *x_new, const double *v, const double *u,
+                         double xm[3][2], double w[3][2])
+{
+    for (int a = 0; a < 3; a++)
+        for (int c = 0; c < 2; c++) {
+            xm[a][c] = ff_flux_point(sim, x_old[2 * tn[a] + c], x_new[2 * tn[a] + c]);
+            w[a][c] = v[2 * tn[a] + c] - u[2 * tn[a] + c];
+        }
+}
+
 /* Density step, ALE conservative form with test functions moving with the
  * mesh:  int_{x_new} rho^{n+1} q - dt int_{x_f} rho^{n+1} (v - u) . grad q
  *        = int_{x_old} rho^n q,
@@ -252,11 +265,7 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double xm[3][2], g[3][2], gd[3][2], w[3][2];
-        for (int a = 0; a < 3; a++)
-            for (int c = 0; c < 2; c++) {
-                xm[a][c] = ff_flux_point(sim, x_old[2 * tn[a] + c], x_new[2 * tn[a] + c]);
-                w[a][c] = v[2 * tn[a] + c] - u[2 * tn[a] + c];
-            }
+        flux_element(sim, tn, x_old, x_new, v, u, xm, w);
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], g);
         double An = ff_p1_gradients(x_new + 2 * tn[0], x_new + 2 * tn[1],
                                     x_new + 2 * tn[2], gd);
@@ -367,11 +376,7 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
             }
         /* density rows on the mid-step and new meshes */
         double xm[3][2], gm[3][2], gd[3][2], w[3][2];
-        for (int a = 0; a < 3; a++)
-            for (int c = 0; c < 2; c++) {
-                xm[a][c] = ff_flux_point(sim, x_old[2 * tn[a] + c], x_new[2 * tn[a] + c]);
-                w[a][c] = v[2 * tn[a] + c] - u[2 * tn[a] + c];
-            }
+        flux_element(sim, tn, x_old, x_new, v, u, xm, w);
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], gm);
         double An = ff_p1_gradients(x_new + 2 * tn[0], x_new + 2 * tn[1],
                                     x_new + 2 * tn[2], gd);
