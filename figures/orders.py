@@ -54,11 +54,18 @@ estimates, err(Q) = max(|Q_h - Q_ch| / (c^p - 1), floor |Q_h|):
     or in E, rounded down to 0.1 and at most 2; p = 1 where no order is
     established at any of its points;
   floor of a panel: the largest relative change |Q_0 - Q_f| / |Q_0| (V or
-    E) at the points where no order is established (non-monotone,
-    growing, zero change), rounded up to one significant digit, and at
-    least NOISE: the irregular part of the error that the three
-    unstructured (not nested) meshes show where the regular part is
-    small, and the steady driver's own spread.
+    E) at the points where no order is established because the changes
+    are non-monotone (or one is zero) and the finer mesh moved more than
+    the coarser one, rounded up to one significant digit, and at least
+    NOISE: the irregular part of the error that the three unstructured
+    (not nested) meshes show where the regular part is small, and the
+    steady driver's own spread;
+  floor of a curve: the panel's, or where the changes of one of its points
+    grow under refinement (monotone, |Q_0 - Q_f| > |Q_c - Q_0|: the mesh is
+    not yet in the range where the error decreases) the larger
+    |Q_0 - Q_f| c / (c - 1) / |Q_0|, rounded up to two digits: the change
+    to the finer mesh plus its tail if the error decreases at order 1
+    from there on.
 Rows of a finer level (--levels 2: h / 2) test the estimate out of
 sample: with the orders and floors chosen from h / c, orders.py bound must
 find the estimate above |Q_0 - Q_{h/2}| at every point (make check).
@@ -467,24 +474,37 @@ def round_up_1(x):
     return m * 10.0 ** e
 
 
+def round_up_2(x):
+    """x rounded up to two significant digits."""
+    if x <= 0:
+        return 0.0
+    e = math.floor(math.log10(x)) - 1
+    return math.ceil(x / 10 ** e - 1e-9) * 10.0 ** e
+
+
 def rule(files, noise=NOISE):
-    """{panel: (floor, {curve: (p, basis)})} from one-level rows."""
+    """{panel: (floor, {curve: (p, curve floor, basis)})} from one-level rows."""
     rows = read_rows(files)
     for r in rows:
         if not one_level(r):
             die("%s /%s: a row of a mesh finer by %s: the rule reads rows of "
                 "the mesh finer by c only" % (r["panel"], r["curve"], r["fine_div"]))
-    floor = {}
-    for r in rows:  # the irregular level: no order, and the finer mesh moved more
+    floor, tail = {}, {}
+    for r in rows:
         f = floor.setdefault(r["panel"], noise)
+        t = tail.setdefault((r["panel"], r["curve"]), 0.0)
+        c = float(r["coarsen"])
         for q in ("V", "E"):
             p, why, df, a, _ = assess(r, q, noise)
             d1 = abs(float(r[q + "_c"]) - float(r[q + "_0"]))
-            if why in ("non-monotone", "growing", "zero change") and d1 < df:
-                f = max(f, round_up_1(df / a))
+            if why in ("non-monotone", "zero change") and d1 < df:
+                f = max(f, round_up_1(df / a))      # irregular
+            elif why == "growing":                  # not yet converging
+                t = max(t, round_up_2(df / a * c / (c - 1)))
         floor[r["panel"]] = f
+        tail[(r["panel"], r["curve"])] = t
     orders = {}
-    for r in rows:  # orders from changes above that level
+    for r in rows:  # orders from changes above the irregular level
         cur = orders.setdefault(r["panel"], {}).setdefault(r["curve"], [])
         for q in ("V", "E"):
             p, why, df, a, _ = assess(r, q, noise)
@@ -498,10 +518,14 @@ def rule(files, noise=NOISE):
         for name, ps in curves.items():
             if ps:
                 p, basis = min(ps)
-                cs[name] = (min(2.0, math.floor(10 * p + 1e-9) / 10),
-                            "smallest observed order %.2f (%s)" % (p, basis))
+                p_c = min(2.0, math.floor(10 * p + 1e-9) / 10)
+                basis = "smallest observed order %.2f (%s)" % (p, basis)
             else:
-                cs[name] = (1.0, "no order established above the floor")
+                p_c, basis = 1.0, "no order established above the floor"
+            t = tail[(panel, name)]
+            if t > floor[panel]:
+                basis += "; changes growing under refinement: floor %g" % t
+            cs[name] = (p_c, max(t, floor[panel]), basis)
         res[panel] = (floor[panel], cs)
     return res
 
@@ -511,8 +535,8 @@ def covered(files, res, noise=NOISE):
     p and floor is below |Q_0 - Q_f| (and that change above noise)."""
     out = []
     for r in read_rows(files):
-        floor, cs = res[r["panel"]]
-        p = cs[r["curve"]][0]
+        _, cs = res[r["panel"]]
+        p, floor = cs[r["curve"]][0], cs[r["curve"]][1]
         c = float(r["coarsen"])
         if not (r["conv_fine"] == "1" and r["conv_panel"] == "1"):
             continue
@@ -529,7 +553,8 @@ def covered(files, res, noise=NOISE):
 
 
 def ini_values(path):
-    """(sweep.order, sweep.err_floor, {curve: order}) of a panel's params."""
+    """(sweep.order, sweep.err_floor, {curve: (order, err_floor or None)})
+    of a panel's params."""
     import configparser
     cp = configparser.ConfigParser(interpolation=None, strict=False,
                                    inline_comment_prefixes=None)
@@ -545,7 +570,9 @@ def ini_values(path):
     for sec in cp.sections():
         if sec.startswith("curve "):
             name = sec[len("curve "):].strip()
-            curves[name] = float(cp[sec].get("order", order0))
+            fl = cp[sec].get("err_floor")
+            curves[name] = (float(cp[sec].get("order", order0)),
+                            None if fl is None else float(fl))
     return order0, floor, curves
 
 
@@ -560,8 +587,10 @@ def rule_main(files, noise, check_dir):
         floor, cs = res[panel]
         print("params/%s.ini: [sweep] err_floor = %g" % (panel, floor))
         for name in sorted(cs):
-            print("params/%s.ini: [curve %s] order = %g   # %s"
-                  % (panel, name, cs[name][0], cs[name][1]))
+            p, fc, basis = cs[name]
+            print("params/%s.ini: [curve %s] order = %g%s   # %s"
+                  % (panel, name, p, "" if fc == floor else
+                     ", err_floor = %g" % fc, basis))
         if check_dir is None:
             continue
         path = os.path.join(check_dir, panel + ".ini")
@@ -570,13 +599,17 @@ def rule_main(files, noise, check_dir):
             print("orders.py: %s: sweep.err_floor = %g, the rule gives %g"
                   % (path, f_ini, floor), file=sys.stderr)
             bad += 1
-        for name, (p, _) in sorted(cs.items()):
+        for name, (p, fc, _) in sorted(cs.items()):
             if name not in c_ini:
                 print("orders.py: %s: no [curve %s]" % (path, name), file=sys.stderr)
                 bad += 1
-            elif abs(c_ini[name] - p) > 1e-12:
-                print("orders.py: %s: [curve %s] order = %g, the rule gives %g"
-                      % (path, name, c_ini[name], p), file=sys.stderr)
+                continue
+            po, fo = c_ini[name]
+            fo = f_ini if fo is None else fo
+            if abs(po - p) > 1e-12 or abs(fo - fc) > 1e-12 * max(fc, 1e-300):
+                print("orders.py: %s: [curve %s] order = %g, err_floor = %g; the "
+                      "rule gives %g, %g" % (path, name, po, fo, p, fc),
+                      file=sys.stderr)
                 bad += 1
     if check_dir is not None:
         if bad:

@@ -184,6 +184,7 @@ static int on_foreign(void *ctx, const char *section, const char *name,
             if (w->n_curves >= FF_SWEEP_MAX_CURVES)
                 return ff_err_set(err, FF_EINPUT, "%s:%d: too many curves", file, line);
             k = w->n_curves++;
+            w->curves[k].err_floor = -1; /* sweep.err_floor */
             FF_TRY(copy_field(w->curves[k].name, sizeof w->curves[k].name,
                               cname, file, line, "curve name", err));
             FF_TRY(copy_field(w->curves[k].label, sizeof w->curves[k].label,
@@ -199,6 +200,15 @@ static int on_foreign(void *ctx, const char *section, const char *name,
                 return ff_err_set(err, FF_EINPUT, "%s:%d: %s.order: '%s' must "
                                   "be a number > 0", file, line, section, value);
             cv->order = x;
+            return FF_OK;
+        }
+        if (!strcmp(name, "err_floor")) {
+            double x = 0;
+            if (ff_parse_real(value, &x) || !(x >= 0 && x < 1))
+                return ff_err_set(err, FF_EINPUT, "%s:%d: %s.err_floor: '%s' "
+                                  "must be a number in [0, 1)", file, line,
+                                  section, value);
+            cv->err_floor = x;
             return FF_OK;
         }
         if (!strcmp(name, "snapshots")) {

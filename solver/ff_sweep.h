@@ -24,6 +24,8 @@
  *   [curve NAME]   section.key = value overrides for one curve; label;
  *                  order = the convergence order of this curve's error
  *                  estimate, where it differs from sweep.order;
+ *                  err_floor = this curve's floor, where it differs from
+ *                  sweep.err_floor;
  *                  snapshots = values whose fields are written (at most
  *                  FF_SWEEP_MAX_SNAP), and/or the word best: the converged
  *                  point of largest E, and/or the word all: every value
@@ -52,6 +54,7 @@ typedef struct {
     int snap_best; /* also write the converged point of largest E */
     int snap_all;  /* write every point of the sweep (movies)     */
     double order;  /* order of its error estimate; 0: sweep.order */
+    double err_floor; /* floor of its estimate; < 0: sweep.err_floor */
 } ff_curve;
 
 typedef struct {

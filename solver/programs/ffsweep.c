@@ -11,7 +11,8 @@
  * Runs the curve twice, on the panel's mesh and on a mesh coarsened by
  * sweep.coarsen, and estimates the discretisation error of V and E at every
  * point by Richardson extrapolation with sweep.order (or the curve's
- * order), bounded below by the relative floor sweep.err_floor:
+ * order), bounded below by the relative floor sweep.err_floor (or the
+ * curve's err_floor):
  *     err(Q) = max(|Q_h - Q_{c h}| / (c^p - 1), err_floor |Q_h|).
  * sweep.coarsen = 0: only the panel's mesh, no estimate (V_err = E_err = 0,
  * V_coarse = E_coarse = NaN, wall_coarse = factorizations_coarse = 0).
@@ -249,6 +250,7 @@ static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
     static double Ec[FF_ADAPT_MAX + 1], wc[FF_ADAPT_MAX + 1], fc[FF_ADAPT_MAX + 1];
     static double Verr[FF_ADAPT_MAX + 1], Eerr[FF_ADAPT_MAX + 1];
     double order = cv->order > 0 ? cv->order : w->order;
+    double floor_rel = cv->err_floor >= 0 ? cv->err_floor : w->err_floor;
     double f = pow(w->coarsen, order) - 1.0;
     curve_order(r, perm);
     for (int j = 0; j < n; j++) {
@@ -262,9 +264,9 @@ static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
         wc[j] = have ? cp->res[C_WALL][j] : 0;
         fc[j] = have ? cp->res[C_FACT][j] : 0;
         Verr[j] = have ? fmax(fabs(col[C_V][j] - Vc[j]) / f,
-                              w->err_floor * fabs(col[C_V][j])) : 0;
+                              floor_rel * fabs(col[C_V][j])) : 0;
         Eerr[j] = have ? fmax(fabs(col[C_E][j] - Ec[j]) / f,
-                              w->err_floor * fabs(col[C_E][j])) : 0;
+                              floor_rel * fabs(col[C_E][j])) : 0;
         if (have) col[C_CONV][j] = col[C_CONV][j] && cp->res[C_CONV][j];
     }
     int complete = r->fine_done && (!est || nc == n);
@@ -320,7 +322,7 @@ static int write_curve(ff_h5 *h, const sweep_run *r, ff_err *err)
     FF_TRY(ff_h5_attr_str(h, g, "param", w->param, err));
     FF_TRY(ff_h5_attr_real(h, g, "coarsen", w->coarsen, err));
     FF_TRY(ff_h5_attr_real(h, g, "order", order, err));
-    FF_TRY(ff_h5_attr_real(h, g, "err_floor", est ? w->err_floor : 0.0, err));
+    FF_TRY(ff_h5_attr_real(h, g, "err_floor", est ? floor_rel : 0.0, err));
     FF_TRY(ff_h5_attr_str(h, g, "reasons", r->reasons, err));
     FF_TRY(ff_h5_attr_int(h, g, "complete", complete, err));
     FF_TRY(ff_h5_attr_int(h, g, "points_fine", fp->pts.n, err));
