@@ -239,5 +239,17 @@ check twice 2 "command line: -o given twice"
 "$ffsweep" "$tmp/longsweep.ini" --curve a -o "$tmp/longsweep.ini" 2> "$tmp/swself.err"; rc=$?
 check swself 2 "is the panel file"
 
+echo "-- 13: the error estimate's floor (sweep.err_floor, [curve] err_floor)"
+sweep floor_neg 2 "floor_neg.ini:[0-9]*: sweep.err_floor: '-0.1' must be a number in \[0, 1)" \
+    "$(printf '%s\n[sweep]\nparam = model.zeta\nvalues = 1\nerr_floor = -0.1\n[curve a]\nlabel = a\n' "$steady")" --check
+sweep floor_curve 2 "floor_curve.ini:[0-9]*: curve a.err_floor: 'x' must be a number in \[0, 1)" \
+    "$(printf '%s\n[sweep]\nparam = model.zeta\nvalues = 1\n[curve a]\nerr_floor = x\n' "$steady")" --check
+# err = max(|Q_h - Q_ch| / (c^p - 1), f |Q_h|): with f = 0.5 the floor wins
+sweep floor_run 0 "" \
+    "$(printf '%s\n[sweep]\nparam = model.zeta\nvalues = 1\nerr_floor = 0.5\n[curve a]\nlabel = a\n' "$steady")" -q
+V=$(attr "$tmp/floor_run.h5" /a/V) Ve=$(attr "$tmp/floor_run.h5" /a/V_err)
+awk -v V="$V" -v e="$Ve" 'BEGIN { d = e - 0.5 * (V < 0 ? -V : V); exit !(V != "" && d >= 0 && d <= 1e-12 * e) }' &&
+    pass "floor_run: V_err = 0.5 |V| ($Ve, V $V)" || fail "floor_run: V_err $Ve, V $V"
+
 echo "robust: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
