@@ -83,11 +83,12 @@ sim long_value 2 "long_value.ini:2: line longer than 197 bytes" \
 sim long_ok 0 "" "$(printf '%s\n' "$good" | sed "s/^\[mesh\]/#$(printf '%196s' '' | tr ' ' y)\n[mesh]/")"
 
 echo "-- 2: interrupted runs remove their temporary"
-# perl resets the SIGINT a non-interactive shell ignores in background jobs
+# perl resets the SIGINT a non-interactive shell ignores in background jobs,
+# and the SIGHUP that nohup leaves ignored
 interrupt() { # NAME SIGNAL STATUS PROGRAM ARGS...
     name=$1 sig=$2 status=$3
     shift 3
-    perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$@" -o "$tmp/$name.h5" 2> "$tmp/$name.err" &
+    perl -e '$SIG{INT} = $SIG{HUP} = "DEFAULT"; exec @ARGV' "$@" -o "$tmp/$name.h5" 2> "$tmp/$name.err" &
     pid=$!
     n=0
     while ! ls "$tmp/$name".h5.tmp.* >/dev/null 2>&1 && [ $n -lt 600 ]; do sleep 0.1; n=$((n + 1)); done
