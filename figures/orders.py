@@ -70,6 +70,7 @@ Rows of a finer level (--levels 2: h / 2) test the estimate out of
 sample: with the orders and floors chosen from h / c, orders.py bound must
 find the estimate above |Q_0 - Q_{h/2}| at every point (make check).
 A TSV line starting with # is a comment (provenance)."""
+import configparser
 import math
 import os
 import re
@@ -465,20 +466,11 @@ def table(files, noise=NOISE):
     return stats
 
 
-def round_up_1(x):
-    """x rounded up to one significant digit."""
+def round_up(x, digits):
+    """x rounded up to `digits` significant digits."""
     if x <= 0:
         return 0.0
-    e = math.floor(math.log10(x))
-    m = math.ceil(x / 10 ** e - 1e-9)
-    return m * 10.0 ** e
-
-
-def round_up_2(x):
-    """x rounded up to two significant digits."""
-    if x <= 0:
-        return 0.0
-    e = math.floor(math.log10(x)) - 1
+    e = math.floor(math.log10(x)) - (digits - 1)
     return math.ceil(x / 10 ** e - 1e-9) * 10.0 ** e
 
 
@@ -489,29 +481,29 @@ def rule(files, noise=NOISE):
         if not one_level(r):
             die("%s /%s: a row of a mesh finer by %s: the rule reads rows of "
                 "the mesh finer by c only" % (r["panel"], r["curve"], r["fine_div"]))
-    floor, tail = {}, {}
+    # (row, quantity, p, why, |Q_0 - Q_f|, |Q_0|, |Q_c - Q_0|), once
+    seen = []
     for r in rows:
+        for q in ("V", "E"):
+            p, why, df, a, _ = assess(r, q, noise)
+            seen.append((r, q, p, why, df, a,
+                         abs(float(r[q + "_c"]) - float(r[q + "_0"]))))
+    floor, tail = {}, {}
+    for r, q, p, why, df, a, d1 in seen:
+        key = (r["panel"], r["curve"])
         f = floor.setdefault(r["panel"], noise)
-        t = tail.setdefault((r["panel"], r["curve"]), 0.0)
+        t = tail.setdefault(key, 0.0)
         c = float(r["coarsen"])
-        for q in ("V", "E"):
-            p, why, df, a, _ = assess(r, q, noise)
-            d1 = abs(float(r[q + "_c"]) - float(r[q + "_0"]))
-            if why in ("non-monotone", "zero change") and d1 < df:
-                f = max(f, round_up_1(df / a))      # irregular
-            elif why == "growing":                  # not yet converging
-                t = max(t, round_up_2(df / a * c / (c - 1)))
-        floor[r["panel"]] = f
-        tail[(r["panel"], r["curve"])] = t
+        if why in ("non-monotone", "zero change") and d1 < df:
+            floor[r["panel"]] = max(f, round_up(df / a, 1))      # irregular
+        elif why == "growing":                                   # not yet converging
+            tail[key] = max(t, round_up(df / a * c / (c - 1), 2))
     orders = {}
-    for r in rows:  # orders from changes above the irregular level
+    for r, q, p, why, df, a, d1 in seen:  # orders above the irregular level
         cur = orders.setdefault(r["panel"], {}).setdefault(r["curve"], [])
-        for q in ("V", "E"):
-            p, why, df, a, _ = assess(r, q, noise)
-            d1 = abs(float(r[q + "_c"]) - float(r[q + "_0"]))
-            if p is not None and not why and max(d1, df) > floor[r["panel"]] * a:
-                cur.append((p, "%s at %s %s = %.4g" % (q, r["roles"], r["param"],
-                                                          float(r["value"]))))
+        if p is not None and not why and max(d1, df) > floor[r["panel"]] * a:
+            cur.append((p, "%s at %s %s = %.4g" % (q, r["roles"], r["param"],
+                                                      float(r["value"]))))
     res = {}
     for panel, curves in orders.items():
         cs = {}
@@ -555,7 +547,6 @@ def covered(files, res, noise=NOISE):
 def ini_values(path):
     """(sweep.order, sweep.err_floor, {curve: (order, err_floor or None)})
     of a panel's params."""
-    import configparser
     cp = configparser.ConfigParser(interpolation=None, strict=False,
                                    inline_comment_prefixes=None)
     try:
