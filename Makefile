@@ -176,6 +176,7 @@ unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/
 	@sh tests/cli.sh $(BUILD)/ffsim
 	@sh tests/viewers.sh $(BUILD)
 	@sh tests/estimate.sh $(BUILD)
+	@sh tests/continue.sh $(BUILD)
 	@sh tests/robust.sh $(BUILD)
 	@sh tests/heat.sh $(BUILD)
 	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)

@@ -155,7 +155,14 @@ static const key_def keys[] = {
      mode_names, "transient: step dt to t_end; steady: pseudo-transient "
      "continuation to the steady state ([steady] section)"},
     {"steady", "dt0", FF_KEY_REAL, OFF(st_dt0), 0, 0.5, 0, INF, 1, 0, NULL,
-     "first pseudo-time step"},
+     "first pseudo-time step from a state that is not steady (rest, "
+     "reference): the ramp"},
+    {"steady", "dt0_continue", FF_KEY_REAL, OFF(st_dt0_continue), 0, 1000, 0,
+     INF, 0, 0, NULL, "first pseudo-time step from a neighbouring steady "
+     "state (a sweep's continuation point): near-Newton at once; when that "
+     "step is rejected the solve falls back to the dt0 ramp, and when it "
+     "does not converge the point is solved again from the same state with "
+     "the ramp; 0: dt0"},
     {"steady", "dt_max", FF_KEY_REAL, OFF(st_dt_max), 0, 1e6, 0, INF, 1, 0, NULL,
      "largest pseudo-time step"},
     {"steady", "dt_min", FF_KEY_REAL, OFF(st_dt_min), 0, 1e-6, 0, INF, 1, 0, NULL,

@@ -67,6 +67,13 @@ static int run_steps(ff_sim *sim, const ff_steady_opts *o,
             if (sim->verbose)
                 fprintf(stderr, "steady: reject dt = %.3g: %s\n", dt, e.msg);
             rep->rejected++;
+            /* a large first step (a continuation point's) that fails: the
+             * ramp from its start, not a chain of shrinks down to it */
+            if (rep->steps == 0 && dt > s->st_dt0 && !rep->fell_back) {
+                rep->fell_back = 1;
+                dt = s->st_dt0;
+                continue;
+            }
             dt *= s->st_shrink;
             if (dt < s->st_dt_min) {
                 snprintf(rep->reason, sizeof rep->reason,

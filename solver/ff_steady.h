@@ -23,6 +23,8 @@ typedef struct {
     double wall;       /* seconds                                          */
     double res_rho, res_shape, res_V; /* final residuals (relative)        */
     double dt_last;
+    int fell_back;     /* the first step (opts dt0 above steady.dt0) was
+                          rejected and the solve went on with the ramp     */
 } ff_steady_report;
 
 /* Continue sim to a steady state with the scene's [steady] settings.
@@ -41,7 +43,8 @@ typedef int (*ff_steady_hook)(void *ctx, ff_sim *sim,
                               ff_err *err);
 
 typedef struct {
-    double dt0;          /* first pseudo-time step; 0: steady.dt0          */
+    double dt0;          /* first pseudo-time step; 0: steady.dt0.  Above
+                            steady.dt0 and rejected, the next is dt0       */
     ff_steady_hook hook; /* NULL: none                                     */
     void *ctx;
 } ff_steady_opts;

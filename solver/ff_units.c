@@ -84,6 +84,10 @@ static const entry curve[] = {
     {"origin", {"1", "0 grid point, 1 inserted by refinement, 2 by a search "
                      "for a maximum, 3 one state of a curve not using the "
                      "swept key"}},
+    {"start", {"1", "how the steady solve started: 0 cold (steady.dt0 "
+                    "ramp), 1 from a neighbour's steady state with the step "
+                    "steady.dt0_continue, 2 that step rejected and the ramp "
+                    "taken, 3 not converged and solved again with the ramp"}},
     {NULL, {NULL, NULL}}};
 
 static const entry scene[] = {

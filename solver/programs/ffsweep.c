@@ -29,7 +29,9 @@
  *           V, E, V_coarse, E_coarse, V_err, E_err, wall, wall_coarse,
  *           res_rho, res_shape, res_V (float64), converged, steps,
  *           rejected, iterations, factorizations, factorizations_coarse,
- *           origin (int32) (1-D, one entry per point: the grid in its
+ *           origin, start (int32; start: 0 cold ramp, 1 continued with
+ *           the first step steady.dt0_continue, 2 that step rejected and
+ *           the ramp taken, 3 solved again with the ramp, pass_steady) (1-D, one entry per point: the grid in its
  *           order or, when points were inserted, every point in the
  *           grid's direction (increasing or decreasing): with [sweep]
  *           refine or optimum, the
@@ -71,12 +73,21 @@
 #include "ff_xdmf.h"
 
 enum { C_V, C_E, C_CONV, C_STEPS, C_REJ, C_ITERS, C_FACT, C_WALL, C_RRHO,
-       C_RSHAPE, C_RV, NCOL };
+       C_RSHAPE, C_RV, C_START, NCOL };
 static const char *const col_names[NCOL] = {
     "V", "E", "converged", "steps", "rejected", "iterations", "factorizations",
-    "wall", "res_rho", "res_shape", "res_V"};
-/* the counts among them, written as int32 */
-static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0};
+    "wall", "res_rho", "res_shape", "res_V", "start"};
+/* the counts and codes among them, written as int32 */
+static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1};
+
+/* How a point's steady solve started (column start). */
+enum { START_COLD = 0,     /* from rest, the steady.dt0 ramp               */
+       START_CONTINUE = 1, /* from a neighbour's steady state, first step
+                              steady.dt0_continue                          */
+       START_FELL_BACK = 2, /* that step rejected: the ramp went on        */
+       START_RESOLVED = 3   /* it did not converge: solved again from the
+                              neighbour's state with the ramp              */
+};
 
 /* Snapshot K of a curve: the fields (ff_snap.h) plus the swept key and
  * value, whether it converged and whether it is the curve's point of
@@ -354,6 +365,36 @@ static int run_checkpoint(sweep_run *r, int force, ff_err *err)
     return FF_OK;
 }
 
+/* The steady state of the point pass_start prepared.  A continuation
+ * from a neighbour's steady state starts with the step
+ * steady.dt0_continue: the state is then an O(change of parameter) guess,
+ * and a pseudo-time step that long is a Newton step on the steady
+ * equations.  A rejected first step falls back to the ramp
+ * (ff_steady_run); a solve that does not converge is repeated from the
+ * neighbour's state with the ramp.  A cold start takes the ramp.  The
+ * report counts every step, factorisation and second of both attempts;
+ * *start says which path gave the state. */
+static int pass_steady(pass *p, int from, ff_steady_report *rep, int *start,
+                       ff_err *err)
+{
+    const ff_scene *s = &p->cur;
+    int cont = from >= 0 && p->last == from && s->st_dt0_continue > s->st_dt0;
+    ff_steady_opts o = {cont ? s->st_dt0_continue : 0, NULL, NULL};
+    FF_TRY(ff_steady_run(&p->sim, &o, rep, err));
+    *start = !cont ? START_COLD : rep->fell_back ? START_FELL_BACK : START_CONTINUE;
+    if (!cont || rep->converged) return FF_OK;
+    ff_steady_report first = *rep;
+    FF_TRY(pass_restore(p, from, err));
+    FF_TRY(ff_steady_run(&p->sim, NULL, rep, err));
+    rep->steps += first.steps;
+    rep->rejected += first.rejected;
+    rep->iters += first.iters;
+    rep->factorizations += first.factorizations;
+    rep->wall += first.wall;
+    *start = START_RESOLVED;
+    return FF_OK;
+}
+
 /* ff_adapt_solve: the steady state at swept value x, continued from point
  * `from` (-1: from the rest state of a fresh simulation). */
 static int pass_solve(void *ctx, double x, int from, double *V, double *E,
@@ -369,11 +410,12 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
     FF_TRY(pass_start(p, x, from, err));
     p->sim.verbose = p->run->verbose;
     ff_steady_report rep;
-    FF_TRY(ff_steady_solve(&p->sim, &rep, err));
+    int start;
+    FF_TRY(pass_steady(p, from, &rep, &start, err));
     ff_sim *sim = &p->sim;
     double row[NCOL] = {sim->diag.V, sim->diag.E, rep.converged, rep.steps,
                         rep.rejected, rep.iters, rep.factorizations, rep.wall,
-                        rep.res_rho, rep.res_shape, rep.res_V};
+                        rep.res_rho, rep.res_shape, rep.res_V, start};
     for (int c = 0; c < NCOL; c++) p->res[c][k] = row[c];
     sweep_run *r = p->run;
     if (!rep.converged) {
