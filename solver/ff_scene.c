@@ -163,6 +163,11 @@ static const key_def keys[] = {
      "step is rejected the solve falls back to the dt0 ramp, and when it "
      "does not converge the point is solved again from the same state with "
      "the ramp; 0: dt0"},
+    {"steady", "predictor_max", FF_KEY_REAL, OFF(st_predictor_max), 0, 2, 0,
+     100, 0, 0, NULL, "a sweep's point continued from point a, itself "
+     "continued from b, starts from the secant extrapolation through a and "
+     "b (in the swept value, or its log on a log grid) when the step is at "
+     "most this many times the one from b to a; 0: from a's state"},
     {"steady", "dt_max", FF_KEY_REAL, OFF(st_dt_max), 0, 1e6, 0, INF, 1, 0, NULL,
      "largest pseudo-time step"},
     {"steady", "dt_min", FF_KEY_REAL, OFF(st_dt_min), 0, 1e-6, 0, INF, 1, 0, NULL,

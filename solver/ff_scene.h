@@ -75,7 +75,7 @@ typedef struct {
     ff_solver_kind solver;
     int refactor;     /* coupled: refactorise J every this many iterations  */
     /* [steady] -- pseudo-transient continuation (ff_steady.c) */
-    double st_dt0, st_dt0_continue, st_dt_max, st_dt_min, st_growth, st_shrink;
+    double st_dt0, st_dt0_continue, st_predictor_max, st_dt_max, st_dt_min, st_growth, st_shrink;
     ff_control_kind st_control;
     ff_flux_kind st_flux;
     double st_tol_rho, st_tol_shape, st_tol_V, st_V_floor, st_rate_time;

@@ -88,6 +88,8 @@ static const entry curve[] = {
                     "ramp), 1 from a neighbour's steady state with the step "
                     "steady.dt0_continue, 2 that step rejected and the ramp "
                     "taken, 3 not converged and solved again with the ramp"}},
+    {"predicted", {"1", "1: the solve started from the secant predictor "
+                        "through the two points before (steady.predictor_max)"}},
     {NULL, {NULL, NULL}}};
 
 static const entry scene[] = {

@@ -62,6 +62,7 @@
 
 #include "ff_adapt.h"
 #include "ff_ckpt.h"
+#include "ff_geom.h"
 #include "ff_h5.h"
 #include "ff_monitor.h"
 #include "ff_names.h"
@@ -73,12 +74,12 @@
 #include "ff_xdmf.h"
 
 enum { C_V, C_E, C_CONV, C_STEPS, C_REJ, C_ITERS, C_FACT, C_WALL, C_RRHO,
-       C_RSHAPE, C_RV, C_START, NCOL };
+       C_RSHAPE, C_RV, C_START, C_PRED, NCOL };
 static const char *const col_names[NCOL] = {
     "V", "E", "converged", "steps", "rejected", "iterations", "factorizations",
-    "wall", "res_rho", "res_shape", "res_V", "start"};
+    "wall", "res_rho", "res_shape", "res_V", "start", "predicted"};
 /* the counts and codes among them, written as int32 */
-static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1};
+static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1};
 
 /* How a point's steady solve started (column start). */
 enum { START_COLD = 0,     /* from rest, the steady.dt0 ramp               */
@@ -123,6 +124,7 @@ typedef struct {
     int last;          /* the point whose state sim holds, -1: none        */
     double *state[FF_ADAPT_MAX]; /* each point's x, v, rho, Vf            */
     long state_nn[FF_ADAPT_MAX];  /* nodes of its mesh                     */
+    int src[FF_ADAPT_MAX];        /* the point it was continued from, -1   */
     double res[NCOL][FF_ADAPT_MAX];
     ff_adapt_curve pts;
     int snap_of[FF_ADAPT_MAX]; /* snapshot number of point k, -1: none     */
@@ -183,6 +185,72 @@ static int pass_restore(pass *p, int k, ff_err *err)
     ff_coupled_recentre(sim);
     ff_diag_compute(sim, sim->rho, 0.0);
     p->last = k;
+    return FF_OK;
+}
+
+/* A grid to extrapolate along in log: made by logspace, or positive
+ * values spanning a decade or more. */
+static int log_grid(const ff_sweep *w)
+{
+    if (w->log) return 1;
+    double lo = HUGE_VAL, hi = 0;
+    for (int i = 0; i < w->n_values; i++) {
+        lo = fmin(lo, w->values[i]);
+        hi = fmax(hi, w->values[i]);
+    }
+    return w->n_values > 1 && lo > 0 && hi >= 10 * lo;
+}
+
+/* The secant predictor of a continuation to swept value x from point a
+ * (the live state), itself continued from point b: with t the swept value
+ * (its logarithm on a log grid, log_grid),
+ *     q(x) = q_a + c (q_a - q_b),   c = (t(x) - t_a) / (t_a - t_b),
+ * for the node positions, velocities, density and frame velocity (both
+ * states are comoving, their centroid at the origin, on one mesh), the
+ * density then scaled to the cell number N of state a (the steady
+ * equations conserve N, and a linear combination of two states of equal
+ * N on different meshes does not have it).  Used when both points
+ * converged and |c| <= sweep predictor_max (params: steady.predictor_max);
+ * a prediction that inverts a triangle or empties a node is discarded and
+ * state a kept.  *done: 1 when the live state is the prediction. */
+static int pass_predict(pass *p, double x, int a, int *done, ff_err *err)
+{
+    *done = 0;
+    const ff_scene *s = &p->cur;
+    ff_sim *sim = &p->sim;
+    int b = a >= 0 ? p->src[a] : -1;
+    if (b < 0 || !(s->st_predictor_max > 0) || !p->pts.conv[a] ||
+        !p->pts.conv[b] || p->state_nn[a] != p->state_nn[b] ||
+        p->state_nn[a] != sim->mesh.nn)
+        return FF_OK;
+    double ta = p->pts.x[a], tb = p->pts.x[b], t = x;
+    if (log_grid(p->w)) {
+        if (!(ta > 0 && tb > 0 && t > 0)) return FF_OK;
+        ta = log(ta); tb = log(tb); t = log(t);
+    }
+    double c = (t - ta) / (ta - tb);
+    if (!isfinite(c) || fabs(c) > s->st_predictor_max) return FF_OK;
+    size_t nn = (size_t)sim->mesh.nn, nq = 5 * nn + 1;
+    const double *qa = p->state[a], *qb = p->state[b];
+    double N_a = sim->diag.N, *q = sim->mesh.x;
+    for (size_t i = 0; i < 2 * nn; i++) q[i] = qa[i] + c * (qa[i] - qb[i]);
+    for (size_t i = 0; i < 2 * nn; i++)
+        sim->v[i] = qa[2 * nn + i] + c * (qa[2 * nn + i] - qb[2 * nn + i]);
+    int ok = 1;
+    for (size_t i = 0; i < nn; i++) {
+        sim->rho[i] = qa[4 * nn + i] + c * (qa[4 * nn + i] - qb[4 * nn + i]);
+        ok &= sim->rho[i] > 0;
+    }
+    sim->Vf = qa[nq - 1] + c * (qa[nq - 1] - qb[nq - 1]);
+    for (int tr = 0; ok && tr < sim->mesh.nt; tr++)
+        ok = ff_geom_tri_area(&sim->mesh, sim->mesh.x, tr) > 0;
+    if (!ok) return pass_restore(p, a, err);
+    ff_coupled_recentre(sim);
+    ff_diag_compute(sim, sim->rho, 0.0);
+    double f = N_a / sim->diag.N;
+    for (size_t i = 0; i < nn; i++) sim->rho[i] *= f;
+    ff_diag_compute(sim, sim->rho, 0.0);
+    *done = 1;
     return FF_OK;
 }
 
@@ -409,13 +477,16 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
     FF_TRY(run_checkpoint(p->run, 0, err)); /* the points solved so far */
     FF_TRY(pass_start(p, x, from, err));
     p->sim.verbose = p->run->verbose;
+    int cont = from >= 0 && p->last == from, predicted = 0;
+    if (cont) FF_TRY(pass_predict(p, x, from, &predicted, err));
+    p->src[k] = cont ? from : -1;
     ff_steady_report rep;
     int start;
     FF_TRY(pass_steady(p, from, &rep, &start, err));
     ff_sim *sim = &p->sim;
     double row[NCOL] = {sim->diag.V, sim->diag.E, rep.converged, rep.steps,
                         rep.rejected, rep.iters, rep.factorizations, rep.wall,
-                        rep.res_rho, rep.res_shape, rep.res_V, start};
+                        rep.res_rho, rep.res_shape, rep.res_V, start, predicted};
     for (int c = 0; c < NCOL; c++) p->res[c][k] = row[c];
     sweep_run *r = p->run;
     if (!rep.converged) {
