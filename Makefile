@@ -57,7 +57,7 @@ FF_CFLAGS := -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -pedantic \
 ALL_CFLAGS = $(FF_CFLAGS) $(CFLAGS)
 GIT_COMMIT := $(shell git describe --always --dirty --long 2>/dev/null || echo unknown)
 LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
-           -lhdf5 -lhdf5_hl -lgsl -lgslcblas -linih -lm
+           -lhdf5 -lhdf5_hl -lgsl -lgslcblas -linih -larpack -lm
 
 .PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability orders orders-full orders-rule bounds figures map slurm-check deps-slurm \
@@ -69,7 +69,7 @@ LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
 DEB_PKGS := gcc make pkg-config libgsl-dev libsuitesparse-dev libhdf5-dev \
             hdf5-tools libgmsh-dev libinih-dev libcmocka-dev libplplot-dev \
             plplot-driver-cairo libxml2-dev ffmpeg python3-h5py \
-            python3-paraview xvfb xauth
+            python3-paraview xvfb xauth libarpack2-dev
 # and those of the SLURM test only (make slurm-check, make check), kept
 # apart so that make figures never needs a SLURM installation
 DEB_PKGS_SLURM := slurm-wlm munge
