@@ -171,7 +171,8 @@ int ff_eig_lm(int n, ff_eig_op op, void *ctx, const ff_eig_opts *o,
     int lworkl = 3 * ncv * ncv + 6 * ncv;
     int iparam[11] = {0}, ipntr[14] = {0};
     iparam[0] = 1;                          /* exact shifts      */
-    iparam[2] = o->maxit > 0 ? o->maxit : 300;
+    int maxit = o->maxit > 0 ? o->maxit : 300;
+    iparam[2] = maxit;
     iparam[6] = 1;                          /* mode 1: OP x = nu x */
     double *resid = malloc((size_t)n * sizeof *resid);
     double *v = malloc((size_t)n * ncv * sizeof *v);
@@ -214,9 +215,9 @@ int ff_eig_lm(int n, ff_eig_op op, void *ctx, const ff_eig_opts *o,
     }
     if (info != 0) {
         if (info == 1)
-            rc = ff_err_set(err, FF_ENUM, "dnaupd: info 1: %s (%d), %d of %d "
-                            "Ritz values converged (tol %g)", naupd_info(1),
-                            iparam[2], iparam[4], nev, o->tol);
+            rc = ff_err_set(err, FF_ENUM, "dnaupd: info 1: %s (maxit %d), %d "
+                            "of %d Ritz values converged (tol %g, ncv %d)",
+                            naupd_info(1), maxit, iparam[4], nev, o->tol, ncv);
         else if (info == -9999)
             rc = ff_err_set(err, FF_ENUM, "dnaupd: info -9999: %s (size %d)",
                             naupd_info(info), iparam[4]);
@@ -496,6 +497,19 @@ int ff_eig_pencil(ff_lu *lu, const ff_csc *M, const ff_csc *B, double theta,
     for (int j = 0; j < r->nconv; j++) {
         double *xr = r->vr + sn * j, *xi = r->vi + sn * j;
         double complex nu = r->nu_re[j] + I * r->nu_im[j];
+        if (j > 0 && r->nu_im[j] < 0 && r->nu_im[j - 1] == -r->nu_im[j] &&
+            r->nu_re[j - 1] == r->nu_re[j]) {
+            /* the conjugate of the pair's first: vector, lambda, residual */
+            for (size_t i = 0; i < sn; i++) {
+                xr[i] = xr[i - sn];
+                xi[i] = -xi[i - sn];
+            }
+            r->re[j] = r->re[j - 1];
+            r->im[j] = -r->im[j - 1];
+            r->est[j] = r->est[j - 1];
+            r->res[j] = r->res[j - 1];
+            continue;
+        }
         int cplx = r->nu_im[j] != 0;
         /* w = OP y (unprojected) */
         double *wr = w, *wi = w + sn;

@@ -18,6 +18,9 @@
  *      with the closed-form discrete eigenvalues to 1e-10 relative, and
  *      with -(k pi)^2 to the FE error, of observed order 2 (within 0.05)
  *      between N = 50 and 100 elements.
+ *  (d) error paths of ff_eig_lm on diag(1..200): nev, ncv out of range,
+ *      ARPACK's info -9 (zero start vector) and info 1 (maxit 1), a
+ *      failing operator; each gives its code and names the call.
  * Each test prints its time. */
 #include "tutil.h"
 
@@ -36,7 +39,7 @@ static double now(void)
 /* A from the row-major dense a (entries != 0 and the diagonal). */
 static void dense_csc(ff_csc *A, int n, const double *a)
 {
-    int *ri = malloc((size_t)n * n * sizeof *ri), *ci = malloc((size_t)n * n * sizeof *ci);
+    int *ri = calloc((size_t)n * n, sizeof *ri), *ci = calloc((size_t)n * n, sizeof *ci);
     long np = 0;
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++)
@@ -367,10 +370,73 @@ static void test_diffusion(void **st)
     printf("  (c) 1D diffusion, P1: %.3f s\n", now() - t0);
 }
 
+/* ---- (d) error paths -------------------------------------------------------- */
+
+typedef struct {
+    int n, fail_at, calls;
+} diag_ctx;
+
+/* y = diag(1, 2, ..., n) x; fails at call fail_at (0: never) */
+static int diag_op(void *ctx, const double *x, double *y, ff_err *err)
+{
+    diag_ctx *c = ctx;
+    if (++c->calls == c->fail_at) return ff_err_set(err, FF_ENUM, "boom");
+    for (int i = 0; i < c->n; i++) y[i] = (i + 1) * x[i];
+    return FF_OK;
+}
+
+static void expect(int rc, int code, const ff_err *err, const char *text)
+{
+    printf("    rc %d: %s\n", rc, err->msg);
+    assert_int_equal(rc, code);
+    assert_non_null(strstr(err->msg, text));
+}
+
+static void test_errors(void **st)
+{
+    (void)st;
+    double t0 = now();
+    enum { N = 200 };
+    diag_ctx c = {N, 0, 0};
+    ff_eig_result r;
+    ff_err err = {0, ""};
+    ff_eig_opts o = {.nev = N - 1};
+    expect(ff_eig_lm(N, diag_op, &c, &o, &r, &err), FF_EINPUT, &err, "0 < nev < n - 1");
+    ff_eig_result_free(&r);
+    o = (ff_eig_opts){.nev = 4, .ncv = 5};
+    expect(ff_eig_lm(N, diag_op, &c, &o, &r, &err), FF_EINPUT, &err, "nev + 2 <= ncv");
+    ff_eig_result_free(&r);
+    /* ARPACK's own codes, through the table */
+    double zero[N] = {0};
+    o = (ff_eig_opts){.nev = 4, .v0 = zero};
+    expect(ff_eig_lm(N, diag_op, &c, &o, &r, &err), FF_EINPUT, &err,
+           "dnaupd: info -9: starting vector is zero");
+    ff_eig_result_free(&r);
+    o = (ff_eig_opts){.nev = 4, .ncv = 8, .maxit = 1};
+    expect(ff_eig_lm(N, diag_op, &c, &o, &r, &err), FF_ENUM, &err,
+           "dnaupd: info 1: maximum number of Arnoldi update iterations");
+    ff_eig_result_free(&r);
+    /* the operator's failure stops the iteration and is passed on */
+    c.fail_at = 5;
+    c.calls = 0;
+    o = (ff_eig_opts){.nev = 4};
+    expect(ff_eig_lm(N, diag_op, &c, &o, &r, &err), FF_ENUM, &err, "ff_eig_lm: operator: boom");
+    ff_eig_result_free(&r);
+    /* and the same operator converges when left alone: 200, 199, 198, 197 */
+    c.fail_at = 0;
+    if (ff_eig_lm(N, diag_op, &c, &o, &r, &err)) fail_msg("%s", err.msg);
+    printf("    nconv %d, %d restarts, %d OP, nu %.12g %.12g %.12g %.12g, res %.1e\n",
+           r.nconv, r.iters, r.nops, r.re[0], r.re[1], r.re[2], r.re[3], r.res[0]);
+    for (int j = 0; j < 4; j++) assert_true(fabs(r.re[j] - (N - j)) <= 1e-9 * N);
+    ff_eig_result_free(&r);
+    printf("  (d) error paths: %.3f s\n", now() - t0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_diagonal),
                                        cmocka_unit_test(test_nonsymmetric),
-                                       cmocka_unit_test(test_diffusion)};
+                                       cmocka_unit_test(test_diffusion),
+                                       cmocka_unit_test(test_errors)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
