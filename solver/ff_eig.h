@@ -14,7 +14,10 @@
  *
  *     B phi_t = -J phi,   phi = e^{lambda t} phi0:   J phi0 = -lambda B phi0.
  *
- * Re(lambda) > 0 is an unstable mode.  Rows of B that are zero (algebraic
+ * Re(lambda) > 0 is an unstable mode.  (Issue 28 writes J phi = lambda B
+ * phi; with this J, the derivative of the steady residual, the growth rate
+ * is -that lambda: here lambda is the growth rate itself.)  Rows of B that
+ * are zero (algebraic
  * rows: constraints, phase and mass conditions) make B singular; they carry
  * infinite eigenvalues, which no finite lambda may stand for.
  *
@@ -31,7 +34,10 @@
  * nu = a + ib: lambda = theta - a/|nu|^2 + i b/|nu|^2 (conjugate pairs stay
  * pairs).  With theta = 0 these are the lambda of smallest modulus; with
  * theta > 0 (all lambda in the left half plane) the nearest to theta are the
- * least stable.  A Ritz value whose residual on OP is r has an eigenvalue
+ * least stable.  "Nearest to theta" is not "largest real part": an
+ * unstable lambda far from theta (a fast oscillatory one, |Im| large) can
+ * lie beyond the nev returned; nothing here detects that.  Only a real
+ * shift is supported (M real).  A Ritz value whose residual on OP is r has an eigenvalue
  * error of about r / |nu|^2 on lambda (first order, a well-conditioned
  * eigenvalue): ff_eig_pencil reports that beside the residual of the pencil
  * itself, ||(J + lambda B) phi|| = ||M phi - (theta - lambda) B phi||.
@@ -57,6 +63,9 @@
  * (relative to ||OP Q||).  Only right eigenvectors are needed.  If the caller
  * has already fixed those modes by bordering M (phase and mass conditions as
  * algebraic rows of B), pass nq = 0: nothing is projected. */
+/* ARPACK keeps state between reverse-communication calls in Fortran SAVE
+ * variables: ff_eig_lm is not re-entrant (an operator must not call it) nor
+ * thread-safe. */
 #ifndef FF_EIG_H
 #define FF_EIG_H
 

@@ -17,7 +17,8 @@
  *      B the mass, J the stiffness; theta = 0.  The 4 leading lambda agree
  *      with the closed-form discrete eigenvalues to 1e-10 relative, and
  *      with -(k pi)^2 to the FE error, of observed order 2 (within 0.05)
- *      between N = 50 and 100 elements.
+ *      between N = 50 and 100 elements; each eigenvector is sin(k pi x)
+ *      at the nodes (1 - |cos angle| <= 1e-12).
  *  (d) error paths of ff_eig_lm on diag(1..200): nev, ncv out of range,
  *      ARPACK's info -9 (zero start vector) and info 1 (maxit 1), a
  *      failing operator; each gives its code and names the call.
@@ -344,6 +345,20 @@ static void diffusion(int N, double *lam)
         assert_true(e <= 1e-10);
         assert_true(fabs(r.im[k - 1]) <= 1e-10 * fabs(lh));
         assert_true(r.res[k - 1] <= 1e-10 * fabs(lh));
+        /* the discrete eigenvector is sin(k pi x) at the nodes, exactly:
+         * 1 - |<phi, s>| / ||s|| (phi unit) */
+        double dot = 0, ss = 0, im = 0;
+        for (int i = 0; i < n; i++) {
+            double sk = sin(k * M_PI * i * h);
+            dot += r.vr[(size_t)n * (k - 1) + i] * sk;
+            ss += sk * sk;
+            im = fmax(im, fabs(r.vi[(size_t)n * (k - 1) + i]));
+        }
+        double dev = 1 - fabs(dot) / sqrt(ss);
+        printf("    k %d: eigenvector 1 - |cos angle to sin(k pi x)| = %.1e, "
+               "max|Im| %.1e, boundary values %.1e %.1e\n", k, dev, im,
+               r.vr[(size_t)n * (k - 1)], r.vr[(size_t)n * (k - 1) + N]);
+        assert_true(dev <= 1e-12 && im <= 1e-12);
     }
     ff_eig_result_free(&r);
     ff_csc_free(&J);
