@@ -59,7 +59,7 @@ GIT_COMMIT := $(shell git describe --always --dirty --long 2>/dev/null || echo u
 LDLIBS  := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lgmsh -lcholmod -lumfpack \
            -lhdf5 -lhdf5_hl -lgsl -lgslcblas -linih -larpack -lm
 
-.PHONY: order-study all deps check unit claims claims-fig2a claims-fig2b claims-fig2c \
+.PHONY: order-study all deps check unit test test-unit test-physics test-programs test-claims claims claims-fig2a claims-fig2b claims-fig2c \
         claims-fig3a claims-fig3b claims-eos clean stability orders orders-full orders-rule bounds figures map slurm-check deps-slurm \
         convergence bench movies movie-stills robustness robustness-cold readings tail-study \
         sanitize sanitize-quick san-programs san-tests fuzz clean-tmp figure-layout paper paper-deps
@@ -149,16 +149,70 @@ $(BUILD)/tests/%: tests/%.c tests/tutil.h $(BUILD)/libff.a | $(BUILD)/tests
 $(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: FF_CFLAGS += -I/usr/include/libxml2
 $(BUILD)/tests/t30_movie $(BUILD)/tests/t32_xdmf: LDLIBS += -lxml2
 
-# Unit and physics tests (cmocka), then the command-line checks.
+# ---- tests in tiers --------------------------------------------------------
+# Each tier runs by name; make check runs them all.
+#   test-unit      the kernels: tests/t0*.c (quadrature, elements, friction,
+#                  R*, mesh, HDF5, scene files, eigen-solver); seconds
+#   test-physics   the solver's physics: tests/t1*.c, t2*.c (rest state,
+#                  conservation, traction, steady driver, Jacobian, ...)
+#   test-programs  the programs: tests/t3*.c and the shell checks (CLI,
+#                  viewers, estimate, continuation, robustness, heat map,
+#                  scene fuzzing)
+#   test-claims    the paper's claims on the CI panels, the figure layout,
+#                  the orders rule and the estimate bounds (needs the panels)
+#   test           the contributor's quick loop: test-unit and the cheapest
+#                  physics and program checks
+#   test-NAME      one test: NAME a cmocka test's prefix (test-t18) or a
+#                  shell test (test-robust, test-cli, ...)
+KERNEL_BIN  := $(filter $(BUILD)/tests/t0%,$(TEST_BIN))
+PHYSICS_BIN := $(filter $(BUILD)/tests/t1% $(BUILD)/tests/t2%,$(TEST_BIN))
+PROGRAM_BIN := $(filter $(BUILD)/tests/t3%,$(TEST_BIN))
+PROGRAMS    := $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie \
+               $(BUILD)/ffplot $(BUILD)/ffheat
+# the shell checks, each run as tests/NAME.sh with its argument
+SHELL_TESTS := cli viewers estimate continue robust heat
+SHELL_ARG_cli := $(BUILD)/ffsim
+QUICK_BIN   := $(KERNEL_BIN) $(BUILD)/tests/t12_conserve $(BUILD)/tests/t16_newton \
+               $(BUILD)/tests/t18_jacobian
+run-bins = @set -e; for t in $(1); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
+
+test-unit: $(KERNEL_BIN)
+	$(call run-bins,$(KERNEL_BIN))
+test-physics: $(PROGRAMS) $(PHYSICS_BIN)
+	$(call run-bins,$(PHYSICS_BIN))
+test-programs: $(PROGRAMS) $(PROGRAM_BIN) $(BUILD)/tests/fuzz_scene
+	$(call run-bins,$(PROGRAM_BIN))
+	@set -e; for s in $(SHELL_TESTS); do $(MAKE) --no-print-directory test-$$s; done
+	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
+test-claims: claims figure-layout orders-rule bounds
+test: $(PROGRAMS) $(QUICK_BIN)
+	$(call run-bins,$(QUICK_BIN))
+	@sh tests/cli.sh $(BUILD)/ffsim
+	@sh tests/continue.sh $(BUILD)
+
+# one test by name
+.SECONDEXPANSION:
+$(addprefix test-,$(SHELL_TESTS)): test-%: $(PROGRAMS)
+	@sh tests/$*.sh $(or $(SHELL_ARG_$*),$(BUILD))
+test-t%: $(PROGRAMS) $$(addprefix $(BUILD)/tests/,$$(basename $$(notdir $$(wildcard tests/t$$*_*.c))))
+	$(if $(filter $(BUILD)/tests/%,$^),,@echo "test-t$*: no tests/t$*_*.c" >&2; exit 2)
+	$(call run-bins,$(filter $(BUILD)/tests/%,$^))
+
+# every tier (make check runs them with the sanitizers and the SLURM test)
+unit: test-unit test-physics test-programs figure-layout
+
 check: deps deps-slurm
-	@$(MAKE) --no-print-directory unit
+	@$(MAKE) --no-print-directory test-unit
+	@$(MAKE) --no-print-directory test-physics
+	@$(MAKE) --no-print-directory test-programs
 	@$(MAKE) --no-print-directory sanitize-quick
 	@$(MAKE) --no-print-directory -j2 claims
+	@$(MAKE) --no-print-directory figure-layout
 	@$(MAKE) --no-print-directory orders-rule
 	@$(MAKE) --no-print-directory -j2 bounds
 	@$(MAKE) --no-print-directory slurm-check
 
-# Figure layout (also in make unit): each figure kind drawn from its small
+# Figure layout (part of test-claims): each figure kind drawn from its small
 # fixture $(BUILD)/figure_layout/data/KIND.h5; no text box may overlap
 # another or a frame, or leave the page (tests/figures.sh, tests/boxes.awk).
 # The fixtures are the CI panels reduced to what a figure reads
@@ -169,17 +223,6 @@ $(LAYOUT_DATA)/made: tests/make_fixtures.py $(foreach k,fig2a fig2b fig2c fig3a 
 	/usr/bin/python3 tests/make_fixtures.py $(BUILD) $(@D) && touch $@
 figure-layout: $(BUILD)/ffplot $(LAYOUT_DATA)/made
 	@sh tests/figures.sh $(BUILD)
-
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene $(LAYOUT_DATA)/made
-	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
-	@sh tests/figures.sh $(BUILD)
-	@sh tests/cli.sh $(BUILD)/ffsim
-	@sh tests/viewers.sh $(BUILD)
-	@sh tests/estimate.sh $(BUILD)
-	@sh tests/continue.sh $(BUILD)
-	@sh tests/robust.sh $(BUILD)
-	@sh tests/heat.sh $(BUILD)
-	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
 
 # The paper's claims, tested on the cheap panels.
 claims: claims-fig2a claims-fig2b claims-fig2c claims-fig3a claims-fig3b claims-eos
