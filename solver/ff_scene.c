@@ -489,6 +489,81 @@ static const char *origin(const ff_scene *s, const char *section,
     return buf;
 }
 
+/* The key to blame of two that together break a rule: the one given on
+ * the command line (an -s override is the likely culprit), else a. */
+static const char *culprit(const ff_scene *s, const char *a, const char *b)
+{
+    const char *da = strchr(a, '.'), *db = strchr(b, '.');
+    char sa[32], sb[32];
+    snprintf(sa, sizeof sa, "%.*s", (int)(da - a), a);
+    snprintf(sb, sizeof sb, "%.*s", (int)(db - b), b);
+    int la = s->line[find_key(sa, da + 1)], lb = s->line[find_key(sb, db + 1)];
+    return lb < 0 && la >= 0 ? b : a;
+}
+
+/* "FILE:LINE: section.key" of key "section.key" (where() of a joined name). */
+static const char *where_key(const ff_scene *s, const char *key, char *buf,
+                             size_t n)
+{
+    const char *dot = strchr(key, '.');
+    char sec[32];
+    snprintf(sec, sizeof sec, "%.*s", (int)(dot - key), key);
+    return where(s, sec, dot + 1, buf, n);
+}
+
+int ff_scene_steps_needed(const ff_scene *s, double t0, double *n)
+{
+    double left = s->t_end * (1 - 1e-12) - t0;
+    /* a step of dt, the last one shortened to end on t_end: the loop of
+     * ffsim stops once t >= t_end (1 - 1e-12) */
+    *n = left > 0 ? ceil(left / s->dt * (1 - 1e-12)) : 0;
+    return *n <= (double)s->steps_max;
+}
+
+/* FF_OK when a transient run from time t0 at step step0 reaches t_end in
+ * at most time.steps_max steps (its counter included); else FF_EINPUT
+ * naming time.dt, or time.steps_max when that came from the command line.
+ * A steady run stops on its own counter: always FF_OK. */
+static int check_reach(const ff_scene *s, double t0, long step0, ff_err *err)
+{
+    char w[600];
+    double n;
+    if (s->mode != FF_MODE_TRANSIENT) return FF_OK;
+    ff_scene_steps_needed(s, t0, &n);
+    if (step0 + n <= (double)s->steps_max) return FF_OK;
+    return ff_err_set(err, FF_EINPUT, "%s: time.dt = %g needs %.3g steps to go "
+                      "from t = %g to time.t_end = %g, more than time.steps_max "
+                      "= %d%s%s: the run would stop short of t_end",
+                      where_key(s, culprit(s, "time.dt", "time.steps_max"), w,
+                                sizeof w), s->dt, n, t0, s->t_end, s->steps_max,
+                      step0 ? " minus the " : "", step0 ? "steps already made" : "");
+}
+
+int ff_scene_check_reach(const ff_scene *s, double t0, long step0, ff_err *err)
+{
+    return check_reach(s, t0, step0, err);
+}
+
+/* FF_OK when the alpha = 0 rest state exists (ff_init.c: lambda F0 < 1,
+ * the edge traction below the bulk modulus); else FF_EINPUT naming
+ * model.F0 or model.lambda (the one from the command line). */
+static int check_rest_state(const ff_scene *s, ff_err *err)
+{
+    char w[600];
+    double lf = s->lambda * ff_scene_F0(s);
+    if (s->edge == FF_EDGE_TENSION || lf < 1) return FF_OK;
+    const char *key = s->line[find_key("model", "F0")]
+                          ? culprit(s, "model.F0", "model.lambda")
+                          : culprit(s, "model.nu", "model.lambda");
+    if (s->edge == FF_EDGE_TRACTION)
+        key = s->line[find_key("model", "F0")] ? "model.F0" : "model.nu";
+    return ff_err_set(err, FF_EINPUT, "%s: lambda F0 = %g * %g = %g >= 1 "
+                      "(model.edge = %s%s): the edge traction exceeds the bulk "
+                      "modulus, no rest state", where_key(s, key, w, sizeof w),
+                      s->lambda, ff_scene_F0(s), lf, edge_names[s->edge],
+                      s->line[find_key("model", "F0")] ? "" : ", F0 = nu");
+}
+
 /* Cross-key rules and derived defaults, after everything is read.  Derived
  * values are recomputed from the keys given, so this may run again after
  * more overrides (a sweep checks every point this way). */
@@ -528,6 +603,8 @@ static int finish(ff_scene *s, ff_err *err)
                           "(nu = %g, lambda = %g): no unique rest state",
                           where(s, "model", "eos_exponent", w, sizeof w),
                           s->eos_exp, s->nu, s->lambda);
+    FF_TRY(check_reach(s, 0.0, 0, err));
+    FF_TRY(check_rest_state(s, err));
     if (!s->line[find_key("mesh", "h_edge")]) s->h_edge = s->h;
     if (!(s->h_edge > 0) || s->h_edge > s->h)
         return ff_err_set(err, FF_EINPUT, "%s: %g must lie in (0, mesh.h = "

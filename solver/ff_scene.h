@@ -155,6 +155,16 @@ int ff_scene_check(ff_scene *s, ff_err *err);
  * allocation aborts the program.  ff_scene_check runs it with R = 1. */
 int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err);
 
+/* The steps a transient run needs from time t0 to time.t_end (*n); 1 when
+ * that is at most time.steps_max, 0 otherwise. */
+int ff_scene_steps_needed(const ff_scene *s, double t0, double *n);
+
+/* FF_EINPUT, naming FILE:LINE: time.dt (time.steps_max when that is the
+ * command line's), when a transient run from t0 at step counter step0
+ * cannot reach time.t_end within time.steps_max steps; ff_scene_check runs
+ * it with t0 = 0, step0 = 0, a restart with the saved t and step. */
+int ff_scene_check_reach(const ff_scene *s, double t0, long step0, ff_err *err);
+
 /* Parse a decimal number (sign, digits, point, exponent; blanks around).
  * Returns NULL, or why not ("is not a finite number", "underflows ...",
  * "overflows ...") to follow the quoted text in a message.  Hex, inf, nan

@@ -90,6 +90,14 @@ static int write_final(ff_h5 *h, ff_sim *sim, ff_err *err)
     return FF_OK;
 }
 
+/* /final complete = 1 and reason "" when a transient run reached time.t_end;
+ * complete = 0 and the reason (short_of) when it stopped before. */
+static int write_complete(ff_h5 *h, const char *short_of, ff_err *err)
+{
+    FF_TRY(ff_h5_attr_int(h, "final", "complete", !short_of[0], err));
+    return ff_h5_attr_str(h, "final", "reason", short_of, err);
+}
+
 /* What a checkpoint adds to the copy of the run so far: the state in
  * /checkpoint, the pseudo-time step a steady solve takes next, and the
  * root attributes. */
@@ -268,7 +276,14 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
                             sim.diag.E, verbose > 1);
     }
     ff_monitor_done(&mon);
+    char short_of[512] = "";
+    if (!rc && s->mode == FF_MODE_TRANSIENT && sim.t < s->t_end * (1 - 1e-12))
+        snprintf(short_of, sizeof short_of, "time.steps_max = %d steps reached "
+                 "at t = %.17g, before time.t_end = %g", s->steps_max, sim.t,
+                 s->t_end);
     if (!rc) rc = write_final(h, &sim, err);
+    if (!rc && s->mode == FF_MODE_TRANSIENT)
+        rc = write_complete(h, short_of, err);
     if (!rc) {
         rc = ff_h5_commit(h, err);
         h = NULL;
@@ -276,11 +291,14 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     if (!rc) rc = ff_xdmf_write(out, err);
     if (!rc) ff_ckpt_remove(&ck);
     /* an unconverged steady run reports that instead (exit 4) */
-    if (!rc && !quiet && !unconverged)
+    if (!rc && !quiet && !unconverged && !short_of[0])
         fprintf(stderr, "ffsim: %s: %ld steps to t = %g, V = %.6e, E = %.6e, "
                 "%d nodes\n", out, sim.step, sim.t, sim.diag.V, sim.diag.E,
                 sim.mesh.nn);
     if (sm.on) print_summary(&sm, &sim, rc, err);
+    if (!rc && short_of[0])
+        rc = ff_err_set(err, FF_ENUM, "%s: stopped short (marked in /final "
+                        "complete = 0): %s", out, short_of);
     if (!rc && unconverged) {
         rc = ff_err_set(err, FF_ENUM, "%s: steady state not reached (marked "
                         "in /steady): %s", out, rep.reason);
