@@ -37,6 +37,7 @@
 #include "ff_names.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
+#include "ff_state.h"
 #include "ff_tmp.h"
 #include "ff_xdmf.h"
 
@@ -317,6 +318,20 @@ static int same_file(const char *a, const char *b)
            sa.st_ino == sb.st_ino;
 }
 
+/* FF_EINPUT when -o names the file time.init reads (same device and
+ * inode): the commit would replace the saved state by the new result. */
+static int check_init_not_out(const ff_scene *s, const char *out, ff_err *err)
+{
+    char file[600], group[256];
+    if (s->init != FF_INIT_FILE) return FF_OK;
+    FF_TRY(ff_state_spec(s->init_file, file, sizeof file, group, sizeof group,
+                         err));
+    if (!same_file(file, out)) return FF_OK;
+    return ff_err_set(err, FF_EINPUT, "command line: -o %s is the file "
+                      "time.init = %s reads: the result would replace the "
+                      "saved state (write to another file)", out, s->init_file);
+}
+
 int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL;
@@ -356,6 +371,7 @@ int main(int argc, char **argv)
     }
     ff_scene s;
     rc = ff_scene_load(&s, scene_path, over, n_over, &err);
+    if (!rc && out) rc = check_init_not_out(&s, out, &err);
     if (!rc && !check) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
