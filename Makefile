@@ -170,7 +170,7 @@ $(LAYOUT_DATA)/made: tests/make_fixtures.py $(foreach k,fig2a fig2b fig2c fig3a 
 figure-layout: $(BUILD)/ffplot $(LAYOUT_DATA)/made
 	@sh tests/figures.sh $(BUILD)
 
-unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene $(LAYOUT_DATA)/made
+unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/ffheat $(TEST_BIN) $(BUILD)/tests/fuzz_scene $(BUILD)/tests/h5poke $(LAYOUT_DATA)/made
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; FF_BUILD=$(BUILD) $$t; done
 	@sh tests/figures.sh $(BUILD)
 	@sh tests/cli.sh $(BUILD)/ffsim
@@ -216,6 +216,10 @@ sanitize-quick: deps
 	@sh tests/sanitize.sh $(SAN_BUILD) quick
 san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
 san-tests: $(TEST_BIN)
+
+# hand-edits of result files for tests/robust.sh (mutated checkpoints)
+$(BUILD)/tests/h5poke: tests/h5poke.c | $(BUILD)/tests
+	$(CC) $(ALL_CFLAGS) $< $(LDLIBS) -o $@
 
 # ---- scene-file fuzzing ----------------------------------------------------
 # Mutated copies of the committed params files (seeded, deterministic),

@@ -15,6 +15,7 @@
 
 #include "ff_gmsh.h"
 #include "ff_parts.h"
+#include "ff_restart.h"
 #include "ff_state.h"
 
 typedef struct {
@@ -122,6 +123,7 @@ int ff_sim_init(ff_sim *sim, const ff_scene *s, ff_err *err)
     memset(sim, 0, sizeof *sim); /* every part freeable before it is built */
     sim->flux_theta = 0.5;
     ff_state st, *stp = NULL;
+    FF_TRY(ff_sim_precheck(s, err)); /* what ffsim --check checks */
     if (s->init == FF_INIT_FILE) {
         FF_TRY(ff_state_read(&st, s->init_file, err));
         stp = &st;

@@ -114,6 +114,10 @@ static const key_def keys[] = {
     {"mesh", "max_nodes", FF_KEY_INT, OFF(max_nodes), 0, 200000, 1, 1e8, 0, 0,
      NULL, "refuse a mesh expected to have more nodes than this (the "
      "estimate is within about 10% of gmsh's count); raise it on purpose"},
+    {"mesh", "max_memory", FF_KEY_REAL, OFF(max_memory), 0, 2000, 1, 1e7, 0, 0,
+     NULL, "refuse a run expected to need more memory than this many MB "
+     "(estimate: 60 MB + 27 kB per node, measured peak of the coupled "
+     "solver's first step); raise it on purpose on a machine with more"},
     {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, INF, 1, 0, NULL,
      "time step (units of mu/k)"},
     {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, INF, 0, 0, NULL,
@@ -501,6 +505,16 @@ static const char *culprit(const ff_scene *s, const char *a, const char *b)
     return lb < 0 && la >= 0 ? b : a;
 }
 
+/* The mesh size key to blame for too many nodes: h_edge or layer when it
+ * came from the command line and h did not, else mesh.h. */
+static const char *mesh_culprit(const ff_scene *s)
+{
+    if (s->line[find_key("mesh", "h")] < 0) return "mesh.h";
+    if (s->line[find_key("mesh", "h_edge")] < 0) return "mesh.h_edge";
+    if (s->line[find_key("mesh", "layer")] < 0) return "mesh.layer";
+    return "mesh.h";
+}
+
 /* "FILE:LINE: section.key" of key "section.key" (where() of a joined name). */
 static const char *where_key(const ff_scene *s, const char *key, char *buf,
                              size_t n)
@@ -509,6 +523,12 @@ static const char *where_key(const ff_scene *s, const char *key, char *buf,
     char sec[32];
     snprintf(sec, sizeof sec, "%.*s", (int)(dot - key), key);
     return where(s, sec, dot + 1, buf, n);
+}
+
+const char *ff_scene_where(const ff_scene *s, const char *key, char *buf,
+                           size_t n)
+{
+    return where_key(s, key, buf, n);
 }
 
 int ff_scene_steps_needed(const ff_scene *s, double t0, double *n)
@@ -619,6 +639,11 @@ int ff_scene_check(ff_scene *s, ff_err *err)
     return finish(s, err);
 }
 
+const char *ff_scene_mesh_culprit(const ff_scene *s)
+{
+    return mesh_culprit(s);
+}
+
 int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err)
 {
     char w[600], o[64];
@@ -629,7 +654,7 @@ int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err)
         return ff_err_set(err, FF_EINPUT, "%s: about %.3g nodes expected "
                           "(h = %g, h_edge = %g, layer = %g, radius %g), more "
                           "than mesh.max_nodes = %d (from %s): raise it to "
-                          "mesh this finely", where(s, "mesh", "h", w, sizeof w),
+                          "mesh this finely", where_key(s, mesh_culprit(s), w, sizeof w),
                           n, s->h, s->h_edge, s->layer, R, s->max_nodes,
                           origin(s, "mesh", "max_nodes", o, sizeof o));
     return FF_OK;

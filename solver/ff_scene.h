@@ -10,6 +10,8 @@
 
 #include "ff_err.h"
 
+#include <stddef.h>
+
 typedef enum { FF_EDGE_TENSION, FF_EDGE_TRACTION, FF_EDGE_MIXED } ff_edge_kind;
 /* L_y of the activity profile f = 2 alpha (y - Yc) / L_y */
 typedef enum { FF_EXTENT_SPAN, FF_EXTENT_SYMMETRIC } ff_extent_kind;
@@ -57,6 +59,7 @@ typedef struct {
     int mesh_seed;    /* gmsh random seed                                  */
     int mirror;       /* 1: mesh mirror-symmetric about x = 0              */
     int max_nodes;    /* refuse a mesh expected to have more nodes         */
+    double max_memory; /* refuse a run expected to need more MB           */
     /* [time] */
     double dt;        /* time step                                         */
     double t_end;     /* end time                                          */
@@ -164,6 +167,15 @@ int ff_scene_steps_needed(const ff_scene *s, double t0, double *n);
  * cannot reach time.t_end within time.steps_max steps; ff_scene_check runs
  * it with t0 = 0, step0 = 0, a restart with the saved t and step. */
 int ff_scene_check_reach(const ff_scene *s, double t0, long step0, ff_err *err);
+
+/* "FILE:LINE: section.key" for key "section.key" ("command line:
+ * section.key" for an override, LINE 0 for a default) into buf. */
+const char *ff_scene_where(const ff_scene *s, const char *key, char *buf,
+                           size_t n);
+
+/* The mesh key to blame for a mesh too large: mesh.h, or mesh.h_edge or
+ * mesh.layer when that came from the command line and mesh.h did not. */
+const char *ff_scene_mesh_culprit(const ff_scene *s);
 
 /* Parse a decimal number (sign, digits, point, exponent; blanks around).
  * Returns NULL, or why not ("is not a finite number", "underflows ...",

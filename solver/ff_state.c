@@ -106,10 +106,18 @@ static int read_open(hid_t f, ff_state *st, ff_err *err)
     FF_TRY(read_set(f, st, "v", 0, st->nn, 2, (void **)&st->v, err));
     FF_TRY(read_set(f, st, "rho", 0, st->nn, 1, (void **)&st->rho, err));
     double step;
+    htri_t has_t = H5Aexists_by_name(f, st->group, "t", H5P_DEFAULT);
+    if (has_t <= 0)
+        return ff_err_set(err, FF_EINPUT, "%s: %s: no attribute t", st->file, st->group);
     FF_TRY(read_attr(f, st, "t", NAN, &st->t, err));
     if (!isfinite(st->t))
-        return ff_err_set(err, FF_EINPUT, "%s: %s: no attribute t", st->file, st->group);
+        return ff_err_set(err, FF_EINPUT, "%s: %s: attribute t = %g is not a "
+                          "finite number", st->file, st->group, st->t);
     FF_TRY(read_attr(f, st, "step", 0, &step, err));
+    /* the step counter: frames and series rows are numbered by it */
+    if (!(step >= 0 && step <= 1e9 && step == floor(step)))
+        return ff_err_set(err, FF_EINPUT, "%s: %s: attribute step = %g is not "
+                          "an integer in [0, 1e9]", st->file, st->group, step);
     st->step = (long)step;
     FF_TRY(read_attr(f, st, "Vf", NAN, &st->Vf, err));
     FF_TRY(read_attr(f, st, "origin_x", NAN, &st->origin[0], err));

@@ -98,7 +98,7 @@ interrupt() { # NAME SIGNAL STATUS PROGRAM ARGS...
     echo "stopped by $sig" >> "$tmp/$name.err"
     check "$name" "$status" "stopped by"
 }
-printf '%s\n' "$good" | sed 's/^t_end = 2/t_end = 1e6/' > "$tmp/long.ini"
+printf '%s\n' "$good" | sed 's/^t_end = 2/t_end = 1e5/' > "$tmp/long.ini"  # 2e5 steps: within time.steps_max
 interrupt sig_int INT 130 "$ffsim" "$tmp/long.ini" -q
 interrupt sig_term TERM 143 "$ffsim" "$tmp/long.ini" -q
 interrupt sig_hup HUP 129 "$ffsim" "$tmp/long.ini" -q

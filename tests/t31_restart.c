@@ -372,7 +372,9 @@ static void test_bad_restart(void **state)
                        "-s", "mesh.h=0.2", NULL};
     assert_int_equal(run("ffsim", "bad3.err", c), 2);
     printf("  %s", slurp("bad3.err"));
-    assert_non_null(strstr(slurp("bad3.err"), "the saved mesh is not the one the scene makes"));
+    assert_non_null(strstr(slurp("bad3.err"), "was saved by another scene: 2 keys "
+                                              "differ: mesh.h = 0.2 (saved 0.15), "
+                                              "mesh.h_edge = 0.2 (saved 0.15)"));
     assert_false(exists("bad1.h5") || exists("bad2.h5") || exists("bad3.h5"));
 }
 

@@ -35,6 +35,7 @@
 #include "ff_h5.h"
 #include "ff_monitor.h"
 #include "ff_names.h"
+#include "ff_restart.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
 #include "ff_state.h"
@@ -372,6 +373,7 @@ int main(int argc, char **argv)
     ff_scene s;
     rc = ff_scene_load(&s, scene_path, over, n_over, &err);
     if (!rc && out) rc = check_init_not_out(&s, out, &err);
+    if (!rc && check) rc = ff_sim_precheck(&s, &err);
     if (!rc && !check) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
