@@ -45,12 +45,14 @@ static const char *const flux_names[] = {"new", "mid", NULL};
 #define INF HUGE_VAL
 
 static const key_def keys[] = {
-    {"model", "nu", FF_KEY_REAL, OFF(nu), 1, 0, 0, INF, 0, 0, NULL,
-     "mean line tension gamma0/(k R0)"},
-    {"model", "alpha", FF_KEY_REAL, OFF(alpha), 1, 0, -INF, INF, 0, 0, NULL,
+    {"model", "nu", FF_KEY_REAL, OFF(nu), 1, 0, 0, 10, 0, 0, NULL,
+     "mean line tension gamma0/(k R0); at most 10 (R* = 0.31: beyond, the "
+     "rest disk is smaller than the mesh sizes resolve)"},
+    {"model", "alpha", FF_KEY_REAL, OFF(alpha), 1, 0, -1e3, 1e3, 0, 0, NULL,
      "line-tension gradient; |alpha| <= 1 keeps gamma >= 0"},
-    {"model", "zeta", FF_KEY_REAL, OFF(zeta), 1, 0, 0, INF, 1, 0, NULL,
-     "friction R0^2 eta/mu"},
+    {"model", "zeta", FF_KEY_REAL, OFF(zeta), 1, 0, 1e-6, 1e8, 0, 0, NULL,
+     "friction R0^2 eta/mu, in [1e-6, 1e8]: the range the solver resolves "
+     "(V ~ 1e-17 at 1e8; below 1e-6 a step's iteration does not converge)"},
     {"model", "edge", FF_KEY_CHOICE, OFF(edge), 0, FF_EDGE_TENSION, 0, 0, 0, 0,
      edge_names, "edge condition: tension, traction or mixed"},
     {"model", "extent", FF_KEY_CHOICE, OFF(extent), 0, FF_EXTENT_SYMMETRIC, 0,
@@ -61,9 +63,9 @@ static const key_def keys[] = {
      "tension at alpha = 1, an ill-posed edge)"},
     {"model", "lambda", FF_KEY_REAL, OFF(lambda), 0, 0, 0, 1, 0, 0, NULL,
      "weight of the traction edge: (1-lambda) tension + lambda traction"},
-    {"model", "F0", FF_KEY_REAL, OFF(F0), 0, -1, -INF, INF, 0, 0, NULL,
+    {"model", "F0", FF_KEY_REAL, OFF(F0), 0, -1, -1e3, 1e3, 0, 0, NULL,
      "mean edge traction F0/k; default (-1) means nu, i.e. F0 = gamma0/R0"},
-    {"model", "eos_exponent", FF_KEY_REAL, OFF(eos_exp), 0, 1.5, 0, INF, 1, 0,
+    {"model", "eos_exponent", FF_KEY_REAL, OFF(eos_exp), 0, 1.5, 0, 10, 1, 0,
      NULL, "p in g(rho) = 1 - rho^p: 1.5 (g, default) or 2 (g2)"},
     {"model", "friction", FF_KEY_CHOICE, OFF(friction), 0, FF_FRICTION_UNIFORM,
      0, 0, 0, 0, friction_names, "friction law: uniform (-eta v), density (-eta rho v), "
@@ -72,17 +74,18 @@ static const key_def keys[] = {
      "inside, [friction] contrast, band, transition) or propelled "
      "(-eta (v - v0), v0 = -beta grad rho outside the band, [friction] beta, "
      "band, transition, recover)"},
-    {"friction", "zeta_stick", FF_KEY_REAL, OFF(zeta_stick), 0, 100, 0, INF, 1,
-     0, NULL, "stick-slip: slope R0^2 eta1/mu of |f| below (1-corner) v*"},
-    {"friction", "zeta_slip", FF_KEY_REAL, OFF(zeta_slip), 0, 0.01, 0, INF, 1,
-     0, NULL, "stick-slip: slope R0^2 eta2/mu of |f| above v*"},
-    {"friction", "vstar", FF_KEY_REAL, OFF(vstar), 0, 1e-3, 0, INF, 1, 0, NULL,
+    {"friction", "zeta_stick", FF_KEY_REAL, OFF(zeta_stick), 0, 100, 1e-6, 1e8,
+     0, 0, NULL, "stick-slip: slope R0^2 eta1/mu of |f| below (1-corner) v*"},
+    {"friction", "zeta_slip", FF_KEY_REAL, OFF(zeta_slip), 0, 0.01, 1e-6, 1e8,
+     0, 0, NULL, "stick-slip: slope R0^2 eta2/mu of |f| above v*"},
+    {"friction", "vstar", FF_KEY_REAL, OFF(vstar), 0, 1e-3, 1e-14, 1e4, 0, 0, NULL,
      "stick-slip: threshold speed v*/(R0 k/mu)"},
     {"friction", "corner", FF_KEY_REAL, OFF(corner), 0, 0.1, 0, 1, 1, 0, NULL,
      "stick-slip: the slope goes from eta1 to eta2 on [(1-corner) v*, v*] "
      "(cubic smoothstep of the slope: |f| is C2)"},
-    {"friction", "contrast", FF_KEY_REAL, OFF(contrast), 0, 1, 0, INF, 1, 0,
-     NULL, "patterned: eta_p/eta_i, the band's friction over the interior's"},
+    {"friction", "contrast", FF_KEY_REAL, OFF(contrast), 0, 1, 0, 1e8, 1, 0,
+     NULL, "patterned: eta_p/eta_i, the band's friction over the interior's "
+     "(the band's zeta contrast * model.zeta at most 1e8, as model.zeta)"},
     {"friction", "band", FF_KEY_REAL, OFF(band), 0, 0.1, 0, 1, 1, 0, NULL,
      "patterned: width of the peripheral band (distance to the current "
      "edge, units of R0) where the friction is eta_p"},
@@ -90,7 +93,7 @@ static const key_def keys[] = {
      0, NULL, "patterned: width over which eta steps from eta_p to eta_i "
      "(cubic smoothstep centred on the band's inner boundary); propelled: "
      "the same step switches v0 off in the band"},
-    {"friction", "beta", FF_KEY_REAL, OFF(beta), 0, 0, 0, INF, 0, 0, NULL,
+    {"friction", "beta", FF_KEY_REAL, OFF(beta), 0, 0, 0, 1e4, 0, 0, NULL,
      "propelled: self-propulsion v0 = -beta grad rho of interior cells "
      "(units R0^2 k/(mu rho0))"},
     {"friction", "recover", FF_KEY_INT, OFF(recover), 0, 1, 0, 1, 0, 0, NULL,
@@ -118,9 +121,9 @@ static const key_def keys[] = {
      NULL, "refuse a run expected to need more memory than this many MB "
      "(estimate: 60 MB + 27 kB per node, measured peak of the coupled "
      "solver's first step); raise it on purpose on a machine with more"},
-    {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, INF, 1, 0, NULL,
+    {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, 1e12, 1, 0, NULL,
      "time step (units of mu/k)"},
-    {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, INF, 0, 0, NULL,
+    {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, 1e12, 0, 0, NULL,
      "end time"},
     {"time", "steps_max", FF_KEY_INT, OFF(steps_max), 0, 1000000, 1, 1e9, 0, 0,
      NULL, "maximum number of steps"},
@@ -363,9 +366,10 @@ static int assign(ff_scene *s, int k, const char *value, const char *file,
     int below = d->lo_open ? !(x > d->lo) : !(x >= d->lo);
     int above = d->hi_open ? !(x < d->hi) : !(x <= d->hi);
     if (below || above)
+        /* an infinite bound is never reached: printed open, "inf)" */
         return ff_err_set(err, FF_EINPUT, "%s: %g is outside %s%g, %g%s",
-                          where, x, d->lo_open ? "(" : "[", d->lo, d->hi,
-                          d->hi_open ? ")" : "]");
+                          where, x, d->lo_open || isinf(d->lo) ? "(" : "[",
+                          d->lo, d->hi, d->hi_open || isinf(d->hi) ? ")" : "]");
     if (d->type == FF_KEY_INT)
         *int_at(s, d) = (int)x;
     else
@@ -623,6 +627,13 @@ static int finish(ff_scene *s, ff_err *err)
                           "(nu = %g, lambda = %g): no unique rest state",
                           where(s, "model", "eos_exponent", w, sizeof w),
                           s->eos_exp, s->nu, s->lambda);
+    if (s->friction == FF_FRICTION_PATTERNED && !(s->zeta * s->contrast <= 1e8))
+        return ff_err_set(err, FF_EINPUT, "%s: %g makes the band's friction "
+                          "model.zeta * contrast = %g (model.zeta from %s), "
+                          "above the 1e8 the solver resolves",
+                          where_key(s, culprit(s, "friction.contrast", "model.zeta"),
+                                    w, sizeof w), s->contrast,
+                          s->zeta * s->contrast, origin(s, "model", "zeta", o, sizeof o));
     FF_TRY(check_reach(s, 0.0, 0, err));
     FF_TRY(check_rest_state(s, err));
     if (!s->line[find_key("mesh", "h_edge")]) s->h_edge = s->h;

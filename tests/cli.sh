@@ -42,7 +42,7 @@ expect missing 2 "missing.ini:0: model.zeta: required key missing" \
     "$(printf '%s\n' "$good" | sed '/^zeta/d')"
 expect malformed 2 "malformed.ini:4: model.zeta: '1.0x' is not a finite number" \
     "$(printf '%s\n' "$good" | sed 's/^zeta = 1/zeta = 1.0x/')"
-expect zeta0 2 "zeta0.ini:4: model.zeta: 0 is outside (0, inf]" \
+expect zeta0 2 "zeta0.ini:4: model.zeta: 0 is outside \[1e-06, 1e+08\]" \
     "$(printf '%s\n' "$good" | sed 's/^zeta = 1/zeta = 0/')"
 expect nuneg 2 "nuneg.ini:2: model.nu: -0.1 is outside" \
     "$(printf '%s\n' "$good" | sed 's/^nu = 0.2/nu = -0.1/')"

@@ -132,7 +132,7 @@ sweep sw_hedge 2 "sw_hedge.ini:21: mesh.h_edge: 0.5 must lie in (0, mesh.h = 0.2
 mesh.h_edge = 0.5"
 sweep sw_lambda 2 "sw_lambda.ini:21: model.lambda: only meaningful with model.edge = mixed" "$panel
 model.lambda = 0.5"
-sweep sw_value 2 "sw_value.ini:17: model.zeta: -1 is outside (0, inf\] (point 2 of 2" \
+sweep sw_value 2 "sw_value.ini:17: model.zeta: -1 is outside \[1e-06, 1e+08\] (point 2 of 2" \
     "$(printf '%s\n' "$panel" | sed 's/^values = 1 2/values = 1 -1/')"
 sweep sw_other 2 "sw_other.ini:22: model.alpha: |alpha| = 3 > 1.*curve b" "$panel
 [curve b]
