@@ -37,9 +37,9 @@ double ff_restart_memory(double nn)
 {
     /* measured peak RSS of one transient step, coupled solver (README
      * "Memory"): 95 MB at 1383 nodes, 200 MB at 5270, 700 MB at 20 806;
-     * a fixed 60 MB (libraries, gmsh) and 31 kB per node lie within 11 %
-     * above these (the LU fill grows a little faster than nn) */
-    return 60e6 + 31e3 * nn;
+     * a fixed 60 MB (libraries, gmsh) and 11.4 kB nn^1.1 (the LU fill
+     * grows faster than nn) fit these within 10 % */
+    return 60e6 + 11.4e3 * pow(nn, 1.1);
 }
 
 /* ---- the saved scene ---------------------------------------------------- */

@@ -117,10 +117,11 @@ static const key_def keys[] = {
     {"mesh", "max_nodes", FF_KEY_INT, OFF(max_nodes), 0, 200000, 1, 1e8, 0, 0,
      NULL, "refuse a mesh expected to have more nodes than this (the "
      "estimate is within about 10% of gmsh's count); raise it on purpose"},
-    {"mesh", "max_memory", FF_KEY_REAL, OFF(max_memory), 0, 2000, 1, 1e7, 0, 0,
+    {"mesh", "max_memory", FF_KEY_REAL, OFF(max_memory), 0, 1000, 1, 1e7, 0, 0,
      NULL, "refuse a run expected to need more memory than this many MB "
-     "(estimate: 60 MB + 27 kB per node, measured peak of the coupled "
-     "solver's first step); raise it on purpose on a machine with more"},
+     "(estimate: 60 MB + 11.4 kB nn^1.1 for nn nodes, from the measured "
+     "peak of the coupled solver's first step; 1000 MB is about 2.9e4 "
+     "nodes, some 60 s per step on 2 cores); raise it on purpose"},
     {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, 1e12, 1, 0, NULL,
      "time step (units of mu/k)"},
     {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, 1e12, 0, 0, NULL,

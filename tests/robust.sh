@@ -252,5 +252,90 @@ V=$(attr "$tmp/floor_run.h5" /a/V) Ve=$(attr "$tmp/floor_run.h5" /a/V_err)
 awk -v V="$V" -v e="$Ve" 'BEGIN { d = e - 0.5 * (V < 0 ? -V : V); exit !(V != "" && d >= 0 && d <= 1e-12 * e) }' &&
     pass "floor_run: V_err = 0.5 |V| ($Ve, V $V)" || fail "floor_run: V_err $Ve, V $V"
 
+# issue 26: input validation
+echo "-- issue 26: input validation (items 2-5, 9, 10, 12)"
+poke=$bin/tests/h5poke
+# chk NAME STATUS PATTERN SCENE-TEXT [ffsim args...]: ffsim --check
+chk() {
+    name=$1 status=$2 pattern=$3 text=$4
+    shift 4
+    printf '%s\n' "$text" > "$tmp/$name.ini"
+    "$ffsim" "$tmp/$name.ini" --check "$@" 2> "$tmp/$name.err"
+    rc=$?
+    check "$name" "$status" "$pattern"
+}
+tr6=$(printf '%s\n' "$good" | sed 's/^t_end = 2/t_end = 6/')
+sim i26_steps 2 "command line: time.steps_max: time.dt = 0.5 needs 12 steps.*more than time.steps_max = 10" \
+    "$tr6" -s time.steps_max=10
+sim i26_tiny_dt 2 "command line: time.dt: time.dt = 1e-300 needs 6e+300 steps" "$tr6" -s time.dt=1e-300
+chk i26_check_steps 2 "time.steps_max = 10" "$tr6" -s time.steps_max=10
+# a saved run to restart from, with frames
+printf '%s\n' "$good" | sed 's/^t_end = 2/t_end = 3/' > "$tmp/i26_base.ini"
+"$ffsim" "$tmp/i26_base.ini" -o "$tmp/i26src.h5" -q -s output.snapshot_every=2 2> "$tmp/i26src.err"
+[ $? -eq 0 ] && pass "i26 base run for the restarts" || fail "i26 base run: $(cat "$tmp/i26src.err")"
+# item 2: -o is the file time.init reads
+cp "$tmp/i26src.h5" "$tmp/i26_self_src.h5"
+"$ffsim" "$tmp/i26_base.ini" -o "$tmp/i26_self_src.h5" -q -s time.init="$tmp/i26_self_src.h5" \
+    -s time.t_end=4 2> "$tmp/i26_self.err"; rc=$?
+check i26_self 2 "command line: -o .*i26_self_src.h5 is the file time.init"
+cmp -s "$tmp/i26src.h5" "$tmp/i26_self_src.h5" && ! ls "$tmp"/i26_self_src.h5.* >/dev/null 2>&1 &&
+    pass "i26_self: the saved state intact" || fail "i26_self: the saved state changed"
+# item 4: restarts from another scene or a hand-edited checkpoint
+# rst NAME PATTERN [h5poke args after FILE] -- [ffsim args]: exit 2, nothing left
+rst() {
+    name=$1 pattern=$2
+    shift 2
+    cp "$tmp/i26src.h5" "$tmp/src_$name.h5"
+    if [ "$1" != -- ]; then "$poke" "$tmp/src_$name.h5" "$@" 2>/dev/null || fail "$name: h5poke $*"; fi
+    while [ $# -gt 0 ] && [ "$1" != -- ]; do shift; done
+    [ $# -gt 0 ] && shift
+    "$ffsim" "$tmp/i26_base.ini" -o "$tmp/$name.h5" -q -s time.t_end=6 -s output.snapshot_every=2 \
+        -s time.init="$tmp/src_$name.h5" "$@" 2> "$tmp/$name.err"
+    rc=$?
+    check "$name" 2 "$pattern"
+}
+rst i26_other "saved by another scene: 2 keys differ: model.nu = 0.8 (saved 0.2), model.friction = stickslip (saved uniform)" \
+    -- -s model.nu=0.8 -s model.friction=stickslip
+rst i26_step_big "attribute step = 1.09951e+12 is not an integer" attr /final step 1099511627776
+rst i26_step_neg "attribute step = -100 is not an integer" attr /final step -100
+rst i26_step_frac "attribute step = 3.7 is not an integer" attr /final step 3.7
+rst i26_step_off "step = 60 is not consistent with t = 3" attr /final step 60
+rst i26_t_late "time.t_end: the state in .* is at t = 1000000, not before time.t_end = 6" attr /final t 1e6
+rst i26_t_nan "/final: attribute t = nan is not a finite number" attr /final t nan
+rst i26_series_nan "/series/V row 2 is nan" elem /series/V 2 nan
+rst i26_frames "/frames holds 3 frames, not its attribute count" unlink /frames/frame_0002
+rst i26_rref "R_ref = 1e+06 is not a disk radius" attr /final R_ref 1e6
+# a restart differing only in output and stopping keys runs
+"$ffsim" "$tmp/i26_base.ini" -o "$tmp/i26_okr.h5" -q -s time.t_end=6 -s output.snapshot_every=2 \
+    -s time.init="$tmp/i26src.h5" -s time.steps_max=100 -s output.checkpoint_wall=0 2> "$tmp/i26_okr.err"
+rc=$?
+check i26_okr 0 ""
+# item 5: --check runs the run's checks
+echo junk > "$tmp/notH5.h5"
+chk i26_check_init 2 "notH5.h5: cannot open as HDF5 (time.init)" "$good" -s time.init="$tmp/notH5.h5"
+chk i26_check_restart 2 "saved by another scene: 1 key differs: model.zeta = 2 (saved 1)" "$good" \
+    -s time.init="$tmp/i26src.h5" -s model.zeta=2 -s time.t_end=6
+chk i26_check_mixed 2 "command line: model.F0: lambda F0 = 0.5 \* 10 = 5 >= 1" "$good" \
+    -s model.edge=mixed -s model.lambda=0.5 -s model.F0=10
+sim i26_run_mixed 2 "command line: model.F0: lambda F0" "$good" -s model.edge=mixed -s model.lambda=0.5 -s model.F0=10
+sweep i26_sw_mixed 2 "i26_sw_mixed.ini:23: model.F0: lambda F0 = 0.5 \* 10 = 5 >= 1" "$panel
+model.edge = mixed
+model.lambda = 0.5
+model.F0 = 10" --check
+# item 10: ranges the solver resolves
+sim i26_zeta 2 "command line: model.zeta: 1e+300 is outside \[1e-06, 1e+08\]" "$good" -s model.zeta=1e300
+sim i26_nu 2 "command line: model.nu: 1e+06 is outside \[0, 10\]" "$good" -s model.nu=1e6
+sim i26_stick 2 "command line: friction.zeta_stick: 1e+09 is outside" "$good" -s model.friction=stickslip \
+    -s friction.zeta_stick=1e9
+sim i26_band 2 "command line: friction.contrast: 1e+08 makes the band's friction" "$good" \
+    -s model.friction=patterned -s model.zeta=10 -s friction.contrast=1e8
+# item 9: an infinite bound printed open
+sim i26_inf 2 "command line: steady.dt0: -1 is outside (0, inf)" "$good" -s steady.dt0=-1
+# items 9 and 12: the mesh key from the command line is named; memory budget
+sim i26_hedge 2 "command line: mesh.h_edge: about .* nodes expected" "$good" -s mesh.h_edge=0.00001 -s mesh.layer=1
+sim i26_memory 2 "command line: mesh.h_edge: about 5.39e+04 nodes .* need about 1[0-9][0-9][0-9] MB and .* s per step, more than mesh.max_memory = 1000 MB" \
+    "$good" -s mesh.h_edge=0.0005 -s mesh.layer=1
+chk i26_check_memory 2 "mesh.max_memory = 1000 MB" "$good" -s mesh.h_edge=0.0005 -s mesh.layer=1
+
 echo "robust: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
