@@ -342,6 +342,19 @@ static int render(const panel_kind *pk, hid_t f, const char *file, render_opts *
     return page_close(&pg);
 }
 
+/* 1 when curve group /name says complete = 1 (both passes run: the error
+ * estimates exist); 0 when it says 0 or cannot be read. */
+static int curve_complete(hid_t f, const char *name)
+{
+    char g[300];
+    int v = 0;
+    snprintf(g, sizeof g, "/%.256s", name);
+    if (H5Aexists_by_name(f, g, "complete", H5P_DEFAULT) <= 0 ||
+        H5LTget_attribute_int(f, g, "complete", &v) < 0)
+        return 0;
+    return v == 1;
+}
+
 /* Cost and accuracy of a panel: per curve, points converged, mean steps
  * and factorisations per steady state, solver time, largest relative
  * error estimates of E and V. */
@@ -351,6 +364,7 @@ static int stats(const char *file)
     hid_t f = panel_open(file);
     int nc = panel_curves(f, file, cs);
     double tf = 0, tw = 0, np = 0, worst_E = 0, worst_V = 0;
+    int missing = 0; /* curves without error estimates */
     printf("%-8s %6s %6s %8s %8s %9s %10s %10s\n", "curve", "points", "conv", "steps",
            "factor", "wall/s", "max dE/E", "max dV/V");
     for (int k = 0; k < nc; k++) {
@@ -365,17 +379,28 @@ static int stats(const char *file)
             eE = fmax(eE, c->Ee[i] / fabs(c->E[i]));
             eV = fmax(eV, c->Ve[i] / fabs(c->V[i]));
         }
-        printf("%-8s %6d %6d %8.1f %8.1f %9.1f %10.2e %10.2e\n", c->name, c->n, cv, st, fa,
-               w, eE, eV);
+        if (!curve_complete(f, c->name)) {
+            printf("%-8s %6d %6d %8.1f %8.1f %9.1f %10s %10s\n", c->name, c->n, cv, st, fa,
+                   w, "missing", "missing");
+            missing++;
+        } else
+            printf("%-8s %6d %6d %8.1f %8.1f %9.1f %10.2e %10.2e\n", c->name, c->n, cv,
+                   st, fa, w, eE, eV);
         tf += fa * c->n;
         np += c->n;
         tw += w;
         worst_E = fmax(worst_E, eE);
         worst_V = fmax(worst_V, eV);
     }
-    printf("panel: %.0f points, %.1f factorisations per steady state (fine mesh), "
-           "%.1f s solver time, worst error estimate E %.2e, V %.2e\n", np, tf / np, tw,
-           worst_E, worst_V);
+    if (missing)
+        printf("panel: %.0f points, %.1f factorisations per steady state (fine mesh), "
+               "%.1f s solver time; error estimates missing: %d curve%s incomplete "
+               "(a checkpoint: the coarse pass has not run)\n", np, tf / np, tw,
+               missing, missing > 1 ? "s" : "");
+    else
+        printf("panel: %.0f points, %.1f factorisations per steady state (fine mesh), "
+               "%.1f s solver time, worst error estimate E %.2e, V %.2e\n", np, tf / np,
+               tw, worst_E, worst_V);
     H5Fclose(f);
     return 0;
 }

@@ -336,6 +336,15 @@ sim i26_hedge 2 "command line: mesh.h_edge: about .* nodes expected" "$good" -s 
 sim i26_memory 2 "command line: mesh.h_edge: about 5.39e+04 nodes .* need about 1[0-9][0-9][0-9] MB and .* s per step, more than mesh.max_memory = 1000 MB" \
     "$good" -s mesh.h_edge=0.0005 -s mesh.layer=1
 chk i26_check_memory 2 "mesh.max_memory = 1000 MB" "$good" -s mesh.h_edge=0.0005 -s mesh.layer=1
+# item 11: ffplot stats on an incomplete sweep checkpoint says the estimates are missing
+printf '%s\n[output]\ncheckpoint_every = 1\n[sweep]\nparam = model.zeta\nvalues = 1 2 3 4 5 6 7 8 9 10 11 12\ncoarsen = 0\n[curve a]\nlabel = a\n' \
+    "$steady" > "$tmp/i26sw.ini"
+"$ffsweep" "$tmp/i26sw.ini" --curve a -o "$tmp/i26sw.h5" -q 2>/dev/null & pid=$!
+n=0; while [ ! -f "$tmp/i26sw.ckpt.h5" ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n + 1)); done
+kill $pid; wait $pid
+"$bin/ffplot" stats "$tmp/i26sw.ckpt.h5" > "$tmp/i26_stats.out" 2>&1
+grep -q "error estimates missing: 1 curve incomplete" "$tmp/i26_stats.out" && ! grep -q "worst error estimate" "$tmp/i26_stats.out" &&
+    pass "i26_stats: $(tail -n 1 "$tmp/i26_stats.out")" || fail "i26_stats: $(cat "$tmp/i26_stats.out")"
 
 echo "robust: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
