@@ -180,7 +180,7 @@ test-unit: $(KERNEL_BIN)
 	$(call run-bins,$(KERNEL_BIN))
 test-physics: $(PROGRAMS) $(PHYSICS_BIN)
 	$(call run-bins,$(PHYSICS_BIN))
-test-programs: $(PROGRAMS) $(PROGRAM_BIN) $(BUILD)/tests/fuzz_scene
+test-programs: $(PROGRAMS) $(PROGRAM_BIN) $(BUILD)/tests/fuzz_scene $(BUILD)/tests/h5poke
 	$(call run-bins,$(PROGRAM_BIN))
 	@set -e; for s in $(SHELL_TESTS); do $(MAKE) --no-print-directory test-$$s; done
 	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
@@ -192,7 +192,7 @@ test: $(PROGRAMS) $(QUICK_BIN)
 
 # one test by name
 .SECONDEXPANSION:
-$(addprefix test-,$(SHELL_TESTS)): test-%: $(PROGRAMS)
+$(addprefix test-,$(SHELL_TESTS)): test-%: $(PROGRAMS) $(BUILD)/tests/h5poke
 	@sh tests/$*.sh $(or $(SHELL_ARG_$*),$(BUILD))
 test-t%: $(PROGRAMS) $$(addprefix $(BUILD)/tests/,$$(basename $$(notdir $$(wildcard tests/t$$*_*.c))))
 	$(if $(filter $(BUILD)/tests/%,$^),,@echo "test-t$*: no tests/t$*_*.c" >&2; exit 2)
@@ -258,8 +258,12 @@ sanitize: deps
 sanitize-quick: deps
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs
 	@sh tests/sanitize.sh $(SAN_BUILD) quick
-san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
+san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(BUILD)/ffplot $(BUILD)/tests/h5poke
 san-tests: $(TEST_BIN)
+
+# hand-edits of result files for tests/robust.sh (mutated checkpoints)
+$(BUILD)/tests/h5poke: tests/h5poke.c | $(BUILD)/tests
+	$(CC) $(ALL_CFLAGS) $< $(LDLIBS) -o $@
 
 # ---- scene-file fuzzing ----------------------------------------------------
 # Mutated copies of the committed params files (seeded, deterministic),

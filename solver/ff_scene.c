@@ -45,12 +45,14 @@ static const char *const flux_names[] = {"new", "mid", NULL};
 #define INF HUGE_VAL
 
 static const key_def keys[] = {
-    {"model", "nu", FF_KEY_REAL, OFF(nu), 1, 0, 0, INF, 0, 0, NULL,
-     "mean line tension gamma0/(k R0)"},
-    {"model", "alpha", FF_KEY_REAL, OFF(alpha), 1, 0, -INF, INF, 0, 0, NULL,
+    {"model", "nu", FF_KEY_REAL, OFF(nu), 1, 0, 0, 10, 0, 0, NULL,
+     "mean line tension gamma0/(k R0); at most 10 (R* = 0.31: beyond, the "
+     "rest disk is smaller than the mesh sizes resolve)"},
+    {"model", "alpha", FF_KEY_REAL, OFF(alpha), 1, 0, -1e3, 1e3, 0, 0, NULL,
      "line-tension gradient; |alpha| <= 1 keeps gamma >= 0"},
-    {"model", "zeta", FF_KEY_REAL, OFF(zeta), 1, 0, 0, INF, 1, 0, NULL,
-     "friction R0^2 eta/mu"},
+    {"model", "zeta", FF_KEY_REAL, OFF(zeta), 1, 0, 1e-6, 1e8, 0, 0, NULL,
+     "friction R0^2 eta/mu, in [1e-6, 1e8]: the range the solver resolves "
+     "(V ~ 1e-17 at 1e8; below 1e-6 a step's iteration does not converge)"},
     {"model", "edge", FF_KEY_CHOICE, OFF(edge), 0, FF_EDGE_TENSION, 0, 0, 0, 0,
      edge_names, "edge condition: tension, traction or mixed"},
     {"model", "extent", FF_KEY_CHOICE, OFF(extent), 0, FF_EXTENT_SYMMETRIC, 0,
@@ -61,9 +63,9 @@ static const key_def keys[] = {
      "tension at alpha = 1, an ill-posed edge)"},
     {"model", "lambda", FF_KEY_REAL, OFF(lambda), 0, 0, 0, 1, 0, 0, NULL,
      "weight of the traction edge: (1-lambda) tension + lambda traction"},
-    {"model", "F0", FF_KEY_REAL, OFF(F0), 0, -1, -INF, INF, 0, 0, NULL,
+    {"model", "F0", FF_KEY_REAL, OFF(F0), 0, -1, -1e3, 1e3, 0, 0, NULL,
      "mean edge traction F0/k; default (-1) means nu, i.e. F0 = gamma0/R0"},
-    {"model", "eos_exponent", FF_KEY_REAL, OFF(eos_exp), 0, 1.5, 0, INF, 1, 0,
+    {"model", "eos_exponent", FF_KEY_REAL, OFF(eos_exp), 0, 1.5, 0, 10, 1, 0,
      NULL, "p in g(rho) = 1 - rho^p: 1.5 (g, default) or 2 (g2)"},
     {"model", "friction", FF_KEY_CHOICE, OFF(friction), 0, FF_FRICTION_UNIFORM,
      0, 0, 0, 0, friction_names, "friction law: uniform (-eta v), density (-eta rho v), "
@@ -72,17 +74,18 @@ static const key_def keys[] = {
      "inside, [friction] contrast, band, transition) or propelled "
      "(-eta (v - v0), v0 = -beta grad rho outside the band, [friction] beta, "
      "band, transition, recover)"},
-    {"friction", "zeta_stick", FF_KEY_REAL, OFF(zeta_stick), 0, 100, 0, INF, 1,
-     0, NULL, "stick-slip: slope R0^2 eta1/mu of |f| below (1-corner) v*"},
-    {"friction", "zeta_slip", FF_KEY_REAL, OFF(zeta_slip), 0, 0.01, 0, INF, 1,
-     0, NULL, "stick-slip: slope R0^2 eta2/mu of |f| above v*"},
-    {"friction", "vstar", FF_KEY_REAL, OFF(vstar), 0, 1e-3, 0, INF, 1, 0, NULL,
+    {"friction", "zeta_stick", FF_KEY_REAL, OFF(zeta_stick), 0, 100, 1e-6, 1e8,
+     0, 0, NULL, "stick-slip: slope R0^2 eta1/mu of |f| below (1-corner) v*"},
+    {"friction", "zeta_slip", FF_KEY_REAL, OFF(zeta_slip), 0, 0.01, 1e-6, 1e8,
+     0, 0, NULL, "stick-slip: slope R0^2 eta2/mu of |f| above v*"},
+    {"friction", "vstar", FF_KEY_REAL, OFF(vstar), 0, 1e-3, 1e-14, 1e4, 0, 0, NULL,
      "stick-slip: threshold speed v*/(R0 k/mu)"},
     {"friction", "corner", FF_KEY_REAL, OFF(corner), 0, 0.1, 0, 1, 1, 0, NULL,
      "stick-slip: the slope goes from eta1 to eta2 on [(1-corner) v*, v*] "
      "(cubic smoothstep of the slope: |f| is C2)"},
-    {"friction", "contrast", FF_KEY_REAL, OFF(contrast), 0, 1, 0, INF, 1, 0,
-     NULL, "patterned: eta_p/eta_i, the band's friction over the interior's"},
+    {"friction", "contrast", FF_KEY_REAL, OFF(contrast), 0, 1, 0, 1e8, 1, 0,
+     NULL, "patterned: eta_p/eta_i, the band's friction over the interior's "
+     "(the band's zeta contrast * model.zeta at most 1e8, as model.zeta)"},
     {"friction", "band", FF_KEY_REAL, OFF(band), 0, 0.1, 0, 1, 1, 0, NULL,
      "patterned: width of the peripheral band (distance to the current "
      "edge, units of R0) where the friction is eta_p"},
@@ -90,7 +93,7 @@ static const key_def keys[] = {
      0, NULL, "patterned: width over which eta steps from eta_p to eta_i "
      "(cubic smoothstep centred on the band's inner boundary); propelled: "
      "the same step switches v0 off in the band"},
-    {"friction", "beta", FF_KEY_REAL, OFF(beta), 0, 0, 0, INF, 0, 0, NULL,
+    {"friction", "beta", FF_KEY_REAL, OFF(beta), 0, 0, 0, 1e4, 0, 0, NULL,
      "propelled: self-propulsion v0 = -beta grad rho of interior cells "
      "(units R0^2 k/(mu rho0))"},
     {"friction", "recover", FF_KEY_INT, OFF(recover), 0, 1, 0, 1, 0, 0, NULL,
@@ -114,9 +117,14 @@ static const key_def keys[] = {
     {"mesh", "max_nodes", FF_KEY_INT, OFF(max_nodes), 0, 200000, 1, 1e8, 0, 0,
      NULL, "refuse a mesh expected to have more nodes than this (the "
      "estimate is within about 10% of gmsh's count); raise it on purpose"},
-    {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, INF, 1, 0, NULL,
+    {"mesh", "max_memory", FF_KEY_REAL, OFF(max_memory), 0, 1000, 1, 1e7, 0, 0,
+     NULL, "refuse a run expected to need more memory than this many MB "
+     "(estimate: 60 MB + 11.4 kB nn^1.1 for nn nodes, from the measured "
+     "peak of the coupled solver's first step; 1000 MB is about 2.9e4 "
+     "nodes, some 60 s per step on 2 cores); raise it on purpose"},
+    {"time", "dt", FF_KEY_REAL, OFF(dt), 1, 0, 0, 1e12, 1, 0, NULL,
      "time step (units of mu/k)"},
-    {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, INF, 0, 0, NULL,
+    {"time", "t_end", FF_KEY_REAL, OFF(t_end), 1, 0, 0, 1e12, 0, 0, NULL,
      "end time"},
     {"time", "steps_max", FF_KEY_INT, OFF(steps_max), 0, 1000000, 1, 1e9, 0, 0,
      NULL, "maximum number of steps"},
@@ -371,9 +379,10 @@ static int assign(ff_scene *s, int k, const char *value, const char *file,
     int below = d->lo_open ? !(x > d->lo) : !(x >= d->lo);
     int above = d->hi_open ? !(x < d->hi) : !(x <= d->hi);
     if (below || above)
+        /* an infinite bound is never reached: printed open, "inf)" */
         return ff_err_set(err, FF_EINPUT, "%s: %g is outside %s%g, %g%s",
-                          where, x, d->lo_open ? "(" : "[", d->lo, d->hi,
-                          d->hi_open ? ")" : "]");
+                          where, x, d->lo_open || isinf(d->lo) ? "(" : "[",
+                          d->lo, d->hi, d->hi_open || isinf(d->hi) ? ")" : "]");
     if (d->type == FF_KEY_INT)
         *int_at(s, d) = (int)x;
     else
@@ -501,6 +510,97 @@ static const char *origin(const ff_scene *s, const char *section,
     return buf;
 }
 
+/* The key to blame of two that together break a rule: the one given on
+ * the command line (an -s override is the likely culprit), else a. */
+static const char *culprit(const ff_scene *s, const char *a, const char *b)
+{
+    const char *da = strchr(a, '.'), *db = strchr(b, '.');
+    char sa[32], sb[32];
+    snprintf(sa, sizeof sa, "%.*s", (int)(da - a), a);
+    snprintf(sb, sizeof sb, "%.*s", (int)(db - b), b);
+    int la = s->line[find_key(sa, da + 1)], lb = s->line[find_key(sb, db + 1)];
+    return lb < 0 && la >= 0 ? b : a;
+}
+
+/* The mesh size key to blame for too many nodes: h_edge or layer when it
+ * came from the command line and h did not, else mesh.h. */
+static const char *mesh_culprit(const ff_scene *s)
+{
+    if (s->line[find_key("mesh", "h")] < 0) return "mesh.h";
+    if (s->line[find_key("mesh", "h_edge")] < 0) return "mesh.h_edge";
+    if (s->line[find_key("mesh", "layer")] < 0) return "mesh.layer";
+    return "mesh.h";
+}
+
+/* "FILE:LINE: section.key" of key "section.key" (where() of a joined name). */
+static const char *where_key(const ff_scene *s, const char *key, char *buf,
+                             size_t n)
+{
+    const char *dot = strchr(key, '.');
+    char sec[32];
+    snprintf(sec, sizeof sec, "%.*s", (int)(dot - key), key);
+    return where(s, sec, dot + 1, buf, n);
+}
+
+const char *ff_scene_where(const ff_scene *s, const char *key, char *buf,
+                           size_t n)
+{
+    return where_key(s, key, buf, n);
+}
+
+int ff_scene_steps_needed(const ff_scene *s, double t0, double *n)
+{
+    double left = s->t_end * (1 - 1e-12) - t0;
+    /* a step of dt, the last one shortened to end on t_end: the loop of
+     * ffsim stops once t >= t_end (1 - 1e-12) */
+    *n = left > 0 ? ceil(left / s->dt * (1 - 1e-12)) : 0;
+    return *n <= (double)s->steps_max;
+}
+
+/* FF_OK when a transient run from time t0 at step step0 reaches t_end in
+ * at most time.steps_max steps (its counter included); else FF_EINPUT
+ * naming time.dt, or time.steps_max when that came from the command line.
+ * A steady run stops on its own counter: always FF_OK. */
+static int check_reach(const ff_scene *s, double t0, long step0, ff_err *err)
+{
+    char w[600];
+    double n;
+    if (s->mode != FF_MODE_TRANSIENT) return FF_OK;
+    ff_scene_steps_needed(s, t0, &n);
+    if (step0 + n <= (double)s->steps_max) return FF_OK;
+    return ff_err_set(err, FF_EINPUT, "%s: time.dt = %g needs %.3g steps to go "
+                      "from t = %g to time.t_end = %g, more than time.steps_max "
+                      "= %d%s%s: the run would stop short of t_end",
+                      where_key(s, culprit(s, "time.dt", "time.steps_max"), w,
+                                sizeof w), s->dt, n, t0, s->t_end, s->steps_max,
+                      step0 ? " minus the " : "", step0 ? "steps already made" : "");
+}
+
+int ff_scene_check_reach(const ff_scene *s, double t0, long step0, ff_err *err)
+{
+    return check_reach(s, t0, step0, err);
+}
+
+/* FF_OK when the alpha = 0 rest state exists (ff_init.c: lambda F0 < 1,
+ * the edge traction below the bulk modulus); else FF_EINPUT naming
+ * model.F0 or model.lambda (the one from the command line). */
+static int check_rest_state(const ff_scene *s, ff_err *err)
+{
+    char w[600];
+    double lf = s->lambda * ff_scene_F0(s);
+    if (s->edge == FF_EDGE_TENSION || lf < 1) return FF_OK;
+    const char *key = s->line[find_key("model", "F0")]
+                          ? culprit(s, "model.F0", "model.lambda")
+                          : culprit(s, "model.nu", "model.lambda");
+    if (s->edge == FF_EDGE_TRACTION)
+        key = s->line[find_key("model", "F0")] ? "model.F0" : "model.nu";
+    return ff_err_set(err, FF_EINPUT, "%s: lambda F0 = %g * %g = %g >= 1 "
+                      "(model.edge = %s%s): the edge traction exceeds the bulk "
+                      "modulus, no rest state", where_key(s, key, w, sizeof w),
+                      s->lambda, ff_scene_F0(s), lf, edge_names[s->edge],
+                      s->line[find_key("model", "F0")] ? "" : ", F0 = nu");
+}
+
 /* Cross-key rules and derived defaults, after everything is read.  Derived
  * values are recomputed from the keys given, so this may run again after
  * more overrides (a sweep checks every point this way). */
@@ -540,6 +640,15 @@ static int finish(ff_scene *s, ff_err *err)
                           "(nu = %g, lambda = %g): no unique rest state",
                           where(s, "model", "eos_exponent", w, sizeof w),
                           s->eos_exp, s->nu, s->lambda);
+    if (s->friction == FF_FRICTION_PATTERNED && !(s->zeta * s->contrast <= 1e8))
+        return ff_err_set(err, FF_EINPUT, "%s: %g makes the band's friction "
+                          "model.zeta * contrast = %g (model.zeta from %s), "
+                          "above the 1e8 the solver resolves",
+                          where_key(s, culprit(s, "friction.contrast", "model.zeta"),
+                                    w, sizeof w), s->contrast,
+                          s->zeta * s->contrast, origin(s, "model", "zeta", o, sizeof o));
+    FF_TRY(check_reach(s, 0.0, 0, err));
+    FF_TRY(check_rest_state(s, err));
     if (!s->line[find_key("mesh", "h_edge")]) s->h_edge = s->h;
     if (!(s->h_edge > 0) || s->h_edge > s->h)
         return ff_err_set(err, FF_EINPUT, "%s: %g must lie in (0, mesh.h = "
@@ -554,6 +663,11 @@ int ff_scene_check(ff_scene *s, ff_err *err)
     return finish(s, err);
 }
 
+const char *ff_scene_mesh_culprit(const ff_scene *s)
+{
+    return mesh_culprit(s);
+}
+
 int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err)
 {
     char w[600], o[64];
@@ -564,7 +678,7 @@ int ff_scene_check_mesh_size(const ff_scene *s, double R, ff_err *err)
         return ff_err_set(err, FF_EINPUT, "%s: about %.3g nodes expected "
                           "(h = %g, h_edge = %g, layer = %g, radius %g), more "
                           "than mesh.max_nodes = %d (from %s): raise it to "
-                          "mesh this finely", where(s, "mesh", "h", w, sizeof w),
+                          "mesh this finely", where_key(s, mesh_culprit(s), w, sizeof w),
                           n, s->h, s->h_edge, s->layer, R, s->max_nodes,
                           origin(s, "mesh", "max_nodes", o, sizeof o));
     return FF_OK;

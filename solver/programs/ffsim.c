@@ -35,8 +35,10 @@
 #include "ff_h5.h"
 #include "ff_monitor.h"
 #include "ff_names.h"
+#include "ff_restart.h"
 #include "ff_scene.h"
 #include "ff_sim.h"
+#include "ff_state.h"
 #include "ff_tmp.h"
 #include "ff_xdmf.h"
 
@@ -88,6 +90,14 @@ static int write_final(ff_h5 *h, ff_sim *sim, ff_err *err)
     FF_TRY(ff_h5_attr_int(h, "timing", "factorizations",
                           ff_sim_factorizations(sim), err));
     return FF_OK;
+}
+
+/* /final complete = 1 and reason "" when a transient run reached time.t_end;
+ * complete = 0 and the reason (short_of) when it stopped before. */
+static int write_complete(ff_h5 *h, const char *short_of, ff_err *err)
+{
+    FF_TRY(ff_h5_attr_int(h, "final", "complete", !short_of[0], err));
+    return ff_h5_attr_str(h, "final", "reason", short_of, err);
 }
 
 /* What a checkpoint adds to the copy of the run so far: the state in
@@ -268,7 +278,14 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
                             sim.diag.E, verbose > 1);
     }
     ff_monitor_done(&mon);
+    char short_of[512] = "";
+    if (!rc && s->mode == FF_MODE_TRANSIENT && sim.t < s->t_end * (1 - 1e-12))
+        snprintf(short_of, sizeof short_of, "time.steps_max = %d steps reached "
+                 "at t = %.17g, before time.t_end = %g", s->steps_max, sim.t,
+                 s->t_end);
     if (!rc) rc = write_final(h, &sim, err);
+    if (!rc && s->mode == FF_MODE_TRANSIENT)
+        rc = write_complete(h, short_of, err);
     if (!rc) {
         rc = ff_h5_commit(h, err);
         h = NULL;
@@ -276,11 +293,14 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     if (!rc) rc = ff_xdmf_write(out, err);
     if (!rc) ff_ckpt_remove(&ck);
     /* an unconverged steady run reports that instead (exit 4) */
-    if (!rc && !quiet && !unconverged)
+    if (!rc && !quiet && !unconverged && !short_of[0])
         fprintf(stderr, "ffsim: %s: %ld steps to t = %g, V = %.6e, E = %.6e, "
                 "%d nodes\n", out, sim.step, sim.t, sim.diag.V, sim.diag.E,
                 sim.mesh.nn);
     if (sm.on) print_summary(&sm, &sim, rc, err);
+    if (!rc && short_of[0])
+        rc = ff_err_set(err, FF_ENUM, "%s: stopped short (marked in /final "
+                        "complete = 0): %s", out, short_of);
     if (!rc && unconverged) {
         rc = ff_err_set(err, FF_ENUM, "%s: steady state not reached (marked "
                         "in /steady): %s", out, rep.reason);
@@ -297,6 +317,20 @@ static int same_file(const char *a, const char *b)
     struct stat sa, sb;
     return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
            sa.st_ino == sb.st_ino;
+}
+
+/* FF_EINPUT when -o names the file time.init reads (same device and
+ * inode): the commit would replace the saved state by the new result. */
+static int check_init_not_out(const ff_scene *s, const char *out, ff_err *err)
+{
+    char file[600], group[256];
+    if (s->init != FF_INIT_FILE) return FF_OK;
+    FF_TRY(ff_state_spec(s->init_file, file, sizeof file, group, sizeof group,
+                         err));
+    if (!same_file(file, out)) return FF_OK;
+    return ff_err_set(err, FF_EINPUT, "command line: -o %s is the file "
+                      "time.init = %s reads: the result would replace the "
+                      "saved state (write to another file)", out, s->init_file);
 }
 
 int main(int argc, char **argv)
@@ -338,6 +372,8 @@ int main(int argc, char **argv)
     }
     ff_scene s;
     rc = ff_scene_load(&s, scene_path, over, n_over, &err);
+    if (!rc && out) rc = check_init_not_out(&s, out, &err);
+    if (!rc && check) rc = ff_sim_precheck(&s, &err);
     if (!rc && !check) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
