@@ -18,6 +18,7 @@
 
 #include "ff_h5.h"
 #include "ff_scene.h"
+#include "ff_tmp.h"
 
 typedef struct {
     char path[4096]; /* OUT.ckpt.h5                                  */
@@ -25,10 +26,21 @@ typedef struct {
     double wall;     /* seconds between checkpoints (0: off)         */
     double last;     /* wall clock of the last one (or of the start) */
     long written;
+    ff_tmp_id id_h5, id_xdmf; /* the files the last checkpoint made */
+    ff_tmp_lock lock_out, lock_ckpt; /* OUT.lock, OUT.ckpt.h5.lock   */
 } ff_ckpt;
 
-/* Checkpoints of the run writing out, with the scene's output keys. */
+/* Checkpoints of the run writing out, with the scene's output keys, and
+ * the claim of that run on its files, before any work: out, its sidecar,
+ * the checkpoint and its sidecar are each absent or a regular file
+ * (ff_tmp_target), and the run holds the locks of out and of the
+ * checkpoint (ff_tmp_lock_take: a second run writing either is refused,
+ * FF_EINPUT) until ff_ckpt_release.  On failure nothing is held. */
 int ff_ckpt_init(ff_ckpt *c, const char *out, const ff_scene *s, ff_err *err);
+
+/* Releases what ff_ckpt_init holds (safe twice, and after a failed
+ * ff_ckpt_init). */
+void ff_ckpt_release(ff_ckpt *c);
 
 /* 1 when a checkpoint is due after step (or point) n. */
 int ff_ckpt_due(const ff_ckpt *c, long n);
@@ -37,7 +49,10 @@ int ff_ckpt_due(const ff_ckpt *c, long n);
 int ff_ckpt_write(ff_ckpt *c, ff_h5 *h, ff_h5_fill fill, void *ctx,
                   ff_err *err);
 
-/* Remove the checkpoint and its sidecar (after the result is committed). */
+/* Remove the checkpoint and its sidecar after the result is committed:
+ * only the files this run's last checkpoint made and that are still
+ * there (ff_tmp_remove); a file another run or the user put under those
+ * names is left alone. */
 void ff_ckpt_remove(const ff_ckpt *c);
 
 /* A run started from a saved state (time.init = FILE) that is the end of

@@ -35,10 +35,9 @@
 struct ff_h5 {
     hid_t file;     /* -1 once closed                                   */
     hid_t str;      /* variable-length UTF-8 string type                */
-    int created;    /* tmp exists on disk and is ours to unlink         */
-    int slot;       /* ff_tmp slot that removes tmp on a signal, or -1  */
-    char *path;     /* final name                                       */
-    char *tmp;      /* name while being written                         */
+    ff_tmp t;       /* the temporary, its final name, its signal slot  */
+    const char *path; /* final name (t.final)                           */
+    const char *tmp;  /* name while being written (t.tmp)               */
     char *sgroup;   /* group of the pending series, NULL if none        */
     int ncol;
     char **names;   /* ncol column names                                */
@@ -307,27 +306,22 @@ static void series_free(ff_h5 *h)
 static void discard(ff_h5 *h)
 {
     close_file(h, NULL);
-    if (h->created) unlink(h->tmp);
-    ff_tmp_disarm(h->slot);
+    ff_tmp_discard(&h->t);
     series_free(h);
-    free(h->path);
-    free(h->tmp);
     free(h);
 }
 
 /* Creates "<path>.tmp.<pid>" with HDF5 error printing off.  The
- * temporary is created here first (O_EXCL), so a bad path fails with the
+ * temporary is created here first (ff_tmp_open: O_EXCL | O_NOFOLLOW, and
+ * path itself absent or a regular file), so a bad path fails with the
  * system's reason, as bad input, before any work. */
 int ff_h5_open(ff_h5 **hp, const char *path, ff_err *err)
 {
     ff_h5 *h;
-    struct stat st;
-    int n, fd, rc = 0;
+    int rc = 0;
     *hp = NULL;
     if (!path || !*path)
         return ff_err_set(err, FF_EINPUT, "ff_h5_open: empty file name");
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
-        return ff_err_set(err, FF_EINPUT, "%s: is a directory", path);
     /* A file that cannot be closed (a failed write) stays open inside
      * HDF5, whose exit handler then crashes closing it again: no exit
      * handler (this must precede the first HDF5 call); every file that is
@@ -336,29 +330,10 @@ int ff_h5_open(ff_h5 **hp, const char *path, ff_err *err)
     if (!(h = calloc(1, sizeof *h)))
         return ff_err_set(err, FF_ENOMEM, "%s: out of memory", path);
     h->file = h->str = -1;
-    h->slot = -1;
-    n = snprintf(NULL, 0, "%s.tmp.%ld", path, (long)getpid());
-    h->path = strdup(path);
-    h->tmp = malloc((size_t)n + 1);
-    if (!h->path || !h->tmp) {
-        discard(h);
-        return ff_err_set(err, FF_ENOMEM, "%s: out of memory", path);
-    }
-    snprintf(h->tmp, (size_t)n + 1, "%s.tmp.%ld", path, (long)getpid());
-    if ((rc = ff_tmp_arm(h->tmp, &h->slot, err))) {
-        discard(h);
-        return rc;
-    }
-    if ((fd = open(h->tmp, O_WRONLY | O_CREAT | O_EXCL, 0666)) < 0) {
-        rc = ff_err_set(err, FF_EINPUT, "%s: cannot create %s: %s", path,
-                        h->tmp, strerror(errno));
-        discard(h);
-        return rc;
-    }
-    h->created = 1;
-    if (close(fd) != 0) {
-        rc = ff_err_set(err, FF_EIO, "%s: %s: %s", path, h->tmp,
-                        strerror(errno));
+    ff_tmp_init(&h->t);
+    h->path = h->t.final;
+    h->tmp = h->t.tmp;
+    if ((rc = ff_tmp_open(&h->t, path, NULL, err))) {
         discard(h);
         return rc;
     }
@@ -718,12 +693,7 @@ int ff_h5_commit(ff_h5 *h, ff_err *err)
     if (!rc && H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
         rc = fail(h, err, NULL, "H5Fflush");
     if (!rc) rc = close_file(h, err);
-    if (!rc && rename(h->tmp, h->path) != 0) {
-        int e = errno;
-        rc = ff_err_set(err, FF_EIO, "%s: rename to %s: %s", h->tmp,
-                        h->path, strerror(e));
-    }
-    if (!rc) h->created = 0;
+    if (!rc) rc = ff_tmp_commit(&h->t, err);
     discard(h);
     return rc;
 }

@@ -9,7 +9,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include "ff_tmp.h"
 
 typedef struct {
     hid_t f;
@@ -304,11 +307,44 @@ static herr_t top(hid_t root, const char *name, const H5L_info_t *info,
     return 0;
 }
 
+/* Writes the XML of the open file c->f to c->out; FF_OK or the status of
+ * the first failure (messages name tmp). */
+static int write_xml(xdmf_ctx *c, const char *tmp, ff_err *err)
+{
+    fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+          "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+          "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+          "  <Domain>\n    <Grid Name=\"", c->out);
+    esc(c->out, c->base);
+    fputs("\" GridType=\"Collection\" CollectionType=\"Spatial\">\n", c->out);
+    if (each_link(c->f, "/", top, c)) c->rc = -1;
+    fputs("    </Grid>\n  </Domain>\n</Xdmf>\n", c->out);
+    if (c->rc)
+        return ff_err_set(err, FF_ELIB, "%s: cannot list the groups of %s", tmp,
+                          c->h5);
+    if (fflush(c->out) != 0 || ferror(c->out))
+        return ff_err_set(err, FF_EIO, "%s: write failed: %s", tmp, strerror(errno));
+    return FF_OK;
+}
+
+/* Removes a sidecar xdmf left from an earlier file of the same name (it
+ * describes a file that is no longer there); only a regular file. */
+static int remove_stale(const char *xdmf, ff_err *err)
+{
+    struct stat st;
+    if (lstat(xdmf, &st) != 0 || !S_ISREG(st.st_mode)) return FF_OK;
+    if (unlink(xdmf) != 0 && errno != ENOENT)
+        return ff_err_set(err, FF_EIO, "%s: stale sidecar: %s", xdmf,
+                          strerror(errno));
+    return FF_OK;
+}
+
 int ff_xdmf_write(const char *h5, ff_err *err)
 {
-    char xdmf[4096], tmp[4200];
+    char xdmf[4096];
+    ff_tmp t;
     FF_TRY(ff_xdmf_name(h5, xdmf, sizeof xdmf, err));
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", xdmf, (long)getpid());
+    FF_TRY(ff_tmp_target(xdmf, err)); /* before any work */
     const char *slash = strrchr(h5, '/');
     xdmf_ctx c = {-1, NULL, h5, slash ? slash + 1 : h5, 0, err, 0};
     if (H5Eset_auto2(H5E_DEFAULT, NULL, NULL) < 0)
@@ -316,37 +352,20 @@ int ff_xdmf_write(const char *h5, ff_err *err)
     if ((c.f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT)) < 0)
         return ff_err_set(err, FF_ELIB, "%s: cannot open as HDF5 for its "
                           "sidecar", h5);
-    if (!(c.out = fopen(tmp, "w"))) {
-        int e = errno;
-        H5Fclose(c.f);
-        return ff_err_set(err, FF_EIO, "%s: %s", tmp, strerror(e));
-    }
-    fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-          "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-          "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
-          "  <Domain>\n    <Grid Name=\"", c.out);
-    esc(c.out, c.base);
-    fputs("\" GridType=\"Collection\" CollectionType=\"Spatial\">\n", c.out);
-    if (each_link(c.f, "/", top, &c)) c.rc = -1;
-    fputs("    </Grid>\n  </Domain>\n</Xdmf>\n", c.out);
     int rc = 0;
-    if (c.rc)
-        rc = ff_err_set(err, FF_ELIB, "%s: cannot list the groups of %s", tmp, h5);
-    else if (fflush(c.out) != 0 || ferror(c.out))
-        rc = ff_err_set(err, FF_EIO, "%s: write failed: %s", tmp, strerror(errno));
+    if (!(c.out = ff_tmp_fopen(&t, xdmf, &rc, err))) {
+        H5Fclose(c.f);
+        return rc;
+    }
+    rc = write_xml(&c, t.tmp, err);
     if (fclose(c.out) != 0 && !rc)
-        rc = ff_err_set(err, FF_EIO, "%s: close failed: %s", tmp, strerror(errno));
+        rc = ff_err_set(err, FF_EIO, "%s: close failed: %s", t.tmp, strerror(errno));
     if (H5Fclose(c.f) < 0 && !rc) rc = ff_err_set(err, FF_ELIB, "%s: H5Fclose failed", h5);
     if (!rc && !c.grids) { /* nothing a viewer can show: no sidecar */
-        unlink(tmp);
-        if (unlink(xdmf) != 0 && errno != ENOENT)
-            return ff_err_set(err, FF_EIO, "%s: stale sidecar: %s", xdmf,
-                              strerror(errno));
-        return FF_OK;
+        ff_tmp_discard(&t);
+        return remove_stale(xdmf, err);
     }
-    if (!rc && rename(tmp, xdmf) != 0)
-        rc = ff_err_set(err, FF_EIO, "%s: rename to %s: %s", tmp, xdmf,
-                        strerror(errno));
-    if (rc) unlink(tmp);
+    if (!rc) return ff_tmp_commit(&t, err);
+    ff_tmp_discard(&t);
     return rc;
 }

@@ -22,8 +22,12 @@
  * 3 library or system failure, 4 numerical failure: no output file for a
  * failed step or set-up; a steady run that does not converge writes its
  * last accepted (finite) state with /steady converged = 0 and its reason,
- * and exits 4; 128 + N when stopped by signal N (SIGINT, SIGTERM, SIGHUP:
- * the temporary output is removed first). */
+ * and exits 4; 128 + N when stopped by signal N (any signal that ends a
+ * process, ff_tmp.h: the temporary output is removed first); a write to
+ * a closed pipe or beyond the file size limit is a failed write, exit 3
+ * (SIGPIPE and SIGXFSZ are ignored).  Any -o path, its sidecar, its
+ * checkpoint that exists and is not a regular file, or that another run
+ * is writing (OUT.lock), is refused with exit 2. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -196,13 +200,15 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     ff_monitor mon;
     char name[4200];
     summary sm = {want_summary, 0, 0, 0, {0}};
-    /* the output first: a path that cannot be written fails before the
-     * meshing */
-    int rc = ff_h5_open(&h, out, err);
+    /* the output first: a path that cannot be written, or that another
+     * run is writing, fails before the meshing */
+    int rc = ff_ckpt_init(&ck, out, s, err);
+    if (!rc) rc = ff_h5_open(&h, out, err);
     if (!rc) rc = ff_sim_init(&sim, s, err);
     if (rc) {
         if (want_summary) printf("converged=0 reason=%s\n", err->msg);
         ff_h5_abort(h);
+        ff_ckpt_release(&ck);
         return rc;
     }
     snprintf(name, sizeof name, "ffsim %s", out);
@@ -211,8 +217,7 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     sim.verbose = verbose;
     int every = s->mode == FF_MODE_TRANSIENT ? s->snapshot_every : 0;
     long rows = 0, frames = 0;
-    rc = ff_ckpt_init(&ck, out, s, err);
-    if (!rc) rc = ff_h5_write_scene(h, s, err);
+    rc = ff_h5_write_scene(h, s, err);
     if (!rc) rc = ff_h5_write_provenance(h, argc, argv, err);
     if (!rc) rc = ff_h5_series_begin(h, "series", NCOL, columns, err);
     if (!rc) rc = ff_ckpt_resume(h, s, every > 0, &rows, &frames, err);
@@ -286,6 +291,7 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
                         "in /steady): %s", out, rep.reason);
     }
     ff_h5_abort(h);
+    ff_ckpt_release(&ck);
     ff_sim_free(&sim);
     return rc;
 }
@@ -339,6 +345,7 @@ int main(int argc, char **argv)
     ff_scene s;
     rc = ff_scene_load(&s, scene_path, over, n_over, &err);
     if (!rc && !check) rc = run(&s, out, argc, argv, quiet, verbose, want_summary, &err);
+    if (!rc) rc = ff_tmp_std_streams(&err); /* a closed pipe: SIGPIPE ignored */
     if (rc) fprintf(stderr, "ffsim: %s\n", err.msg);
     ff_scene_free(&s);
     return ff_exit_status(rc);

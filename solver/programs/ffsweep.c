@@ -629,6 +629,8 @@ int main(int argc, char **argv)
                        n, w.coarsen > 0 ? "both meshes" : "the mesh");
     }
     ff_h5_abort(r.h);
+    ff_ckpt_release(&r.ck);
+    if (!rc) rc = ff_tmp_std_streams(&err); /* a closed pipe: SIGPIPE ignored */
     if (rc) fprintf(stderr, "ffsweep: %s\n", err.msg);
     else if (r.reasons[0])
         fprintf(stderr, "ffsweep: %s: unconverged points:\n%s", out, r.reasons);
