@@ -120,22 +120,24 @@ $(BUILD)/ffconv: $(BUILD)/obj/ffconv.o $(BUILD)/libff.a
 	$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
 
 # ==== the renderers: figures/ -> build/ffplot, build/ffmovie, build/ffheat ==
-# the drawing layer both ffplot and ffmovie draw with (figures/README.md)
+# the drawing layer both ffplot and ffmovie draw with (figures/README.md);
+# the renderers link the library for its output files (solver/ff_tmp.h)
 DRAW_SRC := figures/plot.c figures/page.c figures/fields.c figures/sample.c figures/map.c \
             figures/curves.c figures/panel.c
 FFPLOT_SRC := figures/ffplot.c $(DRAW_SRC) figures/axes.c figures/snapmaps.c figures/workprec.c
-$(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
+$(BUILD)/ffplot: $(FFPLOT_SRC) $(wildcard figures/*.h) $(BUILD)/libff.a | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(FFPLOT_SRC) \
-	    $(LDLIBS) -lplplot -o $@
+	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
 
 MOVIE_SRC := figures/ffmovie.c $(DRAW_SRC) figures/movie.c figures/ppm.c figures/vtk.c
-$(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) | $(BUILD)/obj
-	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(LDLIBS) -lplplot -o $@
+$(BUILD)/ffmovie: $(MOVIE_SRC) $(wildcard figures/*.h) $(BUILD)/libff.a | $(BUILD)/obj
+	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot $(MOVIE_SRC) $(BUILD)/libff.a \
+	    $(LDLIBS) -lplplot -o $@
 
 # heat maps of a 2-D study (make map)
-$(BUILD)/ffheat: figures/ffheat.c figures/plot.c figures/plot.h | $(BUILD)/obj
+$(BUILD)/ffheat: figures/ffheat.c figures/plot.c figures/plot.h $(BUILD)/libff.a | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Ifigures -I/usr/include/plplot figures/ffheat.c figures/plot.c \
-	    $(LDLIBS) -lplplot -o $@
+	    $(BUILD)/libff.a $(LDLIBS) -lplplot -o $@
 
 # ==== tests and make check ==================================================
 TEST_SRC := $(wildcard tests/t*.c)

@@ -17,7 +17,9 @@
  * meant to grow on a cluster).  A missing or malformed panel, curves on
  * different grids, or no single varying number: a message naming the file
  * and curve, exit status 3, nothing written.  Each output is written
- * under OUT.tmp.PID and renamed. */
+ * under OUT.tmp.PID and renamed (ff_tmp.h: an existing output that is not
+ * a regular file, or a bad output directory, is refused with exit 2; a
+ * signal removes the temporaries). */
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
@@ -245,6 +247,66 @@ static void render(const map *m, const char *dev, const char *out)
     plot_close();
 }
 
+/* Fails with e's one line and its exit status (ff_exit_status: 2 for a
+ * refused output path, 3 for a failed write). */
+static int out_err(const ff_err *e)
+{
+    fprintf(stderr, "ffheat: %s\n", e->msg);
+    return ff_exit_status(e->code);
+}
+
+/* The table: per row the converged point of largest E (see the top). */
+static void write_table(FILE *t, const map *m, const char *file)
+{
+    fprintf(t, "# %s: the largest E of each row (converged points)\n", file);
+    fprintf(t, "%-8s %-10s %-12s %-12s %s\n", num_names[m->iy], "argmax", "E max",
+            "E_err", "converged");
+    for (int j = 0; j < m->nr; j++) {
+        const row *r = &m->r[j];
+        int b = -1, nconv = 0;
+        for (int i = 0; i < m->nx; i++) {
+            nconv += r->conv[i];
+            if (r->conv[i] && (b < 0 || r->E[i] > r->E[b])) b = i;
+        }
+        if (b < 0) fprintf(t, "%-8g %-10s %-12s %-12s 0/%d\n", r->row, "-", "-", "-", m->nx);
+        else fprintf(t, "%-8g %-10.4g %-12.5e %-12.3e %d/%d%s\n", r->row, r->x[b],
+                     r->E[b], r->Ee[b], nconv, m->nx,
+                     b == 0 || b == m->nx - 1 ? "  (at an end of the sweep)" : "");
+    }
+}
+
+/* OUTBASE.pdf, .png and .txt: every output checked first (ff_tmp_check:
+ * absent or a regular file), each written under its temporary (O_EXCL |
+ * O_NOFOLLOW) and renamed; 0 or the exit status, no temporary left. */
+static int write_outputs(const map *m, const char *file, const char *base)
+{
+    char out[3][1100];
+    const char *devs[2] = {"pdfcairo", "pngcairo"};
+    ff_err e = {0, ""};
+    snprintf(out[0], sizeof out[0], "%s.pdf", base);
+    snprintf(out[1], sizeof out[1], "%s.png", base);
+    snprintf(out[2], sizeof out[2], "%s.txt", base);
+    for (int k = 0; k < 3; k++)
+        if (ff_tmp_check(out[k], &e)) return out_err(&e);
+    for (int k = 0; k < 2; k++) {
+        ff_tmp t;
+        if (ff_tmp_open(&t, out[k], NULL, &e)) return out_err(&e);
+        render(m, devs[k], t.tmp);
+        if (plot_commit(&t, &e)) return out_err(&e);
+    }
+    ff_tmp t;
+    int rc;
+    FILE *f = ff_tmp_fopen(&t, out[2], &rc, &e);
+    if (!f) return out_err(&e);
+    write_table(f, m, file);
+    if (ferror(f) | fclose(f)) {
+        ff_err_set(&e, FF_EIO, "%s: write failed: %s", t.tmp, strerror(errno));
+        ff_tmp_discard(&t);
+        return out_err(&e);
+    }
+    return ff_tmp_commit(&t, &e) ? out_err(&e) : 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3 || strlen(argv[2]) > 1000) {
@@ -252,6 +314,8 @@ int main(int argc, char **argv)
         return 2;
     }
     const char *file = argv[1], *base = argv[2];
+    ff_err se = {0, ""};
+    if (ff_tmp_catch_signals(&se)) return out_err(&se);
     char what[1024];
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     if (access(file, R_OK) != 0) die(file, strerror(errno));
@@ -361,51 +425,5 @@ int main(int argc, char **argv)
     edges(m.cx, m.nx, m.ex);
     edges(cy, m.nr, m.ey);
     /* everything read: the pictures, then the table */
-    char out[2][1100], tmp[2300];
-    snprintf(out[0], sizeof out[0], "%s.pdf", base);
-    snprintf(out[1], sizeof out[1], "%s.png", base);
-    const char *devs[2] = {"pdfcairo", "pngcairo"};
-    for (int k = 0; k < 2; k++) {
-        snprintf(tmp, sizeof tmp, "%s.tmp.%ld", out[k], (long)getpid());
-        render(&m, devs[k], tmp);
-        if (access(tmp, F_OK) != 0) {
-            fprintf(stderr, "ffheat: %s: PLplot wrote nothing\n", tmp);
-            return 3;
-        }
-        if (rename(tmp, out[k]) != 0) {
-            fprintf(stderr, "ffheat: rename %s to %s: %s\n", tmp, out[k], strerror(errno));
-            unlink(tmp);
-            return 3;
-        }
-    }
-    snprintf(tmp, sizeof tmp, "%s.txt.tmp.%ld", base, (long)getpid());
-    FILE *t = fopen(tmp, "w");
-    if (!t) {
-        fprintf(stderr, "ffheat: %s: %s\n", tmp, strerror(errno));
-        return 3;
-    }
-    fprintf(t, "# %s: the largest E of each row (converged points)\n", file);
-    fprintf(t, "%-8s %-10s %-12s %-12s %s\n", num_names[m.iy], "argmax", "E max",
-            "E_err", "converged");
-    for (int j = 0; j < m.nr; j++) {
-        const row *r = &m.r[j];
-        int b = -1, nconv = 0;
-        for (int i = 0; i < m.nx; i++) {
-            nconv += r->conv[i];
-            if (r->conv[i] && (b < 0 || r->E[i] > r->E[b])) b = i;
-        }
-        if (b < 0) fprintf(t, "%-8g %-10s %-12s %-12s 0/%d\n", r->row, "-", "-", "-", m.nx);
-        else fprintf(t, "%-8g %-10.4g %-12.5e %-12.3e %d/%d%s\n", r->row, r->x[b],
-                     r->E[b], r->Ee[b], nconv, m.nx,
-                     b == 0 || b == m.nx - 1 ? "  (at an end of the sweep)" : "");
-    }
-    char txt[1100];
-    snprintf(txt, sizeof txt, "%s.txt", base);
-    if (ferror(t) | fclose(t) || rename(tmp, txt) != 0) {
-        fprintf(stderr, "ffheat: %s: write or rename to %s failed: %s\n", tmp, txt,
-                strerror(errno));
-        unlink(tmp);
-        return 3;
-    }
-    return 0;
+    return write_outputs(&m, file, base);
 }

@@ -22,7 +22,9 @@
  * the current frame marked.  Colour ranges and windows are shared by all
  * frames of a movie; arrows are scaled per frame (longest = 0.9 grid
  * spacing) and their largest magnitude is printed above the panel.
- * Every output file is written under a temporary name and renamed.
+ * Every output file is written under a temporary name and renamed
+ * (ff_tmp.h: an existing output that is not a regular file is refused,
+ * exit 2; a signal removes the temporaries).
  * Exit status: 0, 2 bad usage, 3 bad input (message names the file),
  * 6 output failure. */
 #include <errno.h>
@@ -418,6 +420,14 @@ static int out_fail(const char *path)
            e == EROFS || e == ENAMETOOLONG ? 2 : 3;
 }
 
+/* Exit status and one line of a failure recorded in e (ff_exit_status:
+ * 2 for a bad path, 3 for a system failure). */
+static int out_err(const ff_err *e)
+{
+    fprintf(stderr, "ffmovie: %s\n", e->msg);
+    return ff_exit_status(e->code);
+}
+
 /* 0 when files can be created in the directory of path (dir_of = 1) or in
  * path itself, else out_fail's status: found before anything is drawn (a
  * missing directory would otherwise show as PLplot's errors). */
@@ -473,9 +483,10 @@ static int write_vtu(const char *path, const movie *m, int k, const snapshot *s)
     int nd = 0; /* the numbers the file has */
     for (size_t j = 0; j < sizeof fd / sizeof fd[0]; j++)
         if (fd[j].str || isfinite(fd[j].value)) fd[nd++] = fd[j];
-    int rc = vtk_write_vtu(path, s->nn, s->x, s->nt, s->tri, nf, fl, nd, fd);
+    ff_err e = {0, ""};
+    int rc = vtk_write_vtu(path, s->nn, s->x, s->nt, s->tri, nf, fl, nd, fd, &e);
     free(vc);
-    return rc ? out_fail(path) : 0;
+    return rc ? out_err(&e) : 0;
 }
 
 static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *dir)
@@ -484,6 +495,11 @@ static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *di
         fprintf(stderr, "ffmovie: %s: frame %d out of range (%d frames)\n", m->file, k, m->n);
         return 2;
     }
+    char ppm[4096], vtu[4096];
+    ff_err e = {0, ""};
+    snprintf(ppm, sizeof ppm, "%s/frame_%04d.ppm", dir, k);
+    snprintf(vtu, sizeof vtu, "%s/frame_%04d.vtu", dir, k);
+    if (ff_tmp_check(ppm, &e) || ff_tmp_check(vtu, &e)) return out_err(&e);
     snapshot s;
     movie_frame(m, k, &s);
     unsigned char *rgb = malloc((size_t)W * H * 3);
@@ -495,12 +511,11 @@ static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *di
     plot_open("memcairo", NULL, W, H, rgb);
     draw(mk, m, k, &s);
     plot_close();
-    char ppm[4096], vtu[4096];
-    snprintf(ppm, sizeof ppm, "%s/frame_%04d.ppm", dir, k);
-    snprintf(vtu, sizeof vtu, "%s/frame_%04d.vtu", dir, k);
-    int rc = ppm_write(ppm, W, H, rgb) ? out_fail(ppm) : 0;
+    ff_tmp_id id;
+    int rc = ppm_write(ppm, W, H, rgb, &e) ? out_err(&e) : 0;
+    ff_tmp_identify(ppm, &id);
     if (!rc) rc = write_vtu(vtu, m, k, &s);
-    if (rc) unlink(ppm); /* a frame is its picture and its data */
+    if (rc) ff_tmp_remove(ppm, &id); /* a frame is its picture and its data */
     free(rgb);
     panel_snapshot_free(&s);
     return rc;
@@ -508,22 +523,17 @@ static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *di
 
 static int cmd_still(const movie_kind *mk, const movie *m, const char *png)
 {
+    ff_tmp t;
+    ff_err e = {0, ""};
+    if (ff_tmp_open(&t, png, NULL, &e)) return out_err(&e);
     int k = movie_still_frame(m);
     snapshot s;
     movie_frame(m, k, &s);
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", png, (long)getpid());
-    plot_open("pngcairo", tmp, W, H, NULL);
+    plot_open("pngcairo", t.tmp, W, H, NULL);
     draw(mk, m, k, &s);
     plot_close();
     panel_snapshot_free(&s);
-    if (access(tmp, F_OK) != 0 || rename(tmp, png) != 0) {
-        int e = errno;
-        unlink(tmp);
-        errno = e;
-        return out_fail(png);
-    }
-    return 0;
+    return plot_commit(&t, &e) ? out_err(&e) : 0;
 }
 
 static int cmd_index(const movie_kind *mk, const movie *m, const char *dir)
@@ -537,7 +547,8 @@ static int cmd_index(const movie_kind *mk, const movie *m, const char *dir)
         snprintf(names[k], sizeof names[k], "frame_%04d.vtu", k);
         files[k] = names[k];
     }
-    int rc = vtk_write_pvd(pvd, m->n, files, m->key) ? out_fail(pvd) : 0;
+    ff_err e = {0, ""};
+    int rc = vtk_write_pvd(pvd, m->n, files, m->key, &e) ? out_err(&e) : 0;
     free(names);
     free(files);
     return rc;
@@ -562,6 +573,8 @@ int main(int argc, char **argv)
     int need = !strcmp(cmd, "count") ? 4 : !strcmp(cmd, "frame") ? 6
              : !strcmp(cmd, "index") || !strcmp(cmd, "still") ? 5 : 0;
     if (!need || argc != need) return usage();
+    ff_err e = {0, ""};
+    if (ff_tmp_catch_signals(&e)) return out_err(&e);
     long k = 0;
     if (!strcmp(cmd, "frame")) {
         char *end;

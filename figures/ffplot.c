@@ -23,7 +23,9 @@
  * text is 7 pt or more at that size.  Colours: Okabe-Ito's colour-blind
  * safe set, by nu (or by curve), line style by alpha.
  * The kinds (table kinds[]) differ in the parameter and the maps.
- * Outputs are written under temporary names and renamed. */
+ * Outputs are written under temporary names and renamed (ff_tmp.h: an
+ * existing output that is not a regular file is refused, exit 2; a
+ * signal removes the temporaries). */
 #include <hdf5.h>
 #include <hdf5_hl.h>
 #include <math.h>
@@ -436,6 +438,66 @@ static int ink(const panel_kind *pk, const char *file)
     return outside ? 1 : 0;
 }
 
+/* Draws one page on device dev into file tmp, recording its text boxes
+ * in boxes when not NULL; 0 or the program's exit status. */
+typedef int (*draw_fn)(const char *dev, const char *tmp, FILE *boxes, void *ctx);
+
+/* Fails with e's one line and exit status (ff_exit_status). */
+static int out_err(const ff_err *e)
+{
+    fprintf(stderr, "ffplot: %s\n", e->msg);
+    return ff_exit_status(e->code);
+}
+
+/* OUTBASE.pdf and OUTBASE.png drawn by draw, and the boxes record of the
+ * PDF page when boxes is set.  Every output is checked before drawing
+ * (ff_tmp_check: absent or a regular file, exit 2 otherwise), drawn into
+ * its temporary (O_EXCL | O_NOFOLLOW) and renamed into place; on any
+ * failure no temporary is left (outputs renamed before stay). */
+static int write_pages(const char *base, const char *boxes, draw_fn draw,
+                       void *ctx)
+{
+    char out[2][540];
+    const char *devs[2] = {"pdfcairo", "pngcairo"}, *ext[2] = {"pdf", "png"};
+    ff_err e = {0, ""};
+    for (int k = 0; k < 2; k++) {
+        snprintf(out[k], sizeof out[k], "%s.%s", base, ext[k]);
+        if (ff_tmp_check(out[k], &e)) return out_err(&e);
+    }
+    if (boxes && ff_tmp_check(boxes, &e)) return out_err(&e);
+    ff_tmp bt;
+    FILE *bf = NULL;
+    int rc = 0;
+    ff_tmp_init(&bt);
+    if (boxes && !(bf = ff_tmp_fopen(&bt, boxes, &rc, &e))) return out_err(&e);
+    for (int k = 0; k < 2 && !rc; k++) {
+        ff_tmp t;
+        if (ff_tmp_open(&t, out[k], NULL, &e)) rc = out_err(&e);
+        else if ((rc = draw(devs[k], t.tmp, k ? NULL : bf, ctx)))
+            ff_tmp_discard(&t);
+        else if (plot_commit(&t, &e)) rc = out_err(&e);
+    }
+    if (bf && fclose(bf) != 0 && !rc) {
+        ff_err_set(&e, FF_EIO, "%s: write failed: %s", bt.tmp, strerror(errno));
+        rc = out_err(&e);
+    }
+    if (bf && !rc && ff_tmp_commit(&bt, &e)) rc = out_err(&e);
+    ff_tmp_discard(&bt);
+    return rc;
+}
+
+typedef struct {
+    const char *study;
+    int show;
+} conv_ctx;
+
+static int draw_convergence(const char *dev, const char *tmp, FILE *boxes,
+                            void *vctx)
+{
+    const conv_ctx *c = vctx;
+    return workprec_render(c->study, dev, tmp, boxes, c->show);
+}
+
 /* ffplot convergence STUDY.h5 OUTBASE [--boxes FILE]: the work-precision
  * diagram (workprec.c) as PDF and PNG. */
 static int convergence(int argc, char **argv)
@@ -447,26 +509,32 @@ static int convergence(int argc, char **argv)
         else if (!strcmp(argv[a], "--show-boxes")) show = 1;
         else { fprintf(stderr, "ffplot convergence: unknown option %s\n", argv[a]); return 2; }
     }
-    char out[512], tmp[540], btmp[540];
-    const char *devs[2] = {"pdfcairo", "pngcairo"}, *ext[2] = {"pdf", "png"};
-    FILE *bf = NULL;
-    if (boxes) {
-        snprintf(btmp, sizeof btmp, "%s.tmp", boxes);
-        if (!(bf = fopen(btmp, "w"))) { perror(btmp); return 6; }
+    conv_ctx c = {argv[2], show};
+    return write_pages(argv[3], boxes, draw_convergence, &c);
+}
+
+typedef struct {
+    const panel_kind *pk;
+    hid_t f;
+    const char *file, *boxes;
+    int show;
+} page_ctx;
+
+static int draw_panel(const char *dev, const char *tmp, FILE *boxes, void *vctx)
+{
+    const page_ctx *c = vctx;
+    render_opts o = {dev, tmp, NULL, 0, 0, 0, boxes, c->show, 0};
+    if (render(c->pk, c->f, c->file, &o)) {
+        fprintf(stderr, "ffplot: %s: cannot write the record\n", c->boxes); /* only the record fails */
+        return 6;
     }
-    for (int k = 0; k < 2; k++) {
-        snprintf(out, sizeof out, "%s.%s", argv[3], ext[k]);
-        snprintf(tmp, sizeof tmp, "%s.tmp", out);
-        int rc = workprec_render(argv[2], devs[k], tmp, k ? NULL : bf, show);
-        if (rc) { remove(tmp); if (bf) remove(btmp); return rc; }
-        if (rename(tmp, out)) { perror(out); return 6; }
-    }
-    if (bf && (fclose(bf) || rename(btmp, boxes))) { perror(boxes); return 6; }
     return 0;
 }
 
 int main(int argc, char **argv)
 {
+    ff_err e = {0, ""};
+    if (ff_tmp_catch_signals(&e)) return out_err(&e);
     if (argc == 3 && !strcmp(argv[1], "stats")) return stats(argv[2]);
     if (argc >= 4 && !strcmp(argv[1], "convergence")) return convergence(argc, argv);
     if (argc == 4 && !strcmp(argv[1], "ink"))
@@ -501,27 +569,9 @@ int main(int argc, char **argv)
         return 2;
     }
     hid_t f = panel_open(argv[2]);
-    char pdf[512], png[512], tmp[540], btmp[540];
-    snprintf(pdf, sizeof pdf, "%s.pdf", argv[3]);
-    snprintf(png, sizeof png, "%s.png", argv[3]);
-    const char *devs[2] = {"pdfcairo", "pngcairo"}, *outs[2] = {pdf, png};
-    FILE *bf = NULL;
-    if (boxes) { /* the record of the PDF page (the PNG's layout is the same) */
-        snprintf(btmp, sizeof btmp, "%s.tmp", boxes);
-        if (!(bf = fopen(btmp, "w"))) { perror(btmp); return 3; }
-    }
-    for (int k = 0; k < 2; k++) {
-        snprintf(tmp, sizeof tmp, "%s.tmp", outs[k]);
-        render_opts o = {devs[k], tmp, NULL, 0, 0, 0, k ? NULL : bf, show, 0};
-        if (render(pk, f, argv[2], &o)) {
-            fprintf(stderr, "ffplot: %s.tmp: cannot write\n", boxes); /* only the record fails */
-            remove(tmp);
-            remove(btmp);
-            return 6;
-        }
-        if (rename(tmp, outs[k])) { perror(outs[k]); return 3; }
-    }
-    if (bf && (fclose(bf) || rename(btmp, boxes))) { perror(boxes); return 3; }
+    page_ctx c = {pk, f, argv[2], boxes, show};
+    int rc = write_pages(argv[3], boxes, draw_panel, &c);
+    if (rc) return rc;
     H5Fclose(f);
     return 0;
 }

@@ -5,6 +5,7 @@
 #include <plplot.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 void plot_open(const char *dev, const char *file, int w, int h,
                unsigned char *mem)
@@ -27,6 +28,16 @@ void plot_open(const char *dev, const char *file, int w, int h,
     plscol0(PLOT_FRIC, 30, 80, 255);
     plscol0(PLOT_REF, 120, 120, 120);
     plscol0(PLOT_BOX, 0, 255, 0);
+}
+
+int plot_commit(ff_tmp *t, ff_err *err)
+{
+    struct stat st;
+    if (lstat(t->tmp, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {
+        ff_tmp_discard(t);
+        return ff_err_set(err, FF_EIO, "%s: PLplot wrote nothing", t->tmp);
+    }
+    return ff_tmp_commit(t, err);
 }
 
 void plot_okabe_ito(int slot, int j)

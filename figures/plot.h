@@ -7,6 +7,8 @@
 #ifndef PLOT_H
 #define PLOT_H
 
+#include "ff_tmp.h"
+
 /* cmap0 slots, the same in every picture (plot_open sets them): a named
  * colour is drawn alike in a figure and in a movie frame.  Slots from
  * PLOT_CURVE on are the programs' own (one per curve). */
@@ -34,6 +36,11 @@ enum {
  * top), which plot_open clears to white. */
 void plot_open(const char *dev, const char *file, int w, int h,
                unsigned char *mem);
+/* Commit a picture PLplot drew into t->tmp (created by ff_tmp_open):
+ * FF_EIO "TMP: PLplot wrote nothing" (temporary removed) when the file is
+ * empty, else ff_tmp_commit. */
+int plot_commit(ff_tmp *t, ff_err *err);
+
 /* Colour slot `slot` set to the j-th colour (mod 6) of Okabe and Ito's
  * colour-blind safe set: blue, vermillion, bluish green, reddish purple,
  * sky blue, orange. */

@@ -2,10 +2,15 @@
 #ifndef PPM_H
 #define PPM_H
 
+#include "ff_err.h"
+
 /* Write the w x h RGB image rgb (3 bytes a pixel, rows top to bottom) to
- * path, under the temporary name path.tmp.PID renamed at the end: no
- * partial file is ever left under path.  Returns 0, or -1 with errno set
- * (the temporary file removed). */
-int ppm_write(const char *path, int w, int h, const unsigned char *rgb);
+ * path, under the temporary name path.tmp.PID renamed at the end
+ * (ff_tmp.h: path absent or a regular file, the temporary created with
+ * O_EXCL | O_NOFOLLOW): no partial file is ever left under path.  Returns
+ * FF_OK or the ff_err status with its one-line reason (the temporary
+ * removed). */
+int ppm_write(const char *path, int w, int h, const unsigned char *rgb,
+              ff_err *err);
 
 #endif

@@ -3,24 +3,17 @@
 
 #include <errno.h>
 #include <stdio.h>
-#include <unistd.h>
+#include <string.h>
 
-/* Open path's temporary twin path.tmp.PID for writing. */
-static FILE *open_tmp(const char *path, char *tmp, size_t n)
-{
-    if (snprintf(tmp, n, "%s.tmp.%ld", path, (long)getpid()) >= (int)n) {
-        errno = ENAMETOOLONG;
-        return NULL;
-    }
-    return fopen(tmp, "w");
-}
+#include "ff_tmp.h"
 
-/* open_tmp, then the XML declaration and the VTKFile element of the
+/* ff_tmp_fopen, then the XML declaration and the VTKFile element of the
  * given type with its first child element of the same name open
- * (UnstructuredGrid, Collection). */
-static FILE *open_vtk(const char *path, char *tmp, size_t n, const char *type)
+ * (UnstructuredGrid, Collection); NULL and *rc on failure. */
+static FILE *open_vtk(const char *path, ff_tmp *t, const char *type, int *rc,
+                      ff_err *err)
 {
-    FILE *f = open_tmp(path, tmp, n);
+    FILE *f = ff_tmp_fopen(t, path, rc, err);
     if (f)
         fprintf(f, "<?xml version=\"1.0\"?>\n"
                    "<VTKFile type=\"%s\" version=\"0.1\" "
@@ -28,20 +21,19 @@ static FILE *open_vtk(const char *path, char *tmp, size_t n, const char *type)
     return f;
 }
 
-/* Close f (written without error so far if ok), rename tmp to path; on
- * any failure remove tmp and return -1 with errno. */
-static int close_rename(FILE *f, int ok, const char *tmp, const char *path)
+/* Close f (written without error so far if ok) and rename its temporary
+ * into place; on any failure the temporary is removed. */
+static int close_rename(FILE *f, int ok, ff_tmp *t, ff_err *err)
 {
     int e = errno;
     if (ferror(f)) ok = 0;
     if (fclose(f) != 0 && ok) { ok = 0; e = errno; }
-    if (ok && rename(tmp, path) != 0) { ok = 0; e = errno; }
     if (!ok) {
-        unlink(tmp);
-        errno = e ? e : EIO;
-        return -1;
+        ff_tmp_discard(t);
+        return ff_err_set(err, FF_EIO, "%s: write failed: %s", t->tmp,
+                          strerror(e ? e : EIO));
     }
-    return 0;
+    return ff_tmp_commit(t, err);
 }
 
 /* The FieldData element: one tuple per array. */
@@ -68,11 +60,12 @@ static void field_data(FILE *f, int nd, const vtk_datum *data)
 
 int vtk_write_vtu(const char *path, int nn, const double *x, int nt,
                   const int *tri, int nf, const vtk_field *fields, int nd,
-                  const vtk_datum *data)
+                  const vtk_datum *data, ff_err *err)
 {
-    char tmp[4200];
-    FILE *f = open_vtk(path, tmp, sizeof tmp, "UnstructuredGrid");
-    if (!f) return -1;
+    ff_tmp t;
+    int rc;
+    FILE *f = open_vtk(path, &t, "UnstructuredGrid", &rc, err);
+    if (!f) return rc;
     field_data(f, nd, data);
     fprintf(f, "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n",
             nn, nt);
@@ -110,18 +103,19 @@ int vtk_write_vtu(const char *path, int nn, const double *x, int nt,
     for (int t = 0; t < nt; t++) fprintf(f, "5\n");
     int ok = fprintf(f, "        </DataArray>\n      </Cells>\n    </Piece>\n"
                         "  </UnstructuredGrid>\n</VTKFile>\n") > 0;
-    return close_rename(f, ok, tmp, path);
+    return close_rename(f, ok, &t, err);
 }
 
 int vtk_write_pvd(const char *path, int n, const char *const *files,
-                  const double *times)
+                  const double *times, ff_err *err)
 {
-    char tmp[4200];
-    FILE *f = open_vtk(path, tmp, sizeof tmp, "Collection");
-    if (!f) return -1;
+    ff_tmp t;
+    int rc;
+    FILE *f = open_vtk(path, &t, "Collection", &rc, err);
+    if (!f) return rc;
     for (int k = 0; k < n; k++)
         fprintf(f, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" "
                    "file=\"%s\"/>\n", times[k], files[k]);
     int ok = fprintf(f, "  </Collection>\n</VTKFile>\n") > 0;
-    return close_rename(f, ok, tmp, path);
+    return close_rename(f, ok, &t, err);
 }

@@ -11,6 +11,8 @@
 #ifndef VTK_H
 #define VTK_H
 
+#include "ff_err.h"
+
 /* A point-data array: ncomp = 1 (scalar) or 2 (vector in the plane). */
 typedef struct {
     const char *name;
@@ -27,14 +29,14 @@ typedef struct {
 
 /* Write the mesh (nn nodes x, nt triangles tri, 0-based), the point
  * fields and nd field-data arrays to path (temporary name, renamed at the
- * end).  Returns 0 or -1 with errno. */
+ * end: ff_tmp.h).  Returns FF_OK or the ff_err status with its reason. */
 int vtk_write_vtu(const char *path, int nn, const double *x, int nt,
                   const int *tri, int nf, const vtk_field *fields, int nd,
-                  const vtk_datum *data);
+                  const vtk_datum *data, ff_err *err);
 
 /* Write the collection path listing files[k] (relative to the .pvd) at
- * timestep times[k], k < n.  Returns 0 or -1 with errno. */
+ * timestep times[k], k < n.  Returns FF_OK or the ff_err status. */
 int vtk_write_pvd(const char *path, int n, const char *const *files,
-                  const double *times);
+                  const double *times, ff_err *err);
 
 #endif

@@ -4,11 +4,13 @@
  *   ffxdmf FILE.h5...      writes FILE.xdmf beside each (none for a file
  *                          without snapshots: a note says so)
  *
- * Exit status: 0, 2 bad usage or input, 3 library failure, 6 output
- * failure (the first failure's). */
+ * Exit status: 0, 2 bad usage or input (a sidecar path that exists and is
+ * not a regular file: ff_tmp.h), 3 library failure, 6 output failure (the
+ * first failure's).  A signal removes the temporary sidecar. */
 #include <stdio.h>
 #include <unistd.h>
 
+#include "ff_tmp.h"
 #include "ff_xdmf.h"
 
 int main(int argc, char **argv)
@@ -17,6 +19,11 @@ int main(int argc, char **argv)
     if (argc < 2) {
         fprintf(stderr, "usage: ffxdmf FILE.h5...\n");
         return FF_EINPUT;
+    }
+    ff_err se = {0, ""};
+    if ((rc = ff_tmp_catch_signals(&se))) {
+        fprintf(stderr, "ffxdmf: %s\n", se.msg);
+        return rc;
     }
     for (int i = 1; i < argc; i++) {
         ff_err err = {0, ""};
