@@ -275,19 +275,37 @@ static void write_table(FILE *t, const map *m, const char *file)
     }
 }
 
-/* OUTBASE.pdf, .png and .txt: every output checked first (ff_tmp_check:
- * absent or a regular file), each written under its temporary (O_EXCL |
- * O_NOFOLLOW) and renamed; 0 or the exit status, no temporary left. */
+/* The outputs OUTBASE.pdf, .png and .txt into out. */
+static void output_names(const char *base, char out[3][1100])
+{
+    snprintf(out[0], 1100, "%s.pdf", base);
+    snprintf(out[1], 1100, "%s.png", base);
+    snprintf(out[2], 1100, "%s.txt", base);
+}
+
+/* 0 when every output may be written (ff_tmp_check: absent or a regular
+ * file, its temporary's name free), else one line and exit status 2. */
+static int check_outputs(const char *base)
+{
+    char out[3][1100];
+    ff_err e = {0, ""};
+    output_names(base, out);
+    for (int k = 0; k < 3; k++)
+        if (ff_tmp_check(out[k], &e)) return out_err(&e);
+    return 0;
+}
+
+/* OUTBASE.pdf, .png and .txt: every output checked again, each written
+ * under its temporary (O_EXCL | O_NOFOLLOW) and renamed; 0 or the exit
+ * status, no temporary left. */
 static int write_outputs(const map *m, const char *file, const char *base)
 {
     char out[3][1100];
     const char *devs[2] = {"pdfcairo", "pngcairo"};
     ff_err e = {0, ""};
-    snprintf(out[0], sizeof out[0], "%s.pdf", base);
-    snprintf(out[1], sizeof out[1], "%s.png", base);
-    snprintf(out[2], sizeof out[2], "%s.txt", base);
-    for (int k = 0; k < 3; k++)
-        if (ff_tmp_check(out[k], &e)) return out_err(&e);
+    int bad = check_outputs(base);
+    if (bad) return bad;
+    output_names(base, out);
     for (int k = 0; k < 2; k++) {
         ff_tmp t;
         if (ff_tmp_open(&t, out[k], NULL, &e)) return out_err(&e);
@@ -316,6 +334,8 @@ int main(int argc, char **argv)
     const char *file = argv[1], *base = argv[2];
     ff_err se = {0, ""};
     if (ff_tmp_catch_signals(&se)) return out_err(&se);
+    int bad = check_outputs(base); /* before the panel is read */
+    if (bad) return bad;
     char what[1024];
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     if (access(file, R_OK) != 0) die(file, strerror(errno));

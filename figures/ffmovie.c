@@ -489,6 +489,34 @@ static int write_vtu(const char *path, const movie *m, int k, const snapshot *s)
     return rc ? out_err(&e) : 0;
 }
 
+/* The two files of frame k in dir (4096 bytes each). */
+static void frame_names(const char *dir, long k, char *ppm, char *vtu)
+{
+    snprintf(ppm, 4096, "%s/frame_%04ld.ppm", dir, k);
+    snprintf(vtu, 4096, "%s/frame_%04ld.vtu", dir, k);
+}
+
+/* 0 when the files command cmd writes may be written (ff_tmp_check: each
+ * absent or a regular file, its temporary's name free), else one line and
+ * exit status 2: checked before the input is read. */
+static int out_files_ok(const char *cmd, const movie_kind *mk, const char *out,
+                        long k)
+{
+    char a[4096], b[4096];
+    ff_err e = {0, ""};
+    int rc = 0;
+    if (!strcmp(cmd, "still")) rc = ff_tmp_check(out, &e);
+    else if (!strcmp(cmd, "frame")) {
+        frame_names(out, k, a, b);
+        rc = ff_tmp_check(a, &e);
+        if (!rc) rc = ff_tmp_check(b, &e);
+    } else if (!strcmp(cmd, "index")) {
+        snprintf(a, sizeof a, "%s/%s.pvd", out, mk->name);
+        rc = ff_tmp_check(a, &e);
+    }
+    return rc ? out_err(&e) : 0;
+}
+
 static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *dir)
 {
     if (k < 0 || k >= m->n) {
@@ -497,9 +525,7 @@ static int cmd_frame(const movie_kind *mk, const movie *m, int k, const char *di
     }
     char ppm[4096], vtu[4096];
     ff_err e = {0, ""};
-    snprintf(ppm, sizeof ppm, "%s/frame_%04d.ppm", dir, k);
-    snprintf(vtu, sizeof vtu, "%s/frame_%04d.vtu", dir, k);
-    if (ff_tmp_check(ppm, &e) || ff_tmp_check(vtu, &e)) return out_err(&e);
+    frame_names(dir, k, ppm, vtu);
     snapshot s;
     movie_frame(m, k, &s);
     unsigned char *rgb = malloc((size_t)W * H * 3);
@@ -589,6 +615,7 @@ int main(int argc, char **argv)
     const char *out = !strcmp(cmd, "frame") ? argv[5]
                     : strcmp(cmd, "count") ? argv[4] : NULL;
     int bad = out ? out_dir_ok(out, !strcmp(cmd, "still")) : 0;
+    if (!bad && out) bad = out_files_ok(cmd, mk, out, k);
     if (bad) return bad;
     movie m;
     movie_open(&m, file, mk->transient);

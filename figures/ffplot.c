@@ -449,25 +449,38 @@ static int out_err(const ff_err *e)
     return ff_exit_status(e->code);
 }
 
+/* 0 when OUTBASE.pdf, OUTBASE.png and the boxes record (when set) may
+ * be written (ff_tmp_check: each absent or a regular file, its temporary's
+ * name free), else one line and exit status 2: before anything is read. */
+static int check_pages(const char *base, const char *boxes)
+{
+    char out[540];
+    const char *ext[2] = {"pdf", "png"};
+    ff_err e = {0, ""};
+    for (int k = 0; k < 2; k++) {
+        snprintf(out, sizeof out, "%s.%s", base, ext[k]);
+        if (ff_tmp_check(out, &e)) return out_err(&e);
+    }
+    if (boxes && ff_tmp_check(boxes, &e)) return out_err(&e);
+    return 0;
+}
+
 /* OUTBASE.pdf and OUTBASE.png drawn by draw, and the boxes record of the
  * PDF page when boxes is set.  Every output is checked before drawing
- * (ff_tmp_check: absent or a regular file, exit 2 otherwise), drawn into
- * its temporary (O_EXCL | O_NOFOLLOW) and renamed into place; on any
- * failure no temporary is left (outputs renamed before stay). */
+ * (check_pages), drawn into its temporary (O_EXCL | O_NOFOLLOW) and
+ * renamed into place; on any failure no temporary is left (outputs
+ * renamed before stay). */
 static int write_pages(const char *base, const char *boxes, draw_fn draw,
                        void *ctx)
 {
     char out[2][540];
     const char *devs[2] = {"pdfcairo", "pngcairo"}, *ext[2] = {"pdf", "png"};
     ff_err e = {0, ""};
-    for (int k = 0; k < 2; k++) {
-        snprintf(out[k], sizeof out[k], "%s.%s", base, ext[k]);
-        if (ff_tmp_check(out[k], &e)) return out_err(&e);
-    }
-    if (boxes && ff_tmp_check(boxes, &e)) return out_err(&e);
+    int rc = check_pages(base, boxes);
+    if (rc) return rc;
+    for (int k = 0; k < 2; k++) snprintf(out[k], sizeof out[k], "%s.%s", base, ext[k]);
     ff_tmp bt;
     FILE *bf = NULL;
-    int rc = 0;
     ff_tmp_init(&bt);
     if (boxes && !(bf = ff_tmp_fopen(&bt, boxes, &rc, &e))) return out_err(&e);
     for (int k = 0; k < 2 && !rc; k++) {
@@ -509,6 +522,8 @@ static int convergence(int argc, char **argv)
         else if (!strcmp(argv[a], "--show-boxes")) show = 1;
         else { fprintf(stderr, "ffplot convergence: unknown option %s\n", argv[a]); return 2; }
     }
+    int rc = check_pages(argv[3], boxes); /* before the study is read */
+    if (rc) return rc;
     conv_ctx c = {argv[2], show};
     return write_pages(argv[3], boxes, draw_convergence, &c);
 }
@@ -568,9 +583,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "ffplot: %s: %s\n", slash ? dir : ".", strerror(errno));
         return 2;
     }
+    int rc = check_pages(argv[3], boxes); /* before the panel is read */
+    if (rc) return rc;
     hid_t f = panel_open(argv[2]);
     page_ctx c = {pk, f, argv[2], boxes, show};
-    int rc = write_pages(argv[3], boxes, draw_panel, &c);
+    rc = write_pages(argv[3], boxes, draw_panel, &c);
     if (rc) return rc;
     H5Fclose(f);
     return 0;

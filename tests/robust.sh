@@ -252,5 +252,154 @@ V=$(attr "$tmp/floor_run.h5" /a/V) Ve=$(attr "$tmp/floor_run.h5" /a/V_err)
 awk -v V="$V" -v e="$Ve" 'BEGIN { d = e - 0.5 * (V < 0 ? -V : V); exit !(V != "" && d >= 0 && d <= 1e-12 * e) }' &&
     pass "floor_run: V_err = 0.5 |V| ($Ve, V $V)" || fail "floor_run: V_err $Ve, V $V"
 
+# issue 26: file safety
+echo "-- 14 (issue 26): outputs that are not regular files, planted temporaries, signals, a second writer"
+# Every case runs in the scratch directory $fs and checks, beside its exit
+# status and message, that nothing there changed but the run's own files.
+fs=$tmp/fs
+mkdir "$fs" "$fs/frames" "$fs/out"
+printf '%s\n' "$good" > "$tmp/fs.ini"
+# state: every entry of $fs with its type, inode, size and mtime, sorted
+state() { (cd "$fs" && find . -mindepth 1 -printf '%p %y %i %s %T@\n' | sort); }
+# one NAME: stderr of case NAME is one line
+one() { [ "$(wc -l < "$tmp/$1.err")" -eq 1 ] && pass "$1: one line" || fail "$1: $(wc -l < "$tmp/$1.err") lines"; }
+# refuse NAME PATTERN CMD...: exit 2, one line matching PATTERN, $fs unchanged
+refuse() {
+    name=$1 pattern=$2
+    shift 2
+    state > "$tmp/$name.before"
+    "$@" > /dev/null 2> "$tmp/$name.err"
+    rc=$?
+    check "$name" 2 "$pattern"
+    one "$name"
+    state > "$tmp/$name.after"
+    cmp -s "$tmp/$name.before" "$tmp/$name.after" && pass "$name: nothing in the directory changed" ||
+        fail "$name: the directory changed: $(diff "$tmp/$name.before" "$tmp/$name.after" | tr '\n' ' ')"
+}
+# left NAME EXPECTED: the entries $fs/NAME* are exactly EXPECTED (sorted names)
+left() {
+    got=$(cd "$fs" && ls -d "$1"* 2>/dev/null | tr '\n' ' ')
+    [ "$got" = "$2" ] && pass "$1: left on disk: '${got:-nothing}'" || fail "$1: left on disk: '$got', expected '$2'"
+}
+
+# 1: an existing -o, sidecar or checkpoint that is not a regular file
+mkfifo "$fs/fifo.h5" "$fs/side.xdmf" "$fs/ck.ckpt.h5" "$fs/cx.ckpt.xdmf" "$fs/still.png" \
+    "$fs/frames/frame_0000.ppm" "$fs/plot.pdf"
+mkdir "$fs/dir.xdmf"
+ln -s fifo.h5 "$fs/lnk.h5"
+/usr/bin/python3 -c 'import socket, sys; socket.socket(socket.AF_UNIX).bind(sys.argv[1])' "$fs/sock.h5"
+cp "$tmp/plain.h5" "$fs/x.h5" && mkfifo "$fs/x.xdmf"
+refuse fifo_out "fifo.h5: is a FIFO, not a regular file" "$ffsim" "$tmp/fs.ini" -o "$fs/fifo.h5" -q
+refuse fifo_xdmf "side.xdmf: is a FIFO" "$ffsim" "$tmp/fs.ini" -o "$fs/side.h5" -q
+refuse fifo_ckpt "ck.ckpt.h5: is a FIFO" "$ffsim" "$tmp/fs.ini" -o "$fs/ck.h5" -q
+refuse fifo_ckxdmf "cx.ckpt.xdmf: is a FIFO" "$ffsim" "$tmp/fs.ini" -o "$fs/cx.h5" -q
+refuse dir_xdmf "dir.xdmf: is a directory" "$ffsim" "$tmp/fs.ini" -o "$fs/dir.h5" -q
+refuse sock_out "sock.h5: is a socket" "$ffsim" "$tmp/fs.ini" -o "$fs/sock.h5" -q
+refuse link_fifo "lnk.h5: a link to a FIFO" "$ffsim" "$tmp/fs.ini" -o "$fs/lnk.h5" -q
+refuse fifo_sweep "fifo.h5: is a FIFO" "$ffsweep" "$tmp/longsweep.ini" --curve a -o "$fs/fifo.h5" -q
+refuse fifo_ffxdmf "x.xdmf: is a FIFO" "$bin/ffxdmf" "$fs/x.h5"
+refuse fifo_plot "plot.pdf: is a FIFO" "$bin/ffplot" fig2a "$tmp/sw_mesh.h5" "$fs/plot"
+refuse fifo_heat "plot.pdf: is a FIFO" "$bin/ffheat" "$tmp/sw_mesh.h5" "$fs/plot"
+if [ -f "$tmp/sw_mesh.h5" ]; then
+    refuse fifo_still "still.png: is a FIFO" "$ffmovie" still movie2 "$tmp/sw_mesh.h5" "$fs/still.png"
+    refuse fifo_frame "frame_0000.ppm: is a FIFO" "$ffmovie" frame movie2 "$tmp/sw_mesh.h5" 0 "$fs/frames"
+fi
+[ -p "$fs/fifo.h5" ] && [ -p "$fs/plot.pdf" ] && [ -S "$fs/sock.h5" ] && pass "fifos: still FIFOs and a socket" ||
+    fail "fifos: a special file was replaced"
+
+# 6: a file or link planted under a temporary's name is refused, never followed
+echo victim > "$fs/victim"
+cp "$fs/victim" "$tmp/victim"
+# plant NAME SUFFIX CMD...: a link out/r$SUFFIX.tmp.PID -> ../victim, then CMD
+# (with PID its own) writing under out/: exit 2, victim intact, only the link left
+plant() {
+    name=$1 suffix=$2
+    shift 2
+    sh -c 'ln -s ../victim "$0/out/r$1.tmp.$$" && shift && exec "$@"' "$fs" "$suffix" "$@" \
+        > /dev/null 2> "$tmp/$name.err"
+    rc=$?
+    check "$name" 2 "r$suffix.tmp.[0-9]*.* exists already"
+    cmp -s "$fs/victim" "$tmp/victim" && pass "$name: victim intact" || fail "$name: victim changed"
+    got=$(ls "$fs/out" | tr '\n' ' ')
+    case $got in "r$suffix.tmp."[0-9]*" ") pass "$name: only the planted link in out/" ;;
+    *) fail "$name: out/ holds '$got'" ;; esac
+    rm -f "$fs/out/"*
+}
+plant plant_xdmf .xdmf "$ffsim" "$tmp/fs.ini" -o "$fs/out/r.h5" -q
+plant plant_h5 .h5 "$ffsim" "$tmp/fs.ini" -o "$fs/out/r.h5" -q
+plant plant_ckpt .ckpt.h5 "$ffsim" "$tmp/fs.ini" -o "$fs/out/r.h5" -q
+plant plant_ckxdmf .ckpt.xdmf "$ffsim" "$tmp/fs.ini" -o "$fs/out/r.h5" -q
+plant plant_sweep .ckpt.xdmf "$ffsweep" "$tmp/longsweep.ini" --curve a -o "$fs/out/r.h5" -q
+plant plant_plot .pdf "$bin/ffplot" fig2a "$tmp/sw_mesh.h5" "$fs/out/r"
+[ -f "$tmp/sw_mesh.h5" ] && plant plant_still .png "$ffmovie" still movie2 "$tmp/sw_mesh.h5" "$fs/out/r.png"
+
+# 7: every terminating signal removes the temporaries (and the locks)
+for s in QUIT:131 ALRM:142 USR1:138 USR2:140 XCPU:152; do
+    sig=${s%:*} name=sig_${s%:*}
+    perl -e '$SIG{$_} = "DEFAULT" for qw(INT HUP QUIT); exec @ARGV' "$ffsim" "$tmp/long.ini" -q \
+        -o "$fs/$name.h5" 2> "$tmp/$name.err" &
+    pid=$!
+    n=0
+    while ! ls "$fs/$name".h5.tmp.* >/dev/null 2>&1 && [ $n -lt 600 ]; do sleep 0.1; n=$((n + 1)); done
+    kill -"$sig" $pid
+    wait $pid
+    rc=$?
+    [ "$rc" -eq "${s#*:}" ] && pass "$name: exit $rc" || fail "$name: exit $rc, expected ${s#*:}"
+    left "$name" ""
+done
+# SIGPIPE is ignored: a closed stdout (-S) or stderr (-v) is a failed write,
+# exit 3; the run completes, its result is kept, no temporary is left
+{ "$ffsim" "$tmp/fs.ini" -o "$fs/pipe.h5" -q -S 2> "$tmp/pipe.err"; echo $? > "$tmp/pipe.rc"; } | true
+rc=$(cat "$tmp/pipe.rc")
+check pipe 3 "standard output: write failed: Broken pipe"
+one pipe
+left pipe "pipe.h5 pipe.xdmf "
+{ "$ffsim" "$tmp/unconv.ini" -o "$fs/pipe2.h5" -v 2>&1 > /dev/null; echo $? > "$tmp/pipe2.rc"; } | true
+rc=$(cat "$tmp/pipe2.rc")
+[ "$rc" -eq 3 ] && pass "pipe2: stderr closed before the first trace line: exit 3, not killed" ||
+    fail "pipe2: exit $rc, expected 3"
+left pipe2 "pipe2.h5 pipe2.xdmf "
+# SIGXFSZ is ignored without the caller's trap: exit 3, one line, nothing left
+(ulimit -f 20; exec "$ffsim" "$tmp/big.ini" -o "$fs/xfsz.h5" -q) 2> "$tmp/xfsz.err"
+rc=$?
+check xfsz 3 "xfsz.h5: .*failed: File too large"
+one xfsz
+left xfsz ""
+
+# 8: one writer per output; a run deletes only the files it made
+perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$ffsim" "$tmp/long.ini" -q -o "$fs/L.h5" 2> "$tmp/lockA.err" &
+pid=$!
+n=0
+while ! ls "$fs"/L.h5.tmp.* >/dev/null 2>&1 && [ $n -lt 600 ]; do sleep 0.1; n=$((n + 1)); done
+a_files="L.ckpt.h5.lock L.h5.lock L.h5.tmp.$pid "
+"$ffsim" "$tmp/fs.ini" -o "$fs/L.h5" -q 2> "$tmp/lock_sim.err"; rc=$?
+check lock_sim 2 "L.h5: another run is writing it (.*L.h5.lock is locked)"
+one lock_sim
+"$ffsweep" "$tmp/longsweep.ini" --curve a -o "$fs/L.h5" -q 2> "$tmp/lock_sweep.err"; rc=$?
+check lock_sweep 2 "L.h5: another run is writing it"
+"$ffsim" "$tmp/fs.ini" -o "$fs/L.ckpt.h5" -q 2> "$tmp/lock_ckpt.err"; rc=$?
+check lock_ckpt 2 "L.ckpt.h5: another run is writing it"
+left L "$a_files"
+kill -INT $pid
+wait $pid
+rc=$?
+[ $rc -eq 130 ] && pass "lock: first run stopped (exit $rc)" || fail "lock: first run exit $rc"
+left L ""
+# a checkpoint replaced by another file while the run goes on is left alone
+printf '%s\n[output]\ncheckpoint_every = 21\n' \
+    "$(printf '%s\n' "$good" | sed 's/^h = 0.25/h = 0.12/; s/^t_end = 2/t_end = 20/')" > "$tmp/ck21.ini"
+"$ffsim" "$tmp/ck21.ini" -o "$fs/D.h5" -q 2> "$tmp/keep.err" &
+pid=$!
+n=0
+while [ ! -e "$fs/D.ckpt.xdmf" ] && [ $n -lt 1200 ]; do sleep 0.05; n=$((n + 1)); done
+cp "$tmp/plain.h5" "$fs/D.other" && mv "$fs/D.other" "$fs/D.ckpt.h5"
+kill -0 $pid 2>/dev/null && swapped=1 || swapped=0
+wait $pid
+rc=$?
+if [ $swapped -eq 0 ]; then fail "keep: the run ended before its checkpoint could be replaced"
+elif [ $rc -eq 0 ] && cmp -s "$fs/D.ckpt.h5" "$tmp/plain.h5"; then pass "keep: exit 0, the other D.ckpt.h5 kept"
+else fail "keep: exit $rc, D.ckpt.h5 $(cmp -s "$fs/D.ckpt.h5" "$tmp/plain.h5" && echo kept || echo deleted or changed)"; fi
+left D "D.ckpt.h5 D.h5 D.xdmf "
+
 echo "robust: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
