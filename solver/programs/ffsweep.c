@@ -6,8 +6,9 @@
  *
  * Every point of every curve of the panel is checked (ff_sweep_validate)
  * before anything is computed; --check stops there.  Exit status as for
- * ffsim (ff_exit_status); SIGINT, SIGTERM and SIGHUP remove the temporary
- * output and exit 128 + N.
+ * ffsim (ff_exit_status); a terminating signal removes the temporary
+ * output and exits 128 + N (ff_tmp.h); an output that is not a regular
+ * file, or that another run is writing (OUT.lock), is refused (exit 2).
  * Runs the curve twice, on the panel's mesh and on a mesh coarsened by
  * sweep.coarsen, and estimates the discretisation error of V and E at every
  * point by Richardson extrapolation with sweep.order (or the curve's
