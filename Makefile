@@ -216,7 +216,7 @@ sanitize: deps
 sanitize-quick: deps
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS='$(SAN_CFLAGS)' san-programs
 	@sh tests/sanitize.sh $(SAN_BUILD) quick
-san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie
+san-programs: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffmovie $(BUILD)/ffxdmf $(BUILD)/ffplot $(BUILD)/ffheat
 san-tests: $(TEST_BIN)
 
 # ---- scene-file fuzzing ----------------------------------------------------

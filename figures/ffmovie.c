@@ -631,5 +631,6 @@ int main(int argc, char **argv)
     else if (!strcmp(cmd, "index")) rc = cmd_index(mk, &m, argv[4]);
     else rc = cmd_still(mk, &m, argv[4]);
     movie_close(&m);
+    if (!rc && ff_tmp_std_streams(&e)) rc = out_err(&e); /* count | closed pipe */
     return rc;
 }

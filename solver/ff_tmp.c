@@ -99,9 +99,12 @@ int ff_tmp_catch_signals(ff_err *err)
 
 int ff_tmp_std_streams(ff_err *err)
 {
-    if (fflush(stdout) != 0 || ferror(stdout))
+    errno = 0;
+    int flush_failed = fflush(stdout) != 0;
+    int e = flush_failed ? errno : 0;
+    if (flush_failed || ferror(stdout))
         return ff_err_set(err, FF_EIO, "standard output: write failed: %s",
-                          errno ? strerror(errno) : "stream error");
+                          e ? strerror(e) : "an earlier write failed");
     if (ferror(stderr))
         return ff_err_set(err, FF_EIO, "standard error: write failed");
     return FF_OK;
