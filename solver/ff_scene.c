@@ -402,7 +402,11 @@ static int on_pair(void *user, const char *section, const char *name,
                         c->err);
     } else {
         int k = find_key(section, name);
-        if (k < 0)
+        if (k < 0 && (!strcmp(section, "sweep") || !strncmp(section, "curve ", 6)))
+            rc = ff_err_set(c->err, FF_EINPUT, "%s:%d: [%s]: a panel's section: "
+                            "this is a panel file, run it with ffsweep",
+                            c->file, c->line, section);
+        else if (k < 0)
             rc = ff_err_set(c->err, FF_EINPUT, "%s:%d: %s.%s: unknown key",
                             c->file, c->line, section, name);
         else if (c->s->line[k])
@@ -433,6 +437,19 @@ static int line_refused(parse_ctx *c, const char *text, size_t n, int num)
     if (len > (size_t)num - 3)
         return ff_err_set(c->err, FF_EINPUT, "%s:%d: line longer than %d "
                           "bytes", c->file, c->line, num - 3);
+    /* one comment rule: a comment is a whole line starting with '#' or
+     * ';'; a blank followed by either inside a line is refused (inih would
+     * cut the value at ' ;' and keep ' #') */
+    size_t i = 0;
+    while (i < len && (text[i] == ' ' || text[i] == '\t')) i++;
+    if (i < len && text[i] != '#' && text[i] != ';')
+        for (size_t j = i + 1; j < len; j++)
+            if ((text[j] == '#' || text[j] == ';') &&
+                (text[j - 1] == ' ' || text[j - 1] == '\t'))
+                return ff_err_set(c->err, FF_EINPUT, "%s:%d: '%c' at column "
+                                  "%zu starts a comment inside a line: "
+                                  "comments take whole lines", c->file,
+                                  c->line, text[j], j + 1);
     return FF_OK;
 }
 

@@ -17,7 +17,9 @@
  * The oracle knows the format, not the code: which keys are required,
  * that a key may be given once, that numbers are decimal, that a line has
  * at most 197 bytes and no control bytes, that indentation and CRLF do not
- * matter.  Prints the counts and "N passed, M failed". */
+ * matter.  Every case that runs is also given to ffsim --check first:
+ * --check exit 0 must imply that the run does not exit 2.  Prints the
+ * counts and "N passed, M failed". */
 #define _POSIX_C_SOURCE 200809L
 
 #include <dirent.h>
@@ -307,6 +309,7 @@ int main(int argc, char **argv)
     snprintf(sim, sizeof sim, "%s/ffsim", build);
     snprintf(sweep, sizeof sweep, "%s/ffsweep", build);
     int passed = 0, failed = 0, n_valid = 0, n_ran = 0, n_invalid = 0, used[NMUT] = {0};
+    int n_pairs = 0; /* cases run after --check (the invariant) */
     for (int c = 0; c < cases; c++) {
         int panel = c % 3 != 0; /* two panels per scene: checks are cheap */
         const char *base = panel ? panels[pick(sizeof panels / sizeof panels[0])]
@@ -354,6 +357,13 @@ int main(int argc, char **argv)
             char *a[] = {sim, ini, "-o", out, "-q", NULL};
             memcpy(av, a, sizeof a);
         }
+        /* the invariant of --check: a scene it passes is not refused by the
+         * run (exit 2); checked on every case that runs */
+        int rc_check = -1;
+        if (!check) {
+            char *a[] = {sim, ini, "--check", NULL};
+            rc_check = run(a, err);
+        }
         int rc = run(av, err);
         FILE *e = fopen(err, "r");
         int lines = 0;
@@ -366,7 +376,16 @@ int main(int argc, char **argv)
         char want[700];
         snprintf(want, sizeof want, ": %s:%d: ", ini, expect_line);
         int left = count_prefix(dir, prefix);
-        int ok;
+        int ok, broken = rc_check == 0 && rc == 2;
+        n_pairs += rc_check >= 0;
+        if (broken) {
+            failed++;
+            printf("FAIL case %d (%s; %s): --check exit 0, the run exit 2\n  %s",
+                   c, base, what, msg);
+            unlink(err);
+            unlink(out);
+            continue;
+        }
         if (valid) {
             ok = rc == 0 && left == (check ? 0 : 1);
             n_valid++;
@@ -388,7 +407,8 @@ int main(int argc, char **argv)
         unlink(out);
     }
     printf("fuzz: seed %lu, %d cases: %d valid (%d run to the end, the others "
-           "checked), %d invalid (refused)\n", seed, cases, n_valid, n_ran, n_invalid);
+           "checked), %d invalid (refused); %d runs after --check, none refused "
+           "where --check passed\n", seed, cases, n_valid, n_ran, n_invalid, n_pairs);
     printf("fuzz: mutations:");
     for (int m = 0; m < NMUT; m++) printf(" %s %d", mut_names[m], used[m]);
     printf("\n");

@@ -346,6 +346,18 @@ kill $pid; wait $pid
 grep -q "error estimates missing: 1 curve incomplete" "$tmp/i26_stats.out" && ! grep -q "worst error estimate" "$tmp/i26_stats.out" &&
     pass "i26_stats: $(tail -n 1 "$tmp/i26_stats.out")" || fail "i26_stats: $(cat "$tmp/i26_stats.out")"
 
+# item 9: a panel given to ffsim, an empty -o, and one comment rule
+"$ffsim" params/ci_fig2a.ini -o "$tmp/i26_panel.h5" 2> "$tmp/i26_panel.err"; rc=$?
+check i26_panel 2 "ci_fig2a.ini:[0-9]*: \[sweep\]: a panel's section: this is a panel file, run it with ffsweep"
+"$ffsim" params/uniform.ini -o "" 2> "$tmp/i26_empty.err"; rc=$?
+check i26_empty 2 "command line: -o: empty file name"
+"$ffsweep" params/ci_fig2a.ini --curve a1 -o "" 2> "$tmp/i26_empty_sw.err"; rc=$?
+check i26_empty_sw 2 "command line: -o: empty file name"
+semi=$(printf '%s\n' "$good" | sed 's/^nu = \(.*\)/nu = \1 ; a comment/')
+hash=$(printf '%s\n' "$good" | sed 's/^nu = \(.*\)/nu = \1 # a comment/')
+sim i26_semi 2 "i26_semi.ini:[0-9]*: ';' at column [0-9]* starts a comment inside a line: comments take whole lines" "$semi"
+sim i26_hash 2 "i26_hash.ini:[0-9]*: '#' at column [0-9]* starts a comment inside a line: comments take whole lines" "$hash"
+
 # issue 26: file safety
 echo "-- 14 (issue 26): outputs that are not regular files, planted temporaries, signals, a second writer"
 # Every case runs in the scratch directory $fs and checks, beside its exit

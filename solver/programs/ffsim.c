@@ -367,6 +367,10 @@ int main(int argc, char **argv)
         else return ff_exit_status(usage());
     }
     if (!scene_path || (!out && !check)) return ff_exit_status(usage());
+    if (out && !*out) {
+        fprintf(stderr, "ffsim: command line: -o: empty file name\n");
+        return ff_exit_status(FF_EINPUT);
+    }
     if (out && same_file(scene_path, out)) {
         fprintf(stderr, "ffsim: command line: -o %s is the scene file\n", out);
         return ff_exit_status(FF_EINPUT);

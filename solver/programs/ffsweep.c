@@ -625,6 +625,10 @@ int main(int argc, char **argv)
         else return ff_exit_status(usage());
     }
     if (!panel || !curve || (!out && !check)) return ff_exit_status(usage());
+    if (out && !*out) {
+        fprintf(stderr, "ffsweep: command line: -o: empty file name\n");
+        return ff_exit_status(FF_EINPUT);
+    }
     if (out && same_file(panel, out)) {
         fprintf(stderr, "ffsweep: command line: -o %s is the panel file\n", out);
         return ff_exit_status(FF_EINPUT);
