@@ -201,13 +201,13 @@ void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
     }
 }
 
-/* The CIP rows (ff_cip.h) of the density step, dt gamma |w_e| K_e added
+/* The CIP rows (ff_cip.h) of the density step, gamma |w_e| K_e added
  * to M at (stride a + off, stride b + off): the density matrix (stride 1)
  * or the density block of the coupled Jacobian (stride FF_ZB, off 2).
  * |w_e| and K_e from the state the step starts from: the velocity sim->v
  * at the edge's midpoint relative to the frame velocity sim->Vf e_y, the
  * positions x_old. */
-static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
+static void cip_rows(const ff_sim *sim, const double *x_old,
                      ff_csc *M, int stride, int off)
 {
     const ff_cip *c = &sim->cip;
@@ -216,7 +216,7 @@ static void cip_rows(const ff_sim *sim, double dt, const double *x_old,
         const int *n = c->node + 4 * e;
         double wx = 0.5 * (sim->v[2 * n[0]] + sim->v[2 * n[1]]);
         double wy = 0.5 * (sim->v[2 * n[0] + 1] + sim->v[2 * n[1] + 1]) - sim->Vf;
-        double f = dt * gamma * hypot(wx, wy), K[4][4];
+        double f = gamma * hypot(wx, wy), K[4][4];
         if (!(f > 0)) continue;
         ff_cip_edge(c, e, x_old, K);
         for (int a = 0; a < 4; a++)
@@ -239,8 +239,9 @@ static void flux_element(const ff_sim *sim, const int *tn, const double *x_old,
 }
 
 /* Density step, ALE conservative form with test functions moving with the
- * mesh:  int_{x_new} rho^{n+1} q - dt int_{x_f} rho^{n+1} (v - u) . grad q
- *        = int_{x_old} rho^n q,
+ * mesh, the rows divided by dt (s = 1/dt; s = 0 the steady rows):
+ *   s int_{x_new} rho^{n+1} q - int_{x_f} rho^{n+1} (v - u) . grad q
+ *        = s int_{x_old} rho^n q,
  * on the flux mesh x_f = (1 - theta) x_old + theta x_new (ff_flux_point).
  * Physical time, theta = 1/2: areas change linearly in time along a linear
  * mesh motion, so the midpoint flux keeps a uniform density uniform exactly
@@ -255,7 +256,7 @@ static void flux_element(const ff_sim *sim, const int *tn, const double *x_old,
  * int_T phi_b phi_k = |T|/12 (1 + delta_bk).  With time.cip > 0 the
  * left side also holds the CIP rows (ff_cip.h), which keep N and the first
  * moment of rho. */
-void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
+void ff_assemble_density(ff_sim *sim, double s, const double *x_old,
                          const double *x_new, const double *v, const double *u,
                          const double *rho_old, double *b)
 {
@@ -275,19 +276,19 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
             double bo = 0;
             for (int bb = 0; bb < 3; bb++) {
                 double mass = (a == bb ? 2.0 : 1.0) / 12.0;
-                bo += Ao * mass * rho_old[tn[bb]];
+                bo += s * Ao * mass * rho_old[tn[bb]];
                 /* int phi_b w = Am/12 (w_b + sum_k w_k) */
                 double iw[2];
                 for (int c = 0; c < 2; c++)
                     iw[c] = Am / 12.0 *
                             (w[bb][c] + w[0][c] + w[1][c] + w[2][c]);
                 double cab = g[a][0] * iw[0] + g[a][1] * iw[1];
-                ff_csc_add(&sim->dens.D, tn[a], tn[bb], An * mass - dt * cab);
+                ff_csc_add(&sim->dens.D, tn[a], tn[bb], s * An * mass - cab);
             }
             b[tn[a]] += bo;
         }
     }
-    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, &sim->dens.D, 1, 0);
+    if (sim->scene->cip > 0) cip_rows(sim, x_old, &sim->dens.D, 1, 0);
 }
 
 /* The parts of the coupled step's Jacobian at fixed node positions
@@ -298,11 +299,13 @@ void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
  *                   density dependence (rho and, for self-propulsion, the
  *                   element gradient of rho; the recovered gradient's wider
  *                   stencil is approximated by the element's),
- *   d R_rho / d rho M(x^{n+1}) - dt C(x_f, v - u) (+ the CIP rows),
- *   d R_rho / d v_b -dt d_c phi_a int_T rho phi_b          (on x_f),
+ *   d R_rho / d rho s M(x^{n+1}) - C(x_f, v - u) (+ the CIP rows),
+ *   d R_rho / d v_b -d_c phi_a int_T rho phi_b          (on x_f),
+ * the density rows divided by dt (s = 1/dt, ff_assemble_density); dt
+ * (0 for s = 0) only in the velocity's SPD terms, which J does not hold.
  * x_f the flux mesh of ff_assemble_density.
  * The matrix is zeroed first.  Quadrature as for the residuals. */
-int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
+int ff_assemble_coupled(ff_sim *sim, double s, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err)
 {
@@ -388,15 +391,15 @@ int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
                 for (int c = 0; c < 2; c++)
                     iw[c] = Am / 12.0 * (w[b][c] + w[0][c] + w[1][c] + w[2][c]);
                 double cab = gm[a][0] * iw[0] + gm[a][1] * iw[1];
-                ff_csc_add(J, row, FF_ZB * tn[b] + 2, An * mass - dt * cab);
-                /* -dt d_c phi_a int rho phi_b */
+                ff_csc_add(J, row, FF_ZB * tn[b] + 2, s * An * mass - cab);
+                /* -d_c phi_a int rho phi_b */
                 double irb = Am / 12.0 * (r[b] + rsum);
                 for (int c = 0; c < 2; c++)
-                    ff_csc_add(J, row, FF_ZB * tn[b] + c, -dt * gm[a][c] * irb);
+                    ff_csc_add(J, row, FF_ZB * tn[b] + c, -gm[a][c] * irb);
             }
         }
     }
-    if (sim->scene->cip > 0) cip_rows(sim, dt, x_old, J, FF_ZB, 2);
+    if (sim->scene->cip > 0) cip_rows(sim, x_old, J, FF_ZB, 2);
     return FF_OK;
 }
 

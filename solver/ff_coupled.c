@@ -1,28 +1,47 @@
 /* ff_coupled: the equations of one coupled backward-Euler step and their
- * Jacobian, with the node positions among the unknowns.
+ * Jacobian, with the node positions among the unknowns, written in the
+ * cluster's comoving frame with s = 1/dt as a parameter: s = 1/dt is the
+ * step of length dt, s = 0 its dt -> infinity limit, the steady
+ * travelling-wave equations (ff_steady.c, Newton).
  *
  * Unknowns (FF_ZB = 5 per node, then 4 global):
  *   z[5i .. 5i+4]  = v_x, v_y, rho^{n+1}, y_x, y_y   at node i,
- *   z[5nn .. +3]   = sigma_x, sigma_y, Yc, Ly,
- * with the new positions and the mesh velocity
- *   x_i^{n+1} = x_i^n + sigma + y_i,      u_i = (sigma + y_i) / dt.
- * Rows, per node i: the two momentum rows and the density row (ff_assemble.c:
- * the velocity residual on x^{n+1} with the activity profile of Yc, Ly, the
- * ALE density step), then
+ *   z[5nn .. +3]   = W_x, W_y, Yc, Ly,
+ * W the frame velocity (the step translates the mesh by dt W, so with
+ * sigma = dt W the lab positions x^n + sigma + y of the step), with the
+ * comoving positions and mesh velocity
+ *   X_i = x_i^n + y_i,      u_i = W + s y_i.
+ * Every equation is translation invariant (the friction laws see the
+ * distance to the edge, the density and its gradient, never lab
+ * coordinates; the activity profile is relative to the unknown Yc), so the
+ * lab step's equations on x^n + sigma + y are those below on X, and the
+ * rows are scaled so that the residual is affine in s,
+ * R(z; s) = s A(z; z^n) + S(z).  Rows, per node i: the two momentum rows
+ * (ff_assemble.c: the velocity residual on X with the activity profile
+ * of Yc, Ly; no dt in them) and the density row (the ALE density step
+ * divided by dt:
+ *   s [M(X) rho - M(x^n) rho^n] - C(x_f, v - u) rho + CIP rows / dt,
+ * ff_assemble_density), then
  *   interior node:  (L y)_i = 0, both components, L the reference mesh's
  *                   Laplacian (the harmonic extension of the edge motion);
- *   edge node k:    G_k = (x_k^{n+1} - x_k^n - dt v_k) . N_k(x^{n+1}) / |N_k^n|
+ *   edge node k:    G_k = (s y_k - (v_k - W)) . N_k(X) / |N_k^n|
  *                   (kinematic condition on the NEW edge, N_k the chord
- *                   normal rot(x_{k+1} - x_{k-1})), and
+ *                   normal rot(X_{k+1} - X_{k-1})), and
  *                   d_k^perp . y_k = 0 (the node stays on its ray, fixed
  *                   direction d_k from the origin c);
  * and the global rows
- *   C(x^{n+1}) - (c + sigma) = 0   (2: the rays' origin on the area
- *                                   centroid C, so the mesh of a shape is
- *                                   unique and a steady state, y = 0,
- *                                   sigma = dt V e_y, does not depend on the
- *                                   path to it),
- *   Yc - C_y(x^{n+1}) = 0,  Ly - L_y(x^{n+1}, Yc) = 0 (ff_edge_extent).
+ *   C(X) - c = 0   (2: the rays' origin on the area centroid C, so the
+ *                   mesh of a shape is unique and a steady state, y = 0,
+ *                   W = V e_y, does not depend on the path to it; the
+ *                   phase condition of the steady problem),
+ *   Yc - C_y(X) = 0,  Ly - L_y(X, Yc) = 0 (ff_edge_extent).
+ * s = 0: the density rows sum to zero (the flux and CIP terms conserve
+ * mass), so node 0's density row is replaced by the mass condition
+ *   sum_T int_T rho dA(X) - N = 0,     N = sim->coupled.mass0,
+ * with its exact row (d/d rho_b: the consistent mass column sum
+ * sum_{T ni b} |T|/3; d/d y: the area derivatives times the mean density).
+ * The CIP rows' weights |w_e| and K_e are taken from the state the step
+ * starts from (sim->v, sim->Vf, x^n), not differentiated.
  *
  * Jacobian: the momentum and density rows in (v, rho) are assembled
  * exactly (ff_assemble_coupled); their columns in the positions y are
@@ -30,8 +49,9 @@
  * colour share a row (distance-2 colouring of the node graph; with the
  * recovered density gradient the stencil is one ring wider): one residual
  * per colour and component; Yc and Ly by central differences (two
- * residuals each); sigma analytically (the equations are translation
- * invariant but for the held Yc and the mesh velocity sigma/dt); the kinematic, ray, Laplace, origin and profile rows
+ * residuals each); W analytically (only the density rows, through
+ * u: + int_{x_f} rho d_c phi_a, and the kinematic rows, + N_c/|N^n|);
+ * the kinematic, ray, Laplace, origin and profile rows
  * exactly (the centroid's derivative by central differences of the
  * polygon); with the recovered density gradient also the density columns
  * by differences over the same colours.  What is not exact: the patterned
@@ -41,6 +61,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ff_geom.h"
 #include "ff_p1.h"
 #include "ff_parts.h"
 
@@ -74,17 +95,17 @@ static void extent_nodes(const ff_mesh *m, const double *x, int *kmin, int *kmax
     }
 }
 
-int ff_coupled_place(ff_sim *sim, double dt, const double *z, double *x_new,
+int ff_coupled_place(ff_sim *sim, double s, const double *z, double *x_new,
                      double *u, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
     int nn = m->nn;
-    const double *sig = z + FF_ZB * nn;
+    const double *W = z + FF_ZB * nn;
     for (int i = 0; i < nn; i++)
         for (int c = 0; c < 2; c++) {
-            double d = sig[c] + z[FF_ZB * i + 3 + c];
-            u[2 * i + c] = d / dt;
-            x_new[2 * i + c] = m->x[2 * i + c] + d;
+            double y = z[FF_ZB * i + 3 + c];
+            u[2 * i + c] = W[c] + s * y;
+            x_new[2 * i + c] = m->x[2 * i + c] + y;
         }
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
@@ -98,7 +119,7 @@ int ff_coupled_place(ff_sim *sim, double dt, const double *z, double *x_new,
     return FF_OK;
 }
 
-int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
+int ff_coupled_fields(ff_sim *sim, double s, const double *v,
                       const double *rho, const double *x, const double *u,
                       const double YcLy[2], double *F, ff_err *err)
 {
@@ -107,9 +128,10 @@ int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
     double *R = sim->vel.R, *Rr = sim->coupled.R_rho, *b = sim->dens.b;
     ff_edge_load_at(sim, x, YcLy[0], YcLy[1], sim->vel.load);
     for (int i = 0; i < nn; i++) sim->vel.g[i] = ff_eos_g(&sim->eos, rho[i]);
-    FF_TRY(ff_assemble_velocity(sim, x, rho, dt, v, sim->vel.g, sim->vel.load, R,
-                                0, err));
-    ff_assemble_density(sim, dt, m->x, x, v, u, sim->rho, b);
+    /* the residual holds no dt (only the SPD matrix, not built here) */
+    FF_TRY(ff_assemble_velocity(sim, x, rho, s > 0 ? 1.0 / s : 0.0, v,
+                                sim->vel.g, sim->vel.load, R, 0, err));
+    ff_assemble_density(sim, s, m->x, x, v, u, sim->rho, b);
     ff_csc_mult(&sim->dens.D, rho, Rr);
     for (int i = 0; i < nn; i++) {
         F[3 * i] = R[2 * i];
@@ -119,8 +141,18 @@ int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
     return FF_OK;
 }
 
+double ff_coupled_mass(const ff_mesh *m, const double *x, const double *rho)
+{
+    double N = 0;
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        N += ff_geom_tri_area(m, x, t) * (rho[tn[0]] + rho[tn[1]] + rho[tn[2]]) / 3.0;
+    }
+    return N;
+}
+
 /* The kinematic row of edge node k (position i, neighbours ip, im):
- * G_k = w . N / |N^n|, w = x_i^{n+1} - x_i^n - dt v_i, N the chord normal
+ * G_k = w . N / |N^n|, w = s y_i - (v_i - W), N the chord normal
  * rot(x_ip - x_im) at the new positions, |N^n| its length at the old ones
  * (a fixed scale, so that the row is linear in w). */
 typedef struct {
@@ -129,22 +161,22 @@ typedef struct {
 } ff_kin;
 
 static void kinematic(const ff_mesh *m, const double *x_new, const double *z,
-                      double dt, int k, ff_kin *q)
+                      double s, int k, ff_kin *q)
 {
     int nb = m->nb;
     q->i = m->bnd[k];
     q->ip = m->bnd[(k + 1) % nb];
     q->im = m->bnd[(k + nb - 1) % nb];
-    const double *v = z + FF_ZB * q->i;
+    const double *v = z + FF_ZB * q->i, *W = z + FF_ZB * m->nn;
     q->N[0] = x_new[2 * q->ip + 1] - x_new[2 * q->im + 1];
     q->N[1] = -(x_new[2 * q->ip] - x_new[2 * q->im]);
     q->No = hypot(m->x[2 * q->ip] - m->x[2 * q->im], m->x[2 * q->ip + 1] - m->x[2 * q->im + 1]);
-    q->w[0] = x_new[2 * q->i] - m->x[2 * q->i] - dt * v[0];
-    q->w[1] = x_new[2 * q->i + 1] - m->x[2 * q->i + 1] - dt * v[1];
+    q->w[0] = s * v[3] - (v[0] - W[0]);
+    q->w[1] = s * v[4] - (v[1] - W[1]);
 }
 
 /* The motion rows of F (entries 5i+3, 5i+4 and the four global rows). */
-static void motion_rows(ff_sim *sim, double dt, const double *z,
+static void motion_rows(ff_sim *sim, double s, const double *z,
                         const double *x_new, double *F)
 {
     const ff_mesh *m = &sim->mesh, *r = &sim->ref;
@@ -163,7 +195,7 @@ static void motion_rows(ff_sim *sim, double dt, const double *z,
     }
     for (int k = 0; k < nb; k++) {
         ff_kin q;
-        kinematic(m, x_new, z, dt, k, &q);
+        kinematic(m, x_new, z, s, k, &q);
         F[FF_ZB * q.i + 3] = (q.w[0] * q.N[0] + q.w[1] * q.N[1]) / q.No;
         F[FF_ZB * q.i + 4] = -d[2 * k + 1] * z[FF_ZB * q.i + 3] + d[2 * k] * z[FF_ZB * q.i + 4];
     }
@@ -172,14 +204,14 @@ static void motion_rows(ff_sim *sim, double dt, const double *z,
     polygon_centroid(m, x_new, C);
     extent_nodes(m, x_new, &kmin, &kmax);
     double *Fg = F + FF_ZB * nn;
-    Fg[0] = C[0] - sim->coupled.c[0] - sig[0];
-    Fg[1] = C[1] - sim->coupled.c[1] - sig[1];
+    Fg[0] = C[0] - sim->coupled.c[0];
+    Fg[1] = C[1] - sim->coupled.c[1];
     Fg[2] = sig[2] - C[1];
     Fg[3] = sig[3] - ff_edge_extent(&sim->edge, x_new[2 * m->bnd[kmin] + 1],
                                     x_new[2 * m->bnd[kmax] + 1], sig[2]);
 }
 
-int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
+int ff_coupled_residual(ff_sim *sim, double s, const double *z, double *F,
                         ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
@@ -193,12 +225,13 @@ int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
             return ff_err_set(err, FF_ENUM, "density %g at node %d not "
                               "positive", rho[i], i);
     }
-    FF_TRY(ff_coupled_place(sim, dt, z, sim->x_new, sim->u, err));
-    FF_TRY(ff_coupled_fields(sim, dt, v, rho, sim->x_new, sim->u,
+    FF_TRY(ff_coupled_place(sim, s, z, sim->x_new, sim->u, err));
+    FF_TRY(ff_coupled_fields(sim, s, v, rho, sim->x_new, sim->u,
                              z + FF_ZB * nn + 2, F3, err));
     for (int i = 0; i < nn; i++)
         for (int c = 0; c < 3; c++) F[FF_ZB * i + c] = F3[3 * i + c];
-    motion_rows(sim, dt, z, sim->x_new, F);
+    if (s == 0) F[2] = ff_coupled_mass(m, sim->x_new, rho) - sim->coupled.mass0;
+    motion_rows(sim, s, z, sim->x_new, F);
     return FF_OK;
 }
 
@@ -211,7 +244,7 @@ static int pattern(ff_sim *sim, ff_err *err)
     const ff_coupled *co = &sim->coupled;
     int nn = m->nn, nb = m->nb, n = FF_ZB * nn + 4, G = FF_ZB * nn;
     long np = (long)m->nt * 9 * FF_ZB * FF_ZB + (long)co->ring_ptr[nn] * 9 +
-              40L * nb + 12L * nn + 16L * sim->cip.ne;
+              40L * nb + 15L * nn + 16L * sim->cip.ne;
     int *row = malloc(sizeof *row * (size_t)np), *col = malloc(sizeof *col * (size_t)np);
     if (!row || !col) {
         free(row); free(col);
@@ -261,7 +294,9 @@ static int pattern(ff_sim *sim, ff_err *err)
         PUT(G + 2, FF_ZB * i + 4);
         PUT(G + 3, FF_ZB * i + 4);              /* Ly row on y_k (extremes) */
     }
-    for (int i = 0; i < nn; i++)                /* field rows on sigma */
+    for (int j = 0; j < nn; j++)                /* the mass row (s = 0) */
+        for (int e = 2; e < FF_ZB; e++) PUT(2, FF_ZB * j + e);
+    for (int i = 0; i < nn; i++)                /* field rows on W */
         for (int c = 0; c < 2; c++)
             for (int e = 0; e < 3; e++) PUT(FF_ZB * i + e, G + c);
     PUT(G + 2, G + 1);
@@ -292,7 +327,7 @@ static void add(ff_csc *J, int r, int c, double v)
 
 /* columns of the positions, sigma, Yc and Ly in the field rows: one-sided
  * differences of the field residual F3 (3 nn) at the current iterate */
-static int field_columns(ff_sim *sim, double dt, const double *z,
+static int field_columns(ff_sim *sim, double s, const double *z,
                          const double *F3, ff_err *err)
 {
     const ff_mesh *m = &sim->mesh;
@@ -312,9 +347,9 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
                     double xj = sim->x_new[2 * j + c];
                     co->xp[2 * j + c] = xj + eps;
                     co->hx[j] = co->xp[2 * j + c] - xj;
-                    co->up[2 * j + c] += co->hx[j] / dt;
+                    co->up[2 * j + c] += s * co->hx[j];
                 }
-            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, co->xp,
+            FF_TRY(ff_coupled_fields(sim, s, sim->v_step, sim->rho_new, co->xp,
                                      co->up, YcLy, Fq, err));
             for (int j = 0; j < nn; j++) {
                 if (co->color[j] != col) continue;
@@ -339,7 +374,7 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
                     co->rho_p[j] = rj + 1e-7 * rj;
                     co->hx[j] = co->rho_p[j] - rj;
                 }
-            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, co->rho_p, sim->x_new,
+            FF_TRY(ff_coupled_fields(sim, s, sim->v_step, co->rho_p, sim->x_new,
                                      sim->u, YcLy, Fq, err));
             for (int j = 0; j < nn; j++) {
                 if (co->color[j] != col) continue;
@@ -357,7 +392,7 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
         for (int sgn = 0; sgn < 2; sgn++) {
             double p[2] = {YcLy[0], YcLy[1]};
             p[c] += sgn ? -h : h;
-            FF_TRY(ff_coupled_fields(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
+            FF_TRY(ff_coupled_fields(sim, s, sim->v_step, sim->rho_new, sim->x_new,
                                      sim->u, p, Fc[sgn], err));
         }
         for (int k = 0; k < nb; k++) {
@@ -365,14 +400,12 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
             for (int e = 0; e < 2; e++) {
                 double dF = (Fc[0][3 * i + e] - Fc[1][3 * i + e]) / (2 * h);
                 set(J, FF_ZB * i + e, G + 2 + c, dF);
-                /* a translation along y with Yc held is Yc moved back */
-                if (c == 0) set(J, FF_ZB * i + e, G + 1, -dF);
             }
         }
     }
-    /* sigma in the density rows: the translation is a uniform mesh
-     * velocity sigma/dt (geometry is translation invariant), so
-     * d R_rho,a / d sigma_c = int_{x_f} rho d_c phi_a, x_f the flux mesh
+    /* W in the density rows: a uniform mesh velocity (the positions do
+     * not move with it in the comoving frame), so
+     * d R_rho,a / d W_c = int_{x_f} rho d_c phi_a, x_f the flux mesh
      * (ff_flux_point) */
     const double *x_old = m->x;
     for (int t = 0; t < m->nt; t++) {
@@ -391,7 +424,7 @@ static int field_columns(ff_sim *sim, double dt, const double *z,
 }
 
 /* the motion rows, exactly */
-static void motion_jacobian(ff_sim *sim, double dt, const double *z,
+static void motion_jacobian(ff_sim *sim, double s, const double *z,
                             const double *x_new)
 {
     const ff_mesh *m = &sim->mesh, *r = &sim->ref;
@@ -411,11 +444,11 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
     }
     for (int k = 0; k < nb; k++) {
         ff_kin q;
-        kinematic(m, x_new, z, dt, k, &q);
+        kinematic(m, x_new, z, s, k, &q);
         int i = q.i, row = FF_ZB * i + 3;
         for (int c = 0; c < 2; c++) {
-            add(J, row, FF_ZB * i + c, -dt * q.N[c] / q.No);
-            add(J, row, FF_ZB * i + 3 + c, q.N[c] / q.No);
+            add(J, row, FF_ZB * i + c, -q.N[c] / q.No);
+            add(J, row, FF_ZB * i + 3 + c, s * q.N[c] / q.No);
             add(J, row, G + c, q.N[c] / q.No);
         }
         /* N = rot(x_{k+1} - x_{k-1}), rot(a) = (a_y, -a_x) */
@@ -445,7 +478,6 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
             add(J, G + 2, FF_ZB * i + 3 + c, -dCy);
         }
     }
-    add(J, G + 2, G + 1, -1.0); /* C_y moves with sigma_y */
     add(J, G + 2, G + 2, 1.0);
     /* Ly row: Ly - (y_max - y_min), or (symmetric) Ly - 2 (y_max - Yc) or
      * Ly - 2 (Yc - y_min), whichever side is farther */
@@ -456,23 +488,45 @@ static void motion_jacobian(ff_sim *sim, double dt, const double *z,
         add(J, G + 3, FF_ZB * m->bnd[kmax] + 4, -1.0);
         add(J, G + 3, FF_ZB * m->bnd[kmin] + 4, 1.0);
     } else {
-        /* the extreme node's y moves with its y_k and with sigma_y */
+        /* the extreme node's y moves with its y_k */
         double sgn = yhi - z[G + 2] > z[G + 2] - ylo ? -1.0 : 1.0;
         int k = sgn < 0 ? kmax : kmin;
         add(J, G + 3, FF_ZB * m->bnd[k] + 4, 2.0 * sgn);
-        add(J, G + 3, G + 1, 2.0 * sgn);
         add(J, G + 3, G + 2, -2.0 * sgn);
     }
     add(J, G + 3, G + 3, 1.0);
 }
 
-int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err)
+/* s = 0: node 0's density row replaced by the mass row's exact
+ * derivatives (its other entries, set by the assembly, zeroed first) */
+static void mass_row(ff_sim *sim)
 {
-    FF_TRY(ff_assemble_coupled(sim, dt, sim->v_step, sim->rho_new, sim->x_new,
+    const ff_mesh *m = &sim->mesh;
+    ff_csc *J = &sim->coupled.J;
+    const double *x = sim->x_new, *rho = sim->rho_new;
+    for (int j = 0; j < J->n; j++) set(J, 2, j, 0.0);
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        double A = ff_geom_tri_area(m, x, t);
+        double rb = (rho[tn[0]] + rho[tn[1]] + rho[tn[2]]) / 3.0;
+        for (int a = 0; a < 3; a++) {
+            /* 2A = (x_b - x_a) x (x_c - x_a): d(2A)/dx_a = (y_b - y_c, x_c - x_b) */
+            const double *xb = x + 2 * tn[(a + 1) % 3], *xc = x + 2 * tn[(a + 2) % 3];
+            add(J, 2, FF_ZB * tn[a] + 2, A / 3.0);
+            add(J, 2, FF_ZB * tn[a] + 3, 0.5 * (xb[1] - xc[1]) * rb);
+            add(J, 2, FF_ZB * tn[a] + 4, 0.5 * (xc[0] - xb[0]) * rb);
+        }
+    }
+}
+
+int ff_coupled_jacobian(ff_sim *sim, double s, const double *z, ff_err *err)
+{
+    FF_TRY(ff_assemble_coupled(sim, s, sim->v_step, sim->rho_new, sim->x_new,
                                sim->u, err));
     /* the field residual at z (ff_coupled_residual left it in sim->coupled.Fp) */
-    FF_TRY(field_columns(sim, dt, z, sim->coupled.Fp, err));
-    motion_jacobian(sim, dt, z, sim->x_new);
+    FF_TRY(field_columns(sim, s, z, sim->coupled.Fp, err));
+    motion_jacobian(sim, s, z, sim->x_new);
+    if (s == 0) mass_row(sim);
     return FF_OK;
 }
 

@@ -3,7 +3,7 @@
  * functions, which need the whole simulation, in ff_parts.h): the edge
  * nodes' rays and the colouring of the nodes for the position columns
  * (built once per mesh), the Jacobian J of the step's equations in
- * z = (v, rho, y per node; sigma, Yc, Ly) with its LU factorisation, and
+ * z = (v, rho, y per node; W, Yc, Ly) with its LU factorisation, and
  * the scratch of the residual and of the Jacobian's difference columns. */
 #ifndef FF_COUPLED_H
 #define FF_COUPLED_H
@@ -34,6 +34,8 @@ typedef struct {
     double *hx;              /* nn: difference steps as represented        */
     double *rho_p;           /* nn: perturbed density (Jacobian)           */
     double *R_rho;           /* nn: density residual                       */
+    double mass0;            /* s = 0: the mass of the mass row (node 0's
+                                density row replaced, ff_coupled.c)        */
 } ff_coupled;
 
 void ff_coupled_free(ff_coupled *co);

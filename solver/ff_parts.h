@@ -25,23 +25,29 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
                          const double *load_new, double *R, int with_matrix,
                          ff_err *err);
 
-/* The coupled step (ff_coupled.c; layout of z and the rows there):
- * residual F (FF_ZB nn + 4) at z, leaving x_new, u, the field rows (in
- * sim->coupled.Fp), the nodal pressure and the edge load of z in sim->vel. */
-int ff_coupled_residual(ff_sim *sim, double dt, const double *z, double *F,
+/* The coupled step (ff_coupled.c; layout of z and the rows there), its
+ * rows scaled so that they are affine in s = 1/dt: s = 1/dt is the
+ * backward-Euler step of length dt, s = 0 the steady equations in the
+ * cluster's frame (the mass row replacing node 0's density row, mass
+ * sim->coupled.mass0).  Residual F (FF_ZB nn + 4) at z, leaving x_new, u,
+ * the field rows (in sim->coupled.Fp), the nodal pressure and the edge
+ * load of z in sim->vel. */
+int ff_coupled_residual(ff_sim *sim, double s, const double *z, double *F,
                         ff_err *err);
 /* The whole Jacobian at the z of the last ff_coupled_residual into
  * sim->coupled.J. */
-int ff_coupled_jacobian(ff_sim *sim, double dt, const double *z, ff_err *err);
-/* Positions x_new = x + sigma + y and mesh velocity u of z; FF_ENUM if a
- * triangle inverts. */
-int ff_coupled_place(ff_sim *sim, double dt, const double *z, double *x_new,
+int ff_coupled_jacobian(ff_sim *sim, double s, const double *z, ff_err *err);
+/* Positions in the comoving frame X = x + y and mesh velocity
+ * u = W + s y of z; FF_ENUM if a triangle inverts. */
+int ff_coupled_place(ff_sim *sim, double s, const double *z, double *x_new,
                      double *u, ff_err *err);
 /* Momentum and density rows (3 nn, interleaved) at v, rho on positions x
  * with mesh velocity u and activity profile centre and extent YcLy. */
-int ff_coupled_fields(ff_sim *sim, double dt, const double *v,
+int ff_coupled_fields(ff_sim *sim, double s, const double *v,
                       const double *rho, const double *x, const double *u,
                       const double YcLy[2], double *F, ff_err *err);
+/* Mass sum_T int_T rho dA on positions x (P1 rho: |T| times the mean). */
+double ff_coupled_mass(const ff_mesh *m, const double *x, const double *rho);
 /* The coupled step's workspace sim->coupled (once per mesh): rays, rings
  * and colours on the reference mesh, and for time.solver = coupled the
  * pattern of J and its LU set-up (ff_coupled_free in ff_coupled.h). */
@@ -49,7 +55,7 @@ int ff_coupled_init(ff_sim *sim, ff_err *err);
 
 /* Fixed-geometry part of the coupled Jacobian into sim->coupled.J
  * (ff_assemble.c). */
-int ff_assemble_coupled(ff_sim *sim, double dt, const double *v,
+int ff_assemble_coupled(ff_sim *sim, double s, const double *v,
                         const double *rho, const double *x_new,
                         const double *u, ff_err *err);
 
@@ -60,9 +66,10 @@ void ff_edge_load(const ff_sim *sim, const double *x, double *load);
 void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
                      double *load);
 
-/* Density matrix M(x_new) - dt C(x_flux, v - u) (x_flux: ff_flux_point)
- * into sim->dens.D and right-hand side M(x_old) rho_old into b. */
-void ff_assemble_density(ff_sim *sim, double dt, const double *x_old,
+/* Density matrix s M(x_new) - C(x_flux, v - u) (+ CIP; x_flux:
+ * ff_flux_point) into sim->dens.D and right-hand side s M(x_old) rho_old
+ * into b: the step's rows divided by dt, s = 1/dt (s = 0: steady). */
+void ff_assemble_density(ff_sim *sim, double s, const double *x_old,
                          const double *x_new, const double *v, const double *u,
                          const double *rho_old, double *b);
 

@@ -40,6 +40,7 @@ static const char *const mode_names[] = {"transient", "steady", NULL};
 static const char *const solver_names[] = {"coupled", "spd", NULL};
 static const char *const control_names[] = {"fixed", "ser", NULL};
 static const char *const flux_names[] = {"new", "mid", NULL};
+static const char *const steady_method_names[] = {"pseudo", "newton", "auto", NULL};
 
 #define OFF(f) offsetof(ff_scene, f)
 #define INF HUGE_VAL
@@ -180,6 +181,19 @@ static const key_def keys[] = {
      0, flux_names, "mesh of the density flux in a pseudo-time step: new "
      "(x^{n+1}: the steps contract at any dt) or mid (x^{n+1/2}, as in "
      "physical time); the steady state is the same"},
+    {"steady", "method", FF_KEY_CHOICE, OFF(st_method), 0, FF_STEADY_PSEUDO, 0,
+     0, 0, 0, steady_method_names, "steady solver: pseudo (pseudo-time "
+     "steps, the dt0 ramp), newton (Newton on the steady travelling-wave "
+     "equations in the cluster's frame, the dt -> infinity limit of the "
+     "coupled step, exact Jacobian, from whatever state the run starts in; "
+     "no fallback) or auto (Newton from a warm start: a sweep's "
+     "continuation point or time.init = FILE; pseudo-time for cold starts "
+     "and from the same start when Newton fails).  Newton stops on the "
+     "tol_rho, tol_shape, tol_V tests applied to the steady residual and to "
+     "its last correction (over rate_time); time.solver = coupled only"},
+    {"steady", "newton_max", FF_KEY_INT, OFF(st_newton_max), 0, 25, 1, 1000, 0,
+     0, NULL, "Newton iterations allowed per steady state (steady.method "
+     "newton or auto)"},
     {"steady", "tol_rho", FF_KEY_REAL, OFF(st_tol_rho), 0, 1e-8, 0, INF, 1, 0,
      NULL, "max |d rho/dt| / mean rho at convergence"},
     {"steady", "tol_shape", FF_KEY_REAL, OFF(st_tol_shape), 0, 1e-8, 0, INF, 1,

@@ -28,6 +28,10 @@ typedef enum { FF_SOLVER_COUPLED, FF_SOLVER_SPD } ff_solver_kind;
 typedef enum { FF_CONTROL_FIXED, FF_CONTROL_SER } ff_control_kind;
 /* mesh of the density flux in the steady driver's steps (ff_steady.c) */
 typedef enum { FF_FLUX_NEW, FF_FLUX_MID } ff_flux_kind;
+/* steady solver (ff_steady.c): pseudo-time, Newton on the steady
+ * equations, or auto (Newton from a warm start, pseudo-time otherwise and
+ * as its fallback) */
+typedef enum { FF_STEADY_PSEUDO, FF_STEADY_NEWTON, FF_STEADY_AUTO } ff_steady_kind;
 
 typedef struct {
     /* [model] -- dimensionless: R0 = k = mu = rho0 = 1 */
@@ -78,6 +82,8 @@ typedef struct {
     double st_dt0, st_dt0_continue, st_dt_max, st_dt_min, st_growth, st_shrink;
     ff_control_kind st_control;
     ff_flux_kind st_flux;
+    ff_steady_kind st_method;
+    int st_newton_max;  /* Newton iterations allowed (steady.newton_max)   */
     double st_tol_rho, st_tol_shape, st_tol_V, st_V_floor, st_rate_time;
     int st_steps_max;
     /* [output] */

@@ -2,9 +2,12 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ff_clock.h"
+#include "ff_geom.h"
+#include "ff_parts.h"
 
 /* Relative residuals of the state after a step: density change per unit
  * time over mean density, normal edge speed in the cluster frame over the
@@ -125,6 +128,305 @@ static int run_steps(ff_sim *sim, const ff_steady_opts *o,
     return FF_OK;
 }
 
+/* ---- Newton on the steady equations (ff_steady.h) ------------------- */
+
+#define NEWTON_CONTRACT 0.5 /* chord: refresh J when a correction shrinks
+                               by less than this                          */
+#define NEWTON_HALVINGS 10
+
+/* The state Newton starts from, restored when it fails. */
+typedef struct {
+    double *x, *v, *rho, *rho_old, Vf, c[2];
+    ff_diag diag;
+} saved_state;
+
+static int save_state(const ff_sim *sim, saved_state *st, ff_err *err)
+{
+    size_t nn = (size_t)sim->mesh.nn;
+    st->x = malloc(sizeof(double) * 2 * nn);
+    st->v = malloc(sizeof(double) * 2 * nn);
+    st->rho = malloc(sizeof(double) * nn);
+    st->rho_old = malloc(sizeof(double) * nn);
+    if (!st->x || !st->v || !st->rho || !st->rho_old)
+        return ff_err_set(err, FF_ENOMEM, "steady newton: out of memory");
+    memcpy(st->x, sim->mesh.x, sizeof(double) * 2 * nn);
+    memcpy(st->v, sim->v, sizeof(double) * 2 * nn);
+    memcpy(st->rho, sim->rho, sizeof(double) * nn);
+    memcpy(st->rho_old, sim->rho_old, sizeof(double) * nn);
+    st->Vf = sim->Vf;
+    st->c[0] = sim->coupled.c[0];
+    st->c[1] = sim->coupled.c[1];
+    st->diag = sim->diag;
+    return FF_OK;
+}
+
+static void restore_state(ff_sim *sim, const saved_state *st)
+{
+    size_t nn = (size_t)sim->mesh.nn;
+    memcpy(sim->mesh.x, st->x, sizeof(double) * 2 * nn);
+    memcpy(sim->v, st->v, sizeof(double) * 2 * nn);
+    memcpy(sim->rho, st->rho, sizeof(double) * nn);
+    memcpy(sim->rho_old, st->rho_old, sizeof(double) * nn);
+    sim->Vf = st->Vf;
+    sim->coupled.c[0] = st->c[0];
+    sim->coupled.c[1] = st->c[1];
+    sim->diag = st->diag;
+}
+
+static void free_state(saved_state *st)
+{
+    free(st->x); free(st->v); free(st->rho); free(st->rho_old);
+}
+
+/* z of the current state: v, rho, y = 0, the frame velocity W, Yc, Ly */
+static void state_z(const ff_sim *sim, const double W[2], double *z)
+{
+    const ff_mesh *m = &sim->mesh;
+    int nn = m->nn, G = FF_ZB * nn;
+    double ctr[2], ymin, ymax;
+    for (int i = 0; i < nn; i++) {
+        z[FF_ZB * i] = sim->v[2 * i];
+        z[FF_ZB * i + 1] = sim->v[2 * i + 1];
+        z[FF_ZB * i + 2] = sim->rho[i];
+        z[FF_ZB * i + 3] = z[FF_ZB * i + 4] = 0.0;
+    }
+    ff_geom_area(m, m->x, ctr);
+    ff_geom_extent_y(m, m->x, &ymin, &ymax);
+    z[G] = W[0];
+    z[G + 1] = W[1];
+    z[G + 2] = ctr[1];
+    z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
+}
+
+/* the iterate zt (whose positions ff_coupled_place gives) taken as the
+ * state; W its frame velocity */
+static int commit(ff_sim *sim, const double *zt, double W[2], ff_err *err)
+{
+    ff_mesh *m = &sim->mesh;
+    int nn = m->nn, G = FF_ZB * nn;
+    FF_TRY(ff_coupled_place(sim, 0.0, zt, sim->x_new, sim->u, err));
+    memcpy(m->x, sim->x_new, sizeof(double) * 2 * (size_t)nn);
+    for (int i = 0; i < nn; i++) {
+        sim->v[2 * i] = zt[FF_ZB * i];
+        sim->v[2 * i + 1] = zt[FF_ZB * i + 1];
+        sim->rho[i] = zt[FF_ZB * i + 2];
+    }
+    W[0] = zt[G];
+    W[1] = zt[G + 1];
+    sim->Vf = W[1];
+    return FF_OK;
+}
+
+/* the scales of the corrections and residuals at the current state */
+typedef struct {
+    double vmax, rmean, radius, Vs, rate;
+    double *ml; /* nn: lumped mass of the nodes */
+} nscale;
+
+static void scales(const ff_sim *sim, const double W[2], nscale *sc)
+{
+    const ff_mesh *m = &sim->mesh;
+    const ff_scene *s = sim->scene;
+    double ctr[2], area = ff_geom_area(m, m->x, ctr);
+    sc->vmax = s->v_floor;
+    for (int i = 0; i < 2 * m->nn; i++) sc->vmax = fmax(sc->vmax, fabs(sim->v[i]));
+    sc->rmean = sim->coupled.mass0 / area;
+    sc->radius = sqrt(area / M_PI);
+    sc->Vs = fmax(hypot(W[0], W[1]), s->st_V_floor);
+    sc->rate = s->st_rate_time;
+    memset(sc->ml, 0, sizeof(double) * (size_t)m->nn);
+    for (int t = 0; t < m->nt; t++) {
+        double A = ff_geom_tri_area(m, m->x, t) / 3.0;
+        for (int a = 0; a < 3; a++) sc->ml[m->tri[3 * t + a]] += A;
+    }
+}
+
+/* a correction's size, every unknown over its scale (max norm) */
+static double size_of(const ff_sim *sim, const nscale *sc, const double *dz)
+{
+    int nn = sim->mesh.nn, G = FF_ZB * nn;
+    double e = 0;
+    for (int i = 0; i < nn; i++) {
+        const double *d = dz + FF_ZB * i;
+        e = fmax(e, fmax(fabs(d[0]), fabs(d[1])) / sc->vmax);
+        e = fmax(e, fabs(d[2]) / sc->rmean);
+        e = fmax(e, fmax(fabs(d[3]), fabs(d[4])) / sc->radius);
+    }
+    e = fmax(e, fmax(fabs(dz[G]), fabs(dz[G + 1])) / sc->Vs);
+    return fmax(e, fmax(fabs(dz[G + 2]), fabs(dz[G + 3])) / sc->radius);
+}
+
+/* the relative steady residuals r[3] (tol_rho, tol_shape, tol_V) from the
+ * residual F at the current state (field rows in sim->coupled.Fp) and the
+ * correction dz solved from it */
+static void newton_residuals(const ff_sim *sim, const nscale *sc,
+                             const double *F, const double *dz, double r[3])
+{
+    const ff_mesh *m = &sim->mesh;
+    int nn = m->nn, G = FF_ZB * nn;
+    const double *F3 = sim->coupled.Fp;
+    double rr = 0, rs = 0, drho = 0, dv = 0, dy = 0;
+    for (int i = 0; i < nn; i++) {
+        rr = fmax(rr, fabs(F3[3 * i + 2]) / (sc->ml[i] * sc->rmean));
+        drho = fmax(drho, fabs(dz[FF_ZB * i + 2]));
+        dv = fmax(dv, fmax(fabs(dz[FF_ZB * i]), fabs(dz[FF_ZB * i + 1])));
+    }
+    for (int k = 0; k < m->nb; k++) {
+        int i = m->bnd[k];
+        rs = fmax(rs, fabs(F[FF_ZB * i + 3])); /* y = 0: (v - W) . n */
+        dy = fmax(dy, hypot(dz[FF_ZB * i + 3], dz[FF_ZB * i + 4]));
+    }
+    r[0] = fmax(rr, drho / sc->rmean / sc->rate);
+    r[1] = fmax(rs, dy / sc->rate) / sc->radius;
+    r[2] = fmax(fabs(dz[G + 1]) / sc->Vs, dv / sc->vmax) / sc->rate;
+}
+
+/* residual and (refresh) Jacobian with its factorisation at z */
+static int newton_matrix(ff_sim *sim, const double *z, double *F, ff_err *err)
+{
+    FF_TRY(ff_coupled_residual(sim, 0.0, z, F, err));
+    FF_TRY(ff_coupled_jacobian(sim, 0.0, z, err));
+    return ff_lu_factor(&sim->coupled.lu, &sim->coupled.J, err);
+}
+
+/* Newton from the current state; FF_ENUM (err set) when it fails, the
+ * state then being whatever the last iterate left (the caller restores). */
+static int newton_iterate(ff_sim *sim, ff_steady_report *rep, ff_err *err)
+{
+    const ff_scene *s = sim->scene;
+    const ff_mesh *m = &sim->mesh;
+    int nn = m->nn;
+    size_t nz = (size_t)FF_ZB * nn + 4;
+    double *z = sim->it.z, *dz = sim->it.dz, *F = sim->it.F, *zt = sim->it.gz;
+    double *Ft = malloc(sizeof(double) * nz), *dzt = malloc(sizeof(double) * nz);
+    nscale sc;
+    sc.ml = malloc(sizeof(double) * (size_t)nn);
+    int rc = FF_OK;
+    if (!Ft || !dzt || !sc.ml) {
+        rc = ff_err_set(err, FF_ENOMEM, "steady newton: out of memory");
+        goto done;
+    }
+    double W[2] = {0.0, sim->Vf};
+    sim->coupled.mass0 = ff_coupled_mass(m, m->x, sim->rho);
+    state_z(sim, W, z);
+    if ((rc = newton_matrix(sim, z, F, err))) goto done;
+    int fresh = 1;
+    if ((rc = ff_lu_solve(&sim->coupled.lu, &sim->coupled.J, F, dz, err))) goto done;
+    for (int it = 1;; it++) {
+        scales(sim, W, &sc);
+        double r[3], e = size_of(sim, &sc, dz);
+        newton_residuals(sim, &sc, F, dz, r);
+        rep->res_rho = r[0];
+        rep->res_shape = r[1];
+        rep->res_V = r[2];
+        if (sim->verbose)
+            fprintf(stderr, "steady newton: it %2d |dz| %.2e V %.9e res_rho %.2e "
+                    "res_shape %.2e res_V %.2e%s\n", it, e, W[1], r[0], r[1], r[2],
+                    fresh ? " (new matrix)" : "");
+        if (!isfinite(e)) {
+            rc = ff_err_set(err, FF_ENUM, "correction not finite at iteration %d", it);
+            goto done;
+        }
+        if (r[0] <= s->st_tol_rho && r[1] <= s->st_tol_shape && r[2] <= s->st_tol_V) {
+            /* the last correction, below tolerance, taken */
+            for (size_t i = 0; i < nz; i++) zt[i] = z[i] - dz[i];
+            rc = commit(sim, zt, W, err);
+            rep->newton_iters = it;
+            goto done;
+        }
+        if (it > s->st_newton_max) {
+            rc = ff_err_set(err, FF_ENUM, "no convergence in steady.newton_max = "
+                            "%d iterations (residuals rho %.2e shape %.2e V %.2e)",
+                            s->st_newton_max, r[0], r[1], r[2]);
+            goto done;
+        }
+        /* damped step: the simplified correction at the trial point must
+         * shrink (natural monotonicity); with a stale matrix a failure
+         * refreshes it first */
+        double lambda = 1.0, theta = 0;
+        for (int half = 0;;) {
+            for (size_t i = 0; i < nz; i++) zt[i] = z[i] - lambda * dz[i];
+            ff_err e2 = {0, ""};
+            int r2 = ff_coupled_residual(sim, 0.0, zt, Ft, &e2);
+            if (r2 == FF_OK)
+                r2 = ff_lu_solve(&sim->coupled.lu, &sim->coupled.J, Ft, dzt, &e2);
+            if (r2 && r2 != FF_ENUM) { *err = e2; rc = r2; goto done; }
+            theta = r2 ? HUGE_VAL : size_of(sim, &sc, dzt) / e;
+            if (theta < 1.0 - lambda / 4) break;
+            if (!fresh) {
+                if ((rc = newton_matrix(sim, z, F, err))) goto done;
+                if ((rc = ff_lu_solve(&sim->coupled.lu, &sim->coupled.J, F, dz, err))) goto done;
+                fresh = 1;
+                e = size_of(sim, &sc, dz);
+                lambda = 1.0;
+                continue;
+            }
+            if (++half > NEWTON_HALVINGS) {
+                rc = ff_err_set(err, FF_ENUM, "damping failed at iteration %d "
+                                "(%s)", it, r2 ? e2.msg : "no decrease of the "
+                                "correction");
+                goto done;
+            }
+            lambda *= 0.5;
+            sim->diag.backtracks++;
+            if (sim->verbose)
+                fprintf(stderr, "steady newton: damping %g (theta %.2f)\n", lambda, theta);
+        }
+        if ((rc = commit(sim, zt, W, err))) goto done;
+        state_z(sim, W, z);
+        if ((rc = ff_coupled_residual(sim, 0.0, z, F, err))) goto done;
+        fresh = 0;
+        if (theta > NEWTON_CONTRACT) {  /* the chord contracts poorly */
+            if ((rc = ff_coupled_jacobian(sim, 0.0, z, err))) goto done;
+            if ((rc = ff_lu_factor(&sim->coupled.lu, &sim->coupled.J, err))) goto done;
+            fresh = 1;
+        }
+        if ((rc = ff_lu_solve(&sim->coupled.lu, &sim->coupled.J, F, dz, err))) goto done;
+        rep->newton_iters = it;
+    }
+done:
+    free(Ft); free(dzt); free(sc.ml);
+    return rc;
+}
+
+/* Newton from the current state into rep; FF_OK with rep->converged = 0
+ * (the start restored, rep->newton_reason) when it fails numerically. */
+static int run_newton(ff_sim *sim, ff_steady_report *rep, ff_err *err)
+{
+    double t0 = ff_clock_now();
+    long f0 = ff_sim_factorizations(sim);
+    if (sim->scene->solver != FF_SOLVER_COUPLED)
+        return ff_err_set(err, FF_EINPUT, "steady.method = newton needs "
+                          "time.solver = coupled");
+    saved_state st;
+    memset(&st, 0, sizeof st);
+    int rc = save_state(sim, &st, err);
+    if (!rc) {
+        ff_err e = {0, ""};
+        rc = newton_iterate(sim, rep, &e);
+        if (rc == FF_ENUM) {
+            snprintf(rep->newton_reason, sizeof rep->newton_reason, "%s", e.msg);
+            restore_state(sim, &st);
+            rc = FF_OK;
+        } else if (rc) {
+            *err = e;
+        } else {
+            rep->converged = 1;
+            rep->newton = 1;
+            memcpy(sim->rho_old, sim->rho, sizeof(double) * (size_t)sim->mesh.nn);
+            ff_sim_recentre(sim);
+            ff_diag_compute(sim, sim->rho, 0.0);
+            sim->Vf = sim->diag.V;
+        }
+    }
+    free_state(&st);
+    rep->steps += rep->newton_iters;
+    rep->iters += rep->newton_iters;
+    rep->factorizations += ff_sim_factorizations(sim) - f0;
+    rep->wall += ff_clock_now() - t0;
+    return rc;
+}
+
 /* The steps take the density flux on the new mesh (steady.flux_mesh =
  * new): at a steady state the old and new meshes differ by a translation,
  * so the steady equations are those of the mid-step flux; away from it the
@@ -134,9 +436,36 @@ static int run_steps(ff_sim *sim, const ff_steady_opts *o,
 int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
                   ff_err *err)
 {
+    const ff_scene *s = sim->scene;
     double theta_phys = sim->flux_theta;
-    sim->flux_theta = sim->scene->st_flux == FF_FLUX_NEW ? 1.0 : 0.5;
-    int rc = run_steps(sim, o, rep, err);
+    sim->flux_theta = s->st_flux == FF_FLUX_NEW ? 1.0 : 0.5;
+    int newton = s->st_method == FF_STEADY_NEWTON ||
+                 (s->st_method == FF_STEADY_AUTO && o && o->warm);
+    int rc = FF_OK;
+    ff_steady_report nr;
+    memset(&nr, 0, sizeof nr);
+    if (newton) {
+        rc = run_newton(sim, &nr, err);
+        if (rc || nr.converged || s->st_method == FF_STEADY_NEWTON) {
+            if (!rc && !nr.converged)
+                snprintf(nr.reason, sizeof nr.reason, "newton: %s", nr.newton_reason);
+            *rep = nr;
+            sim->flux_theta = theta_phys;
+            return rc;
+        }
+        if (sim->verbose)
+            fprintf(stderr, "steady: newton failed (%s); pseudo-time from the "
+                    "same start\n", nr.newton_reason);
+    }
+    rc = run_steps(sim, o, rep, err);
+    if (newton) { /* the failed Newton's work counted with the fallback's */
+        rep->newton_failed = 1;
+        snprintf(rep->newton_reason, sizeof rep->newton_reason, "%s", nr.newton_reason);
+        rep->newton_iters = nr.newton_iters;
+        rep->iters += nr.iters;
+        rep->factorizations += nr.factorizations;
+        rep->wall += nr.wall;
+    }
     sim->flux_theta = theta_phys;
     return rc;
 }

@@ -1,4 +1,5 @@
-/* ff_steady: steady translating states by pseudo-transient continuation.
+/* ff_steady: steady translating states by pseudo-transient continuation,
+ * or by Newton on the steady equations (steady.method).
  *
  * Backward-Euler steps (ff_step.c) in the frame that follows the cluster,
  * dt growing by a factor while steps converge and shrinking on a rejected
@@ -7,7 +8,32 @@
  * new state, whatever dt, so the stopping test measures distance from the
  * steady equations, not the step size.  steady.control chooses how dt
  * grows after an accepted step (fixed factor, or by the residual's fall,
- * ff_steady.c). */
+ * ff_steady.c).
+ *
+ * Newton (steady.method = newton, or auto from a warm start): the steady
+ * travelling-wave equations are the coupled step's rows (ff_coupled.c) at
+ * s = 1/dt = 0, in the cluster's frame:
+ *   momentum      R_v(v, rho, X; Yc, Ly) = 0                (2 per node)
+ *   density       -C(X, v - W) rho + CIP rho = 0, node 0's row replaced by
+ *                 the mass condition sum_T int_T rho dA(X) = N, N the mass
+ *                 of the starting state                     (1 per node)
+ *   edge node k   (v_k - W) . N_k(X) = 0, on its ray; interior: L y = 0
+ *   phase         C(X) = c (area centroid fixed), Yc = C_y(X),
+ *                 Ly = L_y(X, Yc)
+ * unknowns v, rho, y (X = x + y) per node and the frame velocity W, Yc,
+ * Ly.  Each correction is taken into the state (the mesh moved to X, the
+ * CIP weights and |N^n| from it), so the lagged quantities of the step
+ * rows are those of the converged state at convergence.  The iteration is
+ * a chord method with the exact Jacobian: refreshed (and refactorised)
+ * when the simplified correction at the new iterate shrinks by less than
+ * NEWTON_CONTRACT, or when a full correction does not decrease it, before
+ * damping; damped by halving (natural monotonicity test, Deuflhard) when
+ * the correction grows at a fresh Jacobian or the mesh inverts.
+ * Converged when max |d rho/dt| / mean rho (the density rows over their
+ * lumped mass), the normal edge speed in the frame over the radius, and
+ * the last correction (|d rho| / mean rho, |d W_y| / |W| and
+ * max |dv| / max |v|, each over steady.rate_time) meet tol_rho, tol_shape,
+ * tol_V. */
 #ifndef FF_STEADY_H
 #define FF_STEADY_H
 
@@ -25,6 +51,14 @@ typedef struct {
     double dt_last;
     int fell_back;     /* the first step (opts dt0 above steady.dt0) was
                           rejected and the solve went on with the ramp     */
+    int newton;        /* the path that produced the state: 1 Newton on the
+                          steady equations, 0 pseudo-time steps            */
+    int newton_failed; /* Newton was tried, failed (its reason in
+                          newton_reason) and pseudo-time went on from the
+                          same start; its iterations and factorisations
+                          are in the counts                                */
+    long newton_iters; /* Newton iterations (in iters too)                 */
+    char newton_reason[200];
 } ff_steady_report;
 
 /* Continue sim to a steady state with the scene's [steady] settings.
@@ -47,6 +81,9 @@ typedef struct {
                             steady.dt0 and rejected, the next is dt0       */
     ff_steady_hook hook; /* NULL: none                                     */
     void *ctx;
+    int warm;            /* the start is a steady state of a neighbouring
+                            point or a saved state: steady.method = auto
+                            takes Newton                                   */
 } ff_steady_opts;
 
 /* ff_steady_solve with options (NULL: the defaults). */

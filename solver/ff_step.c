@@ -30,7 +30,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
     const ff_mesh *m = &sim->mesh;
     double t0 = ff_clock_now();
     if (z) {
-        FF_TRY(ff_coupled_place(sim, dt, z, sim->x_new, sim->u, err));
+        FF_TRY(ff_coupled_place(sim, 1.0 / dt, z, sim->x_new, sim->u, err));
     } else {
         FF_TRY(ff_motion_velocity(sim, dt, v, sim->u, err));
         for (int i = 0; i < 2 * m->nn; i++) sim->x_new[i] = m->x[i] + dt * sim->u[i];
@@ -40,7 +40,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
                                   "mesh motion", t);
     }
     double t1 = ff_clock_now();
-    ff_assemble_density(sim, dt, m->x, sim->x_new, v, sim->u, sim->rho,
+    ff_assemble_density(sim, 1.0 / dt, m->x, sim->x_new, v, sim->u, sim->rho,
                         sim->dens.b);
     FF_TRY(ff_density_solve(&sim->dens, sim->rho_new, err));
     for (int i = 0; i < m->nn; i++)
@@ -54,7 +54,7 @@ static int advance_state(ff_sim *sim, double dt, const double *v,
 }
 
 /* Coupled iteration on z (ff_coupled.c: velocity, density and displacement
- * per node; translation sigma, Yc, Ly), converged iterate left in
+ * per node; frame velocity W, Yc, Ly; s = 1/dt), converged iterate left in
  * sim->it.gz: Newton with the matrix refreshed on the first iteration,
  * every time.refactor iterations and when the chord stalls,
  * Anderson-accelerated; ends with the exact density solve for the
@@ -96,9 +96,10 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         z[FF_ZB * i + 3] = z[FF_ZB * i + 4] = 0.0;
     }
     ff_geom_area(m, m->x, ctr);
+    const double sinv = 1.0 / dt;
     z[G] = 0.0;
-    z[G + 1] = dt * sim->Vf; /* translation guess: the last V */
-    z[G + 2] = ctr[1] + z[G + 1];
+    z[G + 1] = sim->Vf; /* frame velocity guess: the last V */
+    z[G + 2] = ctr[1];  /* comoving: the centroid does not translate */
     ff_geom_extent_y(m, m->x, &ymin, &ymax);
     z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
     double *z_ok = sim->it.z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
@@ -108,13 +109,13 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
         /* an iterate that inverts the mesh or empties a node is pulled back
          * towards the last admissible one (halving), history forgotten */
         double t0 = ff_clock_now();
-        int rc = ff_coupled_residual(sim, dt, z, F, err);
+        int rc = ff_coupled_residual(sim, sinv, z, F, err);
         for (int half = 0; rc == FF_ENUM && it > 1 && half < BACKTRACK_MAX; half++) {
             for (size_t i = 0; i < nz; i++) z[i] = 0.5 * (z[i] + z_ok[i]);
             if (sim->verbose > 1) fprintf(stderr, "  backtrack %d at iteration %d: %s\n", half, it, err->msg);
             ff_accel_reset(&sim->it.accel, (int)nz);
             sim->diag.backtracks++;
-            rc = ff_coupled_residual(sim, dt, z, F, err);
+            rc = ff_coupled_residual(sim, sinv, z, F, err);
         }
         if (rc) {
             char where[48];
@@ -129,7 +130,7 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
          * branch) */
         int refresh = it == 1 || it - last_refresh >= s->refactor || stalled;
         if (refresh) {
-            FF_TRY(ff_coupled_jacobian(sim, dt, z, err));
+            FF_TRY(ff_coupled_jacobian(sim, sinv, z, err));
             last_refresh = it;
         }
         double t2 = ff_clock_now();
@@ -150,7 +151,8 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
             ndx = fmax(ndx, fmax(fabs(d[3]), fabs(d[4])));
             xmax = fmax(xmax, fmax(fabs(sim->x_new[2 * i]), fabs(sim->x_new[2 * i + 1])));
         }
-        for (int q = 0; q < 4; q++) ndx = fmax(ndx, fabs(dz[G + q]));
+        /* the translation dt W against the displacements */
+        for (int q = 0; q < 4; q++) ndx = fmax(ndx, (q < 2 ? dt : 1.0) * fabs(dz[G + q]));
         if (!isfinite(ndv + ndr + ndx))
             return ff_err_set(err, FF_ENUM, "iterate not finite at iteration %d", it);
         sim->diag.iters = it;
@@ -247,10 +249,13 @@ int ff_sim_step(ff_sim *sim, double dt, ff_err *err)
                  sim->step + 1, sim->t, dt);
         return ff_err_prefix(err, where);
     }
-    if (sim->scene->solver == FF_SOLVER_COUPLED) {
-        sim->coupled.c[0] += sim->it.gz[FF_ZB * nn];
-        sim->coupled.c[1] += sim->it.gz[FF_ZB * nn + 1];
-    }
+    if (sim->scene->solver == FF_SOLVER_COUPLED)
+        /* the comoving step's positions translated by dt W into the lab */
+        for (int c = 0; c < 2; c++) {
+            double sig = dt * sim->it.gz[FF_ZB * nn + c];
+            sim->coupled.c[c] += sig;
+            for (size_t i = 0; i < nn; i++) sim->x_new[2 * i + c] += sig;
+        }
     memcpy(sim->rho_old, sim->rho, nn * sizeof(double));
     memcpy(m->x, sim->x_new, 2 * nn * sizeof(double));
     memcpy(sim->rho, sim->rho_new, nn * sizeof(double));

@@ -1,6 +1,7 @@
 /* The coupled step's Jacobian against central differences of its residual,
  * column by column, on the CI mesh (h 0.12, h_edge 0.04), alpha = 1, in a
  * developed flow (20 steps of dt 0.1 from rest), at dt = 16 and dt = 1e3,
+ * and at s = 1/dt = 0 (the steady equations, with the mass row),
  * for uniform friction (L_y the span, and symmetric about Yc), stick-slip
  * and self-propelled friction (v0 on every cell
  * with the element gradient; v0 in the band with the recovered gradient),
@@ -9,7 +10,7 @@
  * every-cell propelled with the density flux on the new mesh (the steady
  * driver's, steady.flux_mesh = new).  Columns: a sample of velocity, density and position
  * columns of interior and edge nodes, and the four global unknowns
- * (sigma, Yc, Ly).  The largest relative column error
+ * (W, Yc, Ly).  The largest relative column error
  * |J e_j - dF/dz_j| / |dF/dz_j| (max norms) per kind must be below 1e-6,
  * except the position columns of the band law (measured 2.2e-4: the
  * distance to the edge is left out of the matrix, see below). */
@@ -58,11 +59,15 @@ static double check(const char *law, const char *const *over, double dt,
     double ctr[2], ymin, ymax;
     ff_geom_area(&sim.mesh, sim.mesh.x, ctr);
     z[FF_ZB * nn] = 0;
-    z[FF_ZB * nn + 1] = dt * sim.Vf;
-    z[FF_ZB * nn + 2] = ctr[1] + dt * sim.Vf;
+    z[FF_ZB * nn + 1] = sim.Vf;
+    z[FF_ZB * nn + 2] = ctr[1];
     z[FF_ZB * nn + 3] = ff_geom_extent_y(&sim.mesh, sim.mesh.x, &ymin, &ymax);
-    if (ff_coupled_residual(&sim, dt, z, F, &err)) fail_msg("%s", err.msg);
-    if (ff_coupled_jacobian(&sim, dt, z, &err)) fail_msg("%s", err.msg);
+    /* s = 1/dt, the step; dt = 0 here: s = 0, the steady rows (with the
+     * mass row on node 0's density row) */
+    double sp = dt > 0 ? 1.0 / dt : 0.0;
+    sim.coupled.mass0 = 0.99 * ff_coupled_mass(&sim.mesh, sim.mesh.x, sim.rho);
+    if (ff_coupled_residual(&sim, sp, z, F, &err)) fail_msg("%s", err.msg);
+    if (ff_coupled_jacobian(&sim, sp, z, &err)) fail_msg("%s", err.msg);
     ff_csc J = sim.coupled.J; /* the residual calls below do not touch J */
     double worst[4] = {0, 0, 0, 0};
     for (int kind = 0; kind < 4; kind++) {
@@ -74,15 +79,13 @@ static double check(const char *law, const char *const *over, double dt,
             else j = FF_ZB * nn + q;                           /* globals  */
             double h = 1e-6 * fmax(1e-3, fabs(z[j]));
             if (kind == 2) h = 1e-7;
-            /* the translation moves coordinates of size |sigma_y| ~ dt |V|:
-             * the step is relative to that scale, or roundoff of the
-             * shifted coordinates swamps the difference */
-            if (kind == 3) h = 1e-7 * fmax(1.0, fmax(fabs(z[j]), fabs(z[FF_ZB * nn + 1])));
+            /* W: relative to the frame velocity |V| (~1e-3 to 1e-5) */
+            if (kind == 3) h = 1e-7 * fmax(j < FF_ZB * nn + 2 ? 1e-3 : 1.0, fabs(z[j]));
             memcpy(zp, z, sizeof *z * n);
             zp[j] += h;
-            if (ff_coupled_residual(&sim, dt, zp, Fp, &err)) fail_msg("%s", err.msg);
+            if (ff_coupled_residual(&sim, sp, zp, Fp, &err)) fail_msg("%s", err.msg);
             zp[j] -= 2 * h;
-            if (ff_coupled_residual(&sim, dt, zp, Fm, &err)) fail_msg("%s", err.msg);
+            if (ff_coupled_residual(&sim, sp, zp, Fm, &err)) fail_msg("%s", err.msg);
             column(&J, j, c);
             double num = 0, den = 0, nin = 0;
             for (int i = 0; i < n; i++) {
@@ -124,8 +127,9 @@ static void test_jacobian(void **state)
                          "friction.recover=0", "friction.band=1e-6",
                          "friction.transition=1e-6", "time.cip=0.1", NULL};
     double e[4];
-    double dts[] = {16, 1e3};
-    for (int k = 0; k < 2; k++) {
+    /* dt 0: s = 0, the steady equations (Newton, ff_steady.c) */
+    double dts[] = {16, 1e3, 0};
+    for (int k = 0; k < 3; k++) {
         assert_true(check("uniform", uni, dts[k], 0.5, e) < 1e-6);
         assert_true(check("symmetric", sym, dts[k], 0.5, e) < 1e-6);
         assert_true(check("stickslip", ss, dts[k], 0.5, e) < 1e-6);

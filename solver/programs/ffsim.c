@@ -148,6 +148,8 @@ static int write_steady(ff_h5 *h, const ff_steady_report *r, ff_err *err)
     FF_TRY(ff_h5_attr_real(h, "steady", "res_rho", r->res_rho, err));
     FF_TRY(ff_h5_attr_real(h, "steady", "res_shape", r->res_shape, err));
     FF_TRY(ff_h5_attr_real(h, "steady", "res_V", r->res_V, err));
+    FF_TRY(ff_h5_attr_int(h, "steady", "newton", r->newton ? 1 : r->newton_failed ? 2 : 0, err));
+    FF_TRY(ff_h5_attr_str(h, "steady", "newton_reason", r->newton_reason, err));
     return ff_h5_attr_real(h, "steady", "dt_last", r->dt_last, err);
 }
 
@@ -176,12 +178,14 @@ static void print_summary(const summary *sm, const ff_sim *sim, int rc,
     const ff_steady_report *r = &sm->rep;
     printf("converged=%d steps=%ld iterations=%ld rejected=%ld res_rho=%.2e "
            "res_shape=%.2e res_V=%.2e N_drift=%.1e rho_min=%.4f rho_max=%.4f "
-           "quality=%.3f wall=%.1f V=%.4e E=%.4e",
+           "quality=%.3f wall=%.1f V=%.4e E=%.4e factorizations=%ld newton=%d",
            !rc && sm->converged, sm->have_rep ? r->steps : sim->step,
            sm->have_rep ? r->iters : 0L, sm->have_rep ? r->rejected : 0L,
            sm->have_rep ? r->res_rho : d->res_rho, sm->have_rep ? r->res_shape : d->res_shape,
            sm->have_rep ? r->res_V : d->res_V, fabs(d->N - sm->N0) / sm->N0, d->rho_min,
-           d->rho_max, d->quality, sm->have_rep ? r->wall : 0.0, d->V, d->E);
+           d->rho_max, d->quality, sm->have_rep ? r->wall : 0.0, d->V, d->E,
+           sm->have_rep ? r->factorizations : 0L,
+           sm->have_rep ? (r->newton ? 1 : r->newton_failed ? 2 : 0) : 0);
     if (rc) printf(" reason=%s\n", err->msg);
     else if (sm->have_rep && !sm->converged) printf(" reason=%s\n", r->reason);
     else printf("\n");
@@ -229,7 +233,9 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     int unconverged = 0;
     if (!rc && s->mode == FF_MODE_STEADY) {
         steady_ctx sc = {&ck, h, &mon, verbose};
-        ff_steady_opts o = {sim.dt_resume, steady_hook, &sc};
+        /* a saved state (time.init = FILE) is a warm start: steady.method
+         * = auto takes Newton from it */
+        ff_steady_opts o = {sim.dt_resume, steady_hook, &sc, s->init == FF_INIT_FILE};
         rc = ff_steady_run(&sim, &o, &rep, err);
         if (!rc) {
             sm.have_rep = 1;

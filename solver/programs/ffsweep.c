@@ -31,7 +31,10 @@
  *           rejected, iterations, factorizations, factorizations_coarse,
  *           origin, start (int32; start: 0 cold ramp, 1 continued with
  *           the first step steady.dt0_continue, 2 that step rejected and
- *           the ramp taken, 3 solved again with the ramp, pass_steady) (1-D, one entry per point: the grid in its
+ *           the ramp taken, 3 solved again with the ramp, pass_steady;
+ *           newton: 0 pseudo-time only, 1 Newton on the steady equations
+ *           produced the point, 2 Newton failed and pseudo-time from the
+ *           same start did; steady.method) (1-D, one entry per point: the grid in its
  *           order or, when points were inserted, every point in the
  *           grid's direction (increasing or decreasing): with [sweep]
  *           refine or optimum, the
@@ -73,12 +76,12 @@
 #include "ff_xdmf.h"
 
 enum { C_V, C_E, C_CONV, C_STEPS, C_REJ, C_ITERS, C_FACT, C_WALL, C_RRHO,
-       C_RSHAPE, C_RV, C_START, NCOL };
+       C_RSHAPE, C_RV, C_START, C_NEWTON, NCOL };
 static const char *const col_names[NCOL] = {
     "V", "E", "converged", "steps", "rejected", "iterations", "factorizations",
-    "wall", "res_rho", "res_shape", "res_V", "start"};
+    "wall", "res_rho", "res_shape", "res_V", "start", "newton"};
 /* the counts and codes among them, written as int32 */
-static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1};
+static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1};
 
 /* How a point's steady solve started (column start). */
 enum { START_COLD = 0,     /* from rest, the steady.dt0 ramp               */
@@ -379,9 +382,13 @@ static int pass_steady(pass *p, int from, ff_steady_report *rep, int *start,
 {
     const ff_scene *s = &p->cur;
     int cont = from >= 0 && p->last == from && s->st_dt0_continue > s->st_dt0;
-    ff_steady_opts o = {cont ? s->st_dt0_continue : 0, NULL, NULL};
+    /* a continuation point is a warm start: steady.method = auto solves
+     * it by Newton, pseudo-time from the same state when Newton fails */
+    int warm = from >= 0 && p->last == from;
+    ff_steady_opts o = {cont ? s->st_dt0_continue : 0, NULL, NULL, warm};
     FF_TRY(ff_steady_run(&p->sim, &o, rep, err));
     *start = !cont ? START_COLD : rep->fell_back ? START_FELL_BACK : START_CONTINUE;
+    if (rep->newton) *start = START_CONTINUE;
     if (!cont || rep->converged) return FF_OK;
     ff_steady_report first = *rep;
     FF_TRY(pass_restore(p, from, err));
@@ -391,6 +398,7 @@ static int pass_steady(pass *p, int from, ff_steady_report *rep, int *start,
     rep->iters += first.iters;
     rep->factorizations += first.factorizations;
     rep->wall += first.wall;
+    rep->newton_failed |= first.newton_failed;
     *start = START_RESOLVED;
     return FF_OK;
 }
@@ -415,7 +423,8 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
     ff_sim *sim = &p->sim;
     double row[NCOL] = {sim->diag.V, sim->diag.E, rep.converged, rep.steps,
                         rep.rejected, rep.iters, rep.factorizations, rep.wall,
-                        rep.res_rho, rep.res_shape, rep.res_V, start};
+                        rep.res_rho, rep.res_shape, rep.res_V, start,
+                        rep.newton ? 1 : rep.newton_failed ? 2 : 0};
     for (int c = 0; c < NCOL; c++) p->res[c][k] = row[c];
     sweep_run *r = p->run;
     if (!rep.converged) {
