@@ -177,6 +177,7 @@ unit: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie $(BUILD)/
 	@sh tests/viewers.sh $(BUILD)
 	@sh tests/estimate.sh $(BUILD)
 	@sh tests/continue.sh $(BUILD)
+	@sh tests/newton.sh $(BUILD)
 	@sh tests/robust.sh $(BUILD)
 	@sh tests/heat.sh $(BUILD)
 	@$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
