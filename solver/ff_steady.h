@@ -42,13 +42,13 @@
 typedef struct {
     int converged;     /* 1 when all residuals met their tolerances        */
     char reason[256];  /* why not, for a point that did not converge       */
-    long steps;        /* accepted steps                                   */
+    long steps;        /* accepted steps (Newton: its iterations)          */
     long rejected;     /* rejected steps (dt reduced)                      */
     long iters;        /* iterations summed over accepted steps            */
     long factorizations; /* CHOLMOD numeric factorisations                 */
     double wall;       /* seconds                                          */
     double res_rho, res_shape, res_V; /* final residuals (relative)        */
-    double dt_last;
+    double dt_last;    /* last pseudo-time step; 0 for a Newton state      */
     int fell_back;     /* the first step (opts dt0 above steady.dt0) was
                           rejected and the solve went on with the ramp     */
     int newton;        /* the path that produced the state: 1 Newton on the

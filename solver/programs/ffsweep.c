@@ -388,7 +388,6 @@ static int pass_steady(pass *p, int from, ff_steady_report *rep, int *start,
     ff_steady_opts o = {cont ? s->st_dt0_continue : 0, NULL, NULL, warm};
     FF_TRY(ff_steady_run(&p->sim, &o, rep, err));
     *start = !cont ? START_COLD : rep->fell_back ? START_FELL_BACK : START_CONTINUE;
-    if (rep->newton) *start = START_CONTINUE;
     if (!cont || rep->converged) return FF_OK;
     ff_steady_report first = *rep;
     FF_TRY(pass_restore(p, from, err));
