@@ -36,7 +36,11 @@
  *                   phase condition of the steady problem),
  *   Yc - C_y(X) = 0,  Ly - L_y(X, Yc) = 0 (ff_edge_extent).
  * s = 0: the density rows sum to zero (the flux and CIP terms conserve
- * mass), so node 0's density row is replaced by the mass condition
+ * mass), so the density row of node k0 = sim->coupled.mass_node, the
+ * interior node nearest the reference centroid, is replaced by the mass
+ * condition (a row replaced, not a bordered system; an edge node's row
+ * there left Newton on propelled states without decrease: its balance
+ * came back only through the sum of all others)
  *   sum_T int_T rho dA(X) - N = 0,     N = sim->coupled.mass0,
  * with its exact row (d/d rho_b: the consistent mass column sum
  * sum_{T ni b} |T|/3; d/d y: the area derivatives times the mean density).
@@ -230,7 +234,9 @@ int ff_coupled_residual(ff_sim *sim, double s, const double *z, double *F,
                              z + FF_ZB * nn + 2, F3, err));
     for (int i = 0; i < nn; i++)
         for (int c = 0; c < 3; c++) F[FF_ZB * i + c] = F3[3 * i + c];
-    if (s == 0) F[2] = ff_coupled_mass(m, sim->x_new, rho) - sim->coupled.mass0;
+    if (s == 0)
+        F[FF_ZB * sim->coupled.mass_node + 2] =
+            ff_coupled_mass(m, sim->x_new, rho) - sim->coupled.mass0;
     motion_rows(sim, s, z, sim->x_new, F);
     return FF_OK;
 }
@@ -295,7 +301,7 @@ static int pattern(ff_sim *sim, ff_err *err)
         PUT(G + 3, FF_ZB * i + 4);              /* Ly row on y_k (extremes) */
     }
     for (int j = 0; j < nn; j++)                /* the mass row (s = 0) */
-        for (int e = 2; e < FF_ZB; e++) PUT(2, FF_ZB * j + e);
+        for (int e = 2; e < FF_ZB; e++) PUT(FF_ZB * co->mass_node + 2, FF_ZB * j + e);
     for (int i = 0; i < nn; i++)                /* field rows on W */
         for (int c = 0; c < 2; c++)
             for (int e = 0; e < 3; e++) PUT(FF_ZB * i + e, G + c);
@@ -497,14 +503,15 @@ static void motion_jacobian(ff_sim *sim, double s, const double *z,
     add(J, G + 3, G + 3, 1.0);
 }
 
-/* s = 0: node 0's density row replaced by the mass row's exact
+/* s = 0: node mass_node's density row replaced by the mass row's exact
  * derivatives (its other entries, set by the assembly, zeroed first) */
 static void mass_row(ff_sim *sim)
 {
     const ff_mesh *m = &sim->mesh;
     ff_csc *J = &sim->coupled.J;
     const double *x = sim->x_new, *rho = sim->rho_new;
-    for (int j = 0; j < J->n; j++) set(J, 2, j, 0.0);
+    int r = FF_ZB * sim->coupled.mass_node + 2;
+    for (int j = 0; j < J->n; j++) set(J, r, j, 0.0);
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double A = ff_geom_tri_area(m, x, t);
@@ -512,9 +519,9 @@ static void mass_row(ff_sim *sim)
         for (int a = 0; a < 3; a++) {
             /* 2A = (x_b - x_a) x (x_c - x_a): d(2A)/dx_a = (y_b - y_c, x_c - x_b) */
             const double *xb = x + 2 * tn[(a + 1) % 3], *xc = x + 2 * tn[(a + 2) % 3];
-            add(J, 2, FF_ZB * tn[a] + 2, A / 3.0);
-            add(J, 2, FF_ZB * tn[a] + 3, 0.5 * (xb[1] - xc[1]) * rb);
-            add(J, 2, FF_ZB * tn[a] + 4, 0.5 * (xc[0] - xb[0]) * rb);
+            add(J, r, FF_ZB * tn[a] + 2, A / 3.0);
+            add(J, r, FF_ZB * tn[a] + 3, 0.5 * (xb[1] - xc[1]) * rb);
+            add(J, r, FF_ZB * tn[a] + 4, 0.5 * (xc[0] - xb[0]) * rb);
         }
     }
 }
@@ -554,6 +561,19 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
         !co->Fd || !co->xp || !co->up || !co->hx || !co->rho_p || !co->R_rho)
         return ff_err_set(err, FF_ENOMEM, "ff_coupled_init: out of memory");
     polygon_centroid(m, m->x, co->c);
+    /* the node whose density row the mass row replaces at s = 0: the
+     * interior node nearest the centroid (an edge node's row, whose
+     * balance the others recover only through their sum, left the
+     * propelled steady states' Newton without a decrease, measured) */
+    {
+        double best = HUGE_VAL;
+        co->mass_node = 0;
+        for (int i = 0; i < nn; i++) {
+            if (m->bpos[i] >= 0) continue;
+            double d = hypot(m->x[2 * i] - co->c[0], m->x[2 * i + 1] - co->c[1]);
+            if (d < best) { best = d; co->mass_node = i; }
+        }
+    }
     /* P1 stiffness on the reference mesh (exact: constant gradients) */
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;

@@ -34,8 +34,10 @@ typedef struct {
     double *hx;              /* nn: difference steps as represented        */
     double *rho_p;           /* nn: perturbed density (Jacobian)           */
     double *R_rho;           /* nn: density residual                       */
-    double mass0;            /* s = 0: the mass of the mass row (node 0's
-                                density row replaced, ff_coupled.c)        */
+    double mass0;            /* s = 0: the mass of the mass row (node
+                                mass_node's density row replaced,
+                                ff_coupled.c)                              */
+    int mass_node;           /* interior node nearest the centroid         */
 } ff_coupled;
 
 void ff_coupled_free(ff_coupled *co);

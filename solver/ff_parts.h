@@ -28,8 +28,8 @@ int ff_assemble_velocity(ff_sim *sim, const double *x, const double *rho,
 /* The coupled step (ff_coupled.c; layout of z and the rows there), its
  * rows scaled so that they are affine in s = 1/dt: s = 1/dt is the
  * backward-Euler step of length dt, s = 0 the steady equations in the
- * cluster's frame (the mass row replacing node 0's density row, mass
- * sim->coupled.mass0).  Residual F (FF_ZB nn + 4) at z, leaving x_new, u,
+ * cluster's frame (the mass row, mass sim->coupled.mass0, replacing the
+ * density row of node sim->coupled.mass_node).  Residual F (FF_ZB nn + 4) at z, leaving x_new, u,
  * the field rows (in sim->coupled.Fp), the nodal pressure and the edge
  * load of z in sim->vel. */
 int ff_coupled_residual(ff_sim *sim, double s, const double *z, double *F,

@@ -191,7 +191,7 @@ static const key_def keys[] = {
      "and from the same start when Newton fails).  Newton stops on the "
      "tol_rho, tol_shape, tol_V tests applied to the steady residual and to "
      "its last correction (over rate_time); time.solver = coupled only"},
-    {"steady", "newton_max", FF_KEY_INT, OFF(st_newton_max), 0, 25, 1, 1000, 0,
+    {"steady", "newton_max", FF_KEY_INT, OFF(st_newton_max), 0, 50, 1, 1000, 0,
      0, NULL, "Newton iterations allowed per steady state (steady.method "
      "newton or auto)"},
     {"steady", "tol_rho", FF_KEY_REAL, OFF(st_tol_rho), 0, 1e-8, 0, INF, 1, 0,

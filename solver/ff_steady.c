@@ -258,9 +258,12 @@ static double size_of(const ff_sim *sim, const nscale *sc, const double *dz)
 
 /* the relative steady residuals r[3] (tol_rho, tol_shape, tol_V) from the
  * residual F at the current state (field rows in sim->coupled.Fp) and the
- * correction dz solved from it */
+ * correction dz solved from it, the correction's parts times q: the
+ * distance to the solution of an iteration contracting by theta is
+ * theta / (1 - theta) times its last correction */
 static void newton_residuals(const ff_sim *sim, const nscale *sc,
-                             const double *F, const double *dz, double r[3])
+                             const double *F, const double *dz, double q,
+                             double r[3])
 {
     const ff_mesh *m = &sim->mesh;
     int nn = m->nn, G = FF_ZB * nn;
@@ -276,9 +279,9 @@ static void newton_residuals(const ff_sim *sim, const nscale *sc,
         rs = fmax(rs, fabs(F[FF_ZB * i + 3])); /* y = 0: (v - W) . n */
         dy = fmax(dy, hypot(dz[FF_ZB * i + 3], dz[FF_ZB * i + 4]));
     }
-    r[0] = fmax(rr, drho / sc->rmean / sc->rate);
-    r[1] = fmax(rs, dy / sc->rate) / sc->radius;
-    r[2] = fmax(fabs(dz[G + 1]) / sc->Vs, dv / sc->vmax) / sc->rate;
+    r[0] = fmax(rr, q * drho / sc->rmean / sc->rate);
+    r[1] = fmax(rs, q * dy / sc->rate) / sc->radius;
+    r[2] = q * fmax(fabs(dz[G + 1]) / sc->Vs, dv / sc->vmax) / sc->rate;
 }
 
 /* residual and (refresh) Jacobian with its factorisation at z */
@@ -311,11 +314,14 @@ static int newton_iterate(ff_sim *sim, ff_steady_report *rep, ff_err *err)
     state_z(sim, W, z);
     if ((rc = newton_matrix(sim, z, F, err))) goto done;
     int fresh = 1;
+    double theta_fresh = 0; /* contraction of the last step on a fresh J */
+    double theta_last = 0;  /* of the last step                          */
     if ((rc = ff_lu_solve(&sim->coupled.lu, &sim->coupled.J, F, dz, err))) goto done;
     for (int it = 1;; it++) {
         scales(sim, W, &sc);
         double r[3], e = size_of(sim, &sc, dz);
-        newton_residuals(sim, &sc, F, dz, r);
+        double q = theta_last < 1 ? fmax(1.0, theta_last / (1.0 - theta_last)) : HUGE_VAL;
+        newton_residuals(sim, &sc, F, dz, q, r);
         rep->res_rho = r[0];
         rep->res_shape = r[1];
         rep->res_V = r[2];
@@ -375,8 +381,13 @@ static int newton_iterate(ff_sim *sim, ff_steady_report *rep, ff_err *err)
         if ((rc = commit(sim, zt, W, err))) goto done;
         state_z(sim, W, z);
         if ((rc = ff_coupled_residual(sim, 0.0, z, F, err))) goto done;
+        if (fresh) theta_fresh = theta;
         fresh = 0;
-        if (theta > NEWTON_CONTRACT) {  /* the chord contracts poorly */
+        theta_last = theta;
+        /* the chord contracts poorly: a new matrix, unless a fresh one
+         * contracted no better (an inexact Jacobian, e.g. the band law's
+         * distance to the edge: refreshing would not help) */
+        if (theta > fmax(NEWTON_CONTRACT, fmin(0.9, 1.1 * theta_fresh))) {
             if ((rc = ff_coupled_jacobian(sim, 0.0, z, err))) goto done;
             if ((rc = ff_lu_factor(&sim->coupled.lu, &sim->coupled.J, err))) goto done;
             fresh = 1;

@@ -14,7 +14,8 @@
  * travelling-wave equations are the coupled step's rows (ff_coupled.c) at
  * s = 1/dt = 0, in the cluster's frame:
  *   momentum      R_v(v, rho, X; Yc, Ly) = 0                (2 per node)
- *   density       -C(X, v - W) rho + CIP rho = 0, node 0's row replaced by
+ *   density       -C(X, v - W) rho + CIP rho = 0, one interior node's row
+ *                 (the nearest the centroid) replaced by
  *                 the mass condition sum_T int_T rho dA(X) = N, N the mass
  *                 of the starting state                     (1 per node)
  *   edge node k   (v_k - W) . N_k(X) = 0, on its ray; interior: L y = 0
@@ -26,14 +27,15 @@
  * rows are those of the converged state at convergence.  The iteration is
  * a chord method with the exact Jacobian: refreshed (and refactorised)
  * when the simplified correction at the new iterate shrinks by less than
- * NEWTON_CONTRACT, or when a full correction does not decrease it, before
- * damping; damped by halving (natural monotonicity test, Deuflhard) when
+ * NEWTON_CONTRACT (and than a fresh matrix last did), or when a full
+ * correction does not decrease it, before damping; damped by halving (natural monotonicity test, Deuflhard) when
  * the correction grows at a fresh Jacobian or the mesh inverts.
  * Converged when max |d rho/dt| / mean rho (the density rows over their
  * lumped mass), the normal edge speed in the frame over the radius, and
  * the last correction (|d rho| / mean rho, |d W_y| / |W| and
- * max |dv| / max |v|, each over steady.rate_time) meet tol_rho, tol_shape,
- * tol_V. */
+ * max |dv| / max |v|, each over steady.rate_time, and times
+ * max(1, theta / (1 - theta)), theta the last contraction: the distance to
+ * the solution) meet tol_rho, tol_shape, tol_V. */
 #ifndef FF_STEADY_H
 #define FF_STEADY_H
 

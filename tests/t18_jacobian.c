@@ -63,7 +63,7 @@ static double check(const char *law, const char *const *over, double dt,
     z[FF_ZB * nn + 2] = ctr[1];
     z[FF_ZB * nn + 3] = ff_geom_extent_y(&sim.mesh, sim.mesh.x, &ymin, &ymax);
     /* s = 1/dt, the step; dt = 0 here: s = 0, the steady rows (with the
-     * mass row on node 0's density row) */
+     * mass row on one interior node's density row) */
     double sp = dt > 0 ? 1.0 / dt : 0.0;
     sim.coupled.mass0 = 0.99 * ff_coupled_mass(&sim.mesh, sim.mesh.x, sim.rho);
     if (ff_coupled_residual(&sim, sp, z, F, &err)) fail_msg("%s", err.msg);
