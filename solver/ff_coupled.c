@@ -289,12 +289,11 @@ static int pattern(ff_sim *sim, ff_err *err)
             PUT(FF_ZB * i + 3, FF_ZB * j + 4);
         }
         for (int c = 0; c < 2; c++) {
-            PUT(FF_ZB * i + 3, G + c);          /* G_k on sigma */
+            PUT(FF_ZB * i + 3, G + c);          /* G_k on W */
             PUT(G + c, FF_ZB * i + 3);          /* origin rows on y_k */
             PUT(G + c, FF_ZB * i + 4);
-            PUT(FF_ZB * i + c, G + 1);          /* momentum rows on sigma_y, */
-            PUT(FF_ZB * i + c, G + 2);          /* Yc and Ly (edge load)     */
-            PUT(FF_ZB * i + c, G + 3);
+            PUT(FF_ZB * i + c, G + 2);          /* momentum rows on Yc and */
+            PUT(FF_ZB * i + c, G + 3);          /* Ly (edge load)          */
         }
         PUT(G + 2, FF_ZB * i + 3);              /* Yc row on y_k */
         PUT(G + 2, FF_ZB * i + 4);
@@ -302,13 +301,13 @@ static int pattern(ff_sim *sim, ff_err *err)
     }
     for (int j = 0; j < nn; j++)                /* the mass row (s = 0) */
         for (int e = 2; e < FF_ZB; e++) PUT(FF_ZB * co->mass_node + 2, FF_ZB * j + e);
-    for (int i = 0; i < nn; i++)                /* field rows on W */
-        for (int c = 0; c < 2; c++)
-            for (int e = 0; e < 3; e++) PUT(FF_ZB * i + e, G + c);
-    PUT(G + 2, G + 1);
+    /* density rows on W (the mesh velocity; in the comoving frame W moves
+     * no position, so neither the momentum nor the origin, Yc and Ly rows
+     * hold it) */
+    for (int i = 0; i < nn; i++)
+        for (int c = 0; c < 2; c++) PUT(FF_ZB * i + 2, G + c);
     PUT(G + 2, G + 2);
-    PUT(G + 3, G + 1);                          /* symmetric extent on */
-    PUT(G + 3, G + 2);                          /* sigma_y and Yc      */
+    PUT(G + 3, G + 2);                          /* symmetric extent on Yc */
     PUT(G + 3, G + 3);
 #undef PUT
     int rc = ff_csc_pairs(&sim->coupled.J, n, q, row, col, err);
@@ -331,7 +330,7 @@ static void add(ff_csc *J, int r, int c, double v)
     if (e >= 0) J->x[e] += v;
 }
 
-/* columns of the positions, sigma, Yc and Ly in the field rows: one-sided
+/* columns of the positions, W, Yc and Ly in the field rows: one-sided
  * differences of the field residual F3 (3 nn) at the current iterate */
 static int field_columns(ff_sim *sim, double s, const double *z,
                          const double *F3, ff_err *err)

@@ -132,7 +132,12 @@ static int run_steps(ff_sim *sim, const ff_steady_opts *o,
 
 #define NEWTON_CONTRACT 0.5 /* chord: refresh J when a correction shrinks
                                by less than this                          */
-#define NEWTON_HALVINGS 10
+#define NEWTON_HALVINGS 2   /* damping below 1/4: Newton is far outside
+                               its basin; pseudo-time, the globalisation,
+                               takes over (measured: the tension-free edge
+                               of ci_fig3a lambda = 1 needed 1/16 on the
+                               coarse mesh and converged to another state,
+                               V 3.3e-3 off pseudo-time's)               */
 
 /* The state Newton starts from, restored when it fails. */
 typedef struct {

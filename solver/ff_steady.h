@@ -28,8 +28,11 @@
  * a chord method with the exact Jacobian: refreshed (and refactorised)
  * when the simplified correction at the new iterate shrinks by less than
  * NEWTON_CONTRACT (and than a fresh matrix last did), or when a full
- * correction does not decrease it, before damping; damped by halving (natural monotonicity test, Deuflhard) when
- * the correction grows at a fresh Jacobian or the mesh inverts.
+ * correction does not decrease it, before damping; damped by halving
+ * (natural monotonicity test, Deuflhard) when the correction grows at a
+ * fresh Jacobian or the mesh inverts.  Newton fails (the start restored)
+ * when a step needs damping below 2^-NEWTON_HALVINGS (it is far outside
+ * its basin) or after steady.newton_max iterations.
  * Converged when max |d rho/dt| / mean rho (the density rows over their
  * lumped mass), the normal edge speed in the frame over the radius, and
  * the last correction (|d rho| / mean rho, |d W_y| / |W| and
