@@ -172,7 +172,7 @@ PROGRAM_BIN := $(filter $(BUILD)/tests/t3%,$(TEST_BIN))
 PROGRAMS    := $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/ffxdmf $(BUILD)/ffmovie \
                $(BUILD)/ffplot $(BUILD)/ffheat
 # the shell checks, each run as tests/NAME.sh with its argument
-SHELL_TESTS := cli viewers estimate continue robust heat
+SHELL_TESTS := cli viewers estimate continue newton robust heat
 SHELL_ARG_cli := $(BUILD)/ffsim
 QUICK_BIN   := $(KERNEL_BIN) $(BUILD)/tests/t12_conserve $(BUILD)/tests/t16_newton \
                $(BUILD)/tests/t18_jacobian
@@ -191,6 +191,7 @@ test: $(PROGRAMS) $(QUICK_BIN)
 	$(call run-bins,$(QUICK_BIN))
 	@sh tests/cli.sh $(BUILD)/ffsim
 	@sh tests/continue.sh $(BUILD)
+	@sh tests/newton.sh $(BUILD)
 
 # one test by name
 .SECONDEXPANSION:
