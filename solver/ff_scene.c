@@ -194,13 +194,14 @@ static const key_def keys[] = {
      0, flux_names, "mesh of the density flux in a pseudo-time step: new "
      "(x^{n+1}: the steps contract at any dt) or mid (x^{n+1/2}, as in "
      "physical time); the steady state is the same"},
-    {"steady", "method", FF_KEY_CHOICE, OFF(st_method), 0, FF_STEADY_PSEUDO, 0,
+    {"steady", "method", FF_KEY_CHOICE, OFF(st_method), 0, FF_STEADY_AUTO, 0,
      0, 0, 0, steady_method_names, "steady solver: pseudo (pseudo-time "
      "steps, the dt0 ramp), newton (Newton on the steady travelling-wave "
      "equations in the cluster's frame, the dt -> infinity limit of the "
      "coupled step, exact Jacobian, from whatever state the run starts in; "
-     "no fallback) or auto (Newton from a warm start: a sweep's "
-     "continuation point or time.init = FILE; pseudo-time for cold starts "
+     "no fallback) or auto (the default: Newton from a warm start, a "
+     "sweep's continuation point or time.init = FILE, with time.solver = "
+     "coupled; pseudo-time for cold starts "
      "and from the same start when Newton fails).  Newton stops on the "
      "tol_rho, tol_shape, tol_V tests applied to the steady residual and to "
      "its last correction (over rate_time); time.solver = coupled only"},

@@ -456,7 +456,8 @@ int ff_steady_run(ff_sim *sim, const ff_steady_opts *o, ff_steady_report *rep,
     double theta_phys = sim->flux_theta;
     sim->flux_theta = s->st_flux == FF_FLUX_NEW ? 1.0 : 0.5;
     int newton = s->st_method == FF_STEADY_NEWTON ||
-                 (s->st_method == FF_STEADY_AUTO && o && o->warm);
+                 (s->st_method == FF_STEADY_AUTO && o && o->warm &&
+                  s->solver == FF_SOLVER_COUPLED);
     int rc = FF_OK;
     ff_steady_report nr;
     memset(&nr, 0, sizeof nr);

@@ -1,5 +1,6 @@
 #!/bin/sh
-# A continuation point's large first step (steady.dt0_continue) must not
+# With pseudo-time steps (steady.method = pseudo), a continuation point's
+# large first step (steady.dt0_continue) must not
 # move the panel's values: the curve nu0.2 of the CI Fig. 2(a) panel
 # (uniform friction, zeta swept) solved with dt0_continue = 0 (every
 # point by the steady.dt0 ramp, the path before) and with the panel's
@@ -18,7 +19,7 @@ sed 's/^coarsen = .*/coarsen = 0/' params/ci_fig2a.ini > "$tmp/panel.ini"
 tol=$(awk '/^\[/ { s = $0 } s == "[steady]" && $1 == "tol_V" { print $3 }' params/ci_fig2a.ini)
 run() { # NAME DT0_CONTINUE
     "$sweep" "$tmp/panel.ini" --curve nu0.2 -o "$tmp/$1.h5" -q \
-        -s steady.dt0_continue="$2" ||
+        -s steady.method=pseudo -s steady.dt0_continue="$2" ||
         { echo "continue: FAIL ffsweep $1 exit $?"; exit 1; }
 }
 run ramp 0

@@ -59,8 +59,30 @@ static void test_blend(void **state)
             assert_true(fabs(g - bal) < 1e-13);
         }
     }
-    const char *over[] = {"model.F0=1.2", NULL};
-    rstar("edge = traction\n", over, FF_EINPUT);
+    /* lambda F0 >= 1: refused by the scene (FILE:LINE: key, before any
+     * run) and, should a caller build such a scene by hand, by the root
+     * finder itself */
+    char ini[256], path[] = "/tmp/ff_test_XXXXXX";
+    snprintf(ini, sizeof ini, "[model]\nnu = 0.4\nalpha = 0\nzeta = 1\n"
+             "edge = traction\n[mesh]\nh = 0.2\n[time]\ndt = 0.1\nt_end = 1\n");
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "w");
+    fputs(ini, f);
+    fclose(f);
+    char *bad[] = {"model.F0=1.2"};
+    ff_scene s;
+    ff_err err = {0, ""};
+    assert_int_equal(ff_scene_load(&s, path, bad, 1, &err), FF_EINPUT);
+    printf("  F0 1.2, traction edge: %s\n", err.msg);
+    assert_non_null(strstr(err.msg, "model.F0"));
+    char *ok[] = {"model.F0=0.9"};
+    assert_int_equal(ff_scene_load(&s, path, ok, 1, &err), FF_OK);
+    unlink(path);
+    s.F0 = 1.2;
+    double R = 0;
+    assert_int_equal(ff_rest_radius(&s, &R, &err), FF_EINPUT);
+    ff_scene_free(&s);
 }
 
 int main(void)
