@@ -241,6 +241,25 @@ int ff_coupled_residual(ff_sim *sim, double s, const double *z, double *F,
     return FF_OK;
 }
 
+void ff_coupled_state_z(const ff_sim *sim, const double W[2], double *z)
+{
+    const ff_mesh *m = &sim->mesh;
+    int nn = m->nn, G = FF_ZB * nn;
+    double ctr[2], ymin, ymax;
+    for (int i = 0; i < nn; i++) {
+        z[FF_ZB * i] = sim->v[2 * i];
+        z[FF_ZB * i + 1] = sim->v[2 * i + 1];
+        z[FF_ZB * i + 2] = sim->rho[i];
+        z[FF_ZB * i + 3] = z[FF_ZB * i + 4] = 0.0;
+    }
+    ff_geom_area(m, m->x, ctr);
+    ff_geom_extent_y(m, m->x, &ymin, &ymax);
+    z[G] = W[0];
+    z[G + 1] = W[1];
+    z[G + 2] = ctr[1];
+    z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
+}
+
 /* ---- pattern ------------------------------------------------------------ */
 
 /* Pattern of sim->coupled.J (once per mesh, after the rings). */

@@ -46,6 +46,9 @@ int ff_coupled_place(ff_sim *sim, double s, const double *z, double *x_new,
 int ff_coupled_fields(ff_sim *sim, double s, const double *v,
                       const double *rho, const double *x, const double *u,
                       const double YcLy[2], double *F, ff_err *err);
+/* z of the current state (no displacement, y = 0): v, rho per node, the
+ * frame velocity W, Yc = C_y(x), Ly = L_y(x, Yc). */
+void ff_coupled_state_z(const ff_sim *sim, const double W[2], double *z);
 /* Mass sum_T int_T rho dA on positions x (P1 rho: |T| times the mean). */
 double ff_coupled_mass(const ff_mesh *m, const double *x, const double *rho);
 /* The coupled step's workspace sim->coupled (once per mesh): rays, rings

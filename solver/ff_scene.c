@@ -208,6 +208,15 @@ static const key_def keys[] = {
     {"steady", "newton_max", FF_KEY_INT, OFF(st_newton_max), 0, 50, 1, 1000, 0,
      0, NULL, "Newton iterations allowed per steady state (steady.method "
      "newton or auto)"},
+    {"stability", "modes", FF_KEY_INT, OFF(stab_modes), 0, 0, 0, 50, 0, 0, NULL,
+     "eigenvalues of the steady equations' pencil computed at every steady "
+     "state (ff_stab.h: J phi = -lambda B phi, shift-invert Arnoldi, one "
+     "factorisation; the CIP weights frozen, so not yet the time stepping's "
+     "decay rates: paper/stability.md); 0: none.  time.solver = coupled "
+     "only"},
+    {"stability", "shift", FF_KEY_REAL, OFF(stab_shift), 0, 0, -1e3, 1e3, 0, 0,
+     NULL, "the eigenvalues nearest this growth rate (k/mu) are found: 0, "
+     "the slowest modes"},
     {"steady", "tol_rho", FF_KEY_REAL, OFF(st_tol_rho), 0, 1e-8, 0, INF, 1, 0,
      NULL, "max |d rho/dt| / mean rho at convergence"},
     {"steady", "tol_shape", FF_KEY_REAL, OFF(st_tol_shape), 0, 1e-8, 0, INF, 1,

@@ -87,6 +87,8 @@ typedef struct {
     ff_flux_kind st_flux;
     ff_steady_kind st_method;
     int st_newton_max;  /* Newton iterations allowed (steady.newton_max)   */
+    int stab_modes;     /* eigenvalues per steady state (stability.modes)  */
+    double stab_shift;  /* shift of the shift-invert (stability.shift)     */
     double st_tol_rho, st_tol_shape, st_tol_V, st_V_floor, st_rate_time;
     int st_steps_max;
     /* [output] */

@@ -183,25 +183,6 @@ static void free_state(saved_state *st)
     free(st->x); free(st->v); free(st->rho); free(st->rho_old);
 }
 
-/* z of the current state: v, rho, y = 0, the frame velocity W, Yc, Ly */
-static void state_z(const ff_sim *sim, const double W[2], double *z)
-{
-    const ff_mesh *m = &sim->mesh;
-    int nn = m->nn, G = FF_ZB * nn;
-    double ctr[2], ymin, ymax;
-    for (int i = 0; i < nn; i++) {
-        z[FF_ZB * i] = sim->v[2 * i];
-        z[FF_ZB * i + 1] = sim->v[2 * i + 1];
-        z[FF_ZB * i + 2] = sim->rho[i];
-        z[FF_ZB * i + 3] = z[FF_ZB * i + 4] = 0.0;
-    }
-    ff_geom_area(m, m->x, ctr);
-    ff_geom_extent_y(m, m->x, &ymin, &ymax);
-    z[G] = W[0];
-    z[G + 1] = W[1];
-    z[G + 2] = ctr[1];
-    z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
-}
 
 /* the iterate zt (whose positions ff_coupled_place gives) taken as the
  * state; W its frame velocity */
@@ -316,7 +297,7 @@ static int newton_iterate(ff_sim *sim, ff_steady_report *rep, ff_err *err)
     }
     double W[2] = {0.0, sim->Vf};
     sim->coupled.mass0 = ff_coupled_mass(m, m->x, sim->rho);
-    state_z(sim, W, z);
+    ff_coupled_state_z(sim, W, z);
     if ((rc = newton_matrix(sim, z, F, err))) goto done;
     int fresh = 1;
     double theta_fresh = 0; /* contraction of the last step on a fresh J */
@@ -384,7 +365,7 @@ static int newton_iterate(ff_sim *sim, ff_steady_report *rep, ff_err *err)
                 fprintf(stderr, "steady newton: damping %g (theta %.2f)\n", lambda, theta);
         }
         if ((rc = commit(sim, zt, W, err))) goto done;
-        state_z(sim, W, z);
+        ff_coupled_state_z(sim, W, z);
         if ((rc = ff_coupled_residual(sim, 0.0, z, F, err))) goto done;
         if (fresh) theta_fresh = theta;
         fresh = 0;

@@ -88,6 +88,23 @@ static const entry curve[] = {
                     "ramp), 1 from a neighbour's steady state with the step "
                     "steady.dt0_continue, 2 that step rejected and the ramp "
                     "taken, 3 not converged and solved again with the ramp"}},
+    {"lambda_re", {"k/mu", "growth rate Re lambda of the linearised "
+                           "equations' modes nearest stability.shift, "
+                           "decreasing (ff_stab.h; > 0: unstable)"}},
+    {"lambda_im", {"k/mu", "angular frequency Im lambda of those modes"}},
+    {"lambda_res", {"1", "||(J + lambda B) phi|| / max |J_ij|, phi unit: the "
+                         "eigenpair's residual"}},
+    {"mode_rho", {"rho0", "leading mode (largest Re lambda), real part: "
+                          "density, scaled to max 1 over density and "
+                          "displacement, on the /final mesh"}},
+    {"mode_y", {"R0", "leading mode, real part: node displacement (nn x 2)"}},
+    {"mode_v", {"R0 k/mu", "leading mode, real part: velocity (nn x 2)"}},
+    {"lead_re", {"k/mu", "largest growth rate Re lambda of the state's "
+                         "stability.modes modes (ff_stab.h; > 0: unstable; "
+                         "NaN: not computed)"}},
+    {"lead_im", {"k/mu", "its angular frequency Im lambda"}},
+    {"unstable", {"1", "modes with Re lambda > 0 among those computed "
+                       "(-1: not computed)"}},
     {"predicted", {"1", "1: the solve started from the secant predictor "
                         "through the two points before (steady.predictor_max)"}},
     {NULL, {NULL, NULL}}};

@@ -50,6 +50,7 @@
  * (dt / 64) */
 #define SUBSTEP_DEPTH 6
 #include "ff_snap.h"
+#include "ff_stab.h"
 #include "ff_steady.h"
 
 static const char *const columns[] = {
@@ -167,6 +168,32 @@ static int write_steady(ff_h5 *h, const ff_steady_report *r, ff_err *err)
     return ff_h5_attr_real(h, "steady", "dt_last", r->dt_last, err);
 }
 
+/* /stability of a converged steady state (ff_stab.h): the eigenvalues
+ * nearest stability.shift and the leading mode on the /final mesh. */
+static int write_stability(ff_h5 *h, ff_sim *sim, ff_err *err)
+{
+    ff_stab_result r;
+    int rc = ff_stab_compute(sim, &r, err);
+    int nn = sim->mesh.nn;
+    if (!rc) rc = ff_h5_write_array(h, "stability", "lambda_re", r.re, r.n, 1, err);
+    if (!rc) rc = ff_h5_write_array(h, "stability", "lambda_im", r.im, r.n, 1, err);
+    if (!rc) rc = ff_h5_write_array(h, "stability", "lambda_res", r.res, r.n, 1, err);
+    if (!rc) rc = ff_h5_write_array(h, "stability", "mode_rho", r.mode_rho, nn, 1, err);
+    if (!rc) rc = ff_h5_write_array(h, "stability", "mode_y", r.mode_y, nn, 2, err);
+    if (!rc) rc = ff_h5_write_array(h, "stability", "mode_v", r.mode_v, nn, 2, err);
+    if (!rc) rc = ff_h5_attr_int(h, "stability", "unstable", r.n_unstable, err);
+    if (!rc) rc = ff_h5_attr_real(h, "stability", "shift", sim->scene->stab_shift, err);
+    if (!rc) rc = ff_h5_attr_int(h, "stability", "factorizations", (int)r.factorizations, err);
+    if (!rc) rc = ff_h5_attr_int(h, "stability", "solves", r.nops, err);
+    if (!rc) rc = ff_h5_attr_real(h, "stability", "wall", r.wall, err);
+    if (!rc && sim->verbose)
+        fprintf(stderr, "stability: %d modes, leading lambda = %.6g %+.6gi, %d "
+                "unstable, %ld factorisation, %d solves, %.2f s\n", r.n,
+                r.re[0], r.im[0], r.n_unstable, r.factorizations, r.nops, r.wall);
+    ff_stab_free(&r);
+    return rc;
+}
+
 /* Frame K of a transient run: the fields (ff_snap.h), and the count of
  * frames so far on /frames (so a checkpoint is complete). */
 static int write_frame(ff_h5 *h, int k, int every, ff_sim *sim, ff_err *err)
@@ -259,6 +286,8 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
             ff_monitor_point(&mon, 0, 0, NULL, 0, &rep, sim.diag.V, sim.diag.E);
         }
         if (!rc) rc = write_steady(h, &rep, err);
+        if (!rc && rep.converged && s->stab_modes > 0 && s->solver == FF_SOLVER_COUPLED)
+            rc = write_stability(h, &sim, err);
         if (!rc) {
             series_row(&sim.diag, row);
             rc = ff_h5_series_append(h, row, err);

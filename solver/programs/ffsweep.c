@@ -72,18 +72,21 @@
 #include "ff_names.h"
 #include "ff_sim.h"
 #include "ff_snap.h"
+#include "ff_stab.h"
 #include "ff_steady.h"
 #include "ff_sweep.h"
 #include "ff_tmp.h"
 #include "ff_xdmf.h"
 
 enum { C_V, C_E, C_CONV, C_STEPS, C_REJ, C_ITERS, C_FACT, C_WALL, C_RRHO,
-       C_RSHAPE, C_RV, C_START, C_PRED, C_NEWTON, NCOL };
+       C_RSHAPE, C_RV, C_START, C_PRED, C_NEWTON, C_LRE, C_LIM, C_UNST, NCOL };
 static const char *const col_names[NCOL] = {
     "V", "E", "converged", "steps", "rejected", "iterations", "factorizations",
-    "wall", "res_rho", "res_shape", "res_V", "start", "predicted", "newton"};
+    "wall", "res_rho", "res_shape", "res_V", "start", "predicted", "newton",
+    "lead_re", "lead_im", "unstable"};
 /* the counts and codes among them, written as int32 */
-static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1, 1};
+static const int col_int[NCOL] = {0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1, 1,
+                                  0, 0, 1};
 
 /* How a point's steady solve started (column start). */
 enum { START_COLD = 0,     /* from rest, the steady.dt0 ramp               */
@@ -495,7 +498,19 @@ static int pass_solve(void *ctx, double x, int from, double *V, double *E,
     double row[NCOL] = {sim->diag.V, sim->diag.E, rep.converged, rep.steps,
                         rep.rejected, rep.iters, rep.factorizations, rep.wall,
                         rep.res_rho, rep.res_shape, rep.res_V, start, predicted,
-                        rep.newton ? 1 : rep.newton_failed ? 2 : 0};
+                        rep.newton ? 1 : rep.newton_failed ? 2 : 0, NAN, NAN, -1};
+    const ff_scene *sc = &p->cur;
+    if (rep.converged && sc->stab_modes > 0 && sc->solver == FF_SOLVER_COUPLED) {
+        ff_stab_result st;
+        int rc = ff_stab_compute(sim, &st, err);
+        if (!rc) {
+            row[C_LRE] = st.re[0];
+            row[C_LIM] = st.im[0];
+            row[C_UNST] = st.n_unstable;
+        }
+        ff_stab_free(&st);
+        if (rc) return ff_err_prefix(err, "stability");
+    }
     for (int c = 0; c < NCOL; c++) p->res[c][k] = row[c];
     sweep_run *r = p->run;
     if (!rep.converged) {
