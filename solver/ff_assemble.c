@@ -202,13 +202,13 @@ void ff_edge_load_at(const ff_sim *sim, const double *x, double Yc, double Ly,
 }
 
 /* The CIP rows (ff_cip.h) of the density step, gamma |w_e| K_e added
- * to M at (stride a + off, stride b + off): the density matrix (stride 1)
- * or the density block of the coupled Jacobian (stride FF_ZB, off 2).
+ * to M->x at at[16 e + 4 a + b]: the density matrix (map ff_density.at_cip)
+ * or the density block of the coupled Jacobian (ff_coupled.at_cip).
  * |w_e| and K_e from the state the step starts from: the velocity sim->v
  * at the edge's midpoint relative to the frame velocity sim->Vf e_y, the
  * positions x_old. */
 static void cip_rows(const ff_sim *sim, const double *x_old,
-                     ff_csc *M, int stride, int off)
+                     ff_csc *M, const int *at)
 {
     const ff_cip *c = &sim->cip;
     const double gamma = sim->scene->cip;
@@ -219,9 +219,9 @@ static void cip_rows(const ff_sim *sim, const double *x_old,
         double f = gamma * hypot(wx, wy), K[4][4];
         if (!(f > 0)) continue;
         ff_cip_edge(c, e, x_old, K);
+        const int *ae = at + 16 * e;
         for (int a = 0; a < 4; a++)
-            for (int b = 0; b < 4; b++)
-                ff_csc_add(M, stride * n[a] + off, stride * n[b] + off, f * K[a][b]);
+            for (int b = 0; b < 4; b++) M->x[ae[4 * a + b]] += f * K[a][b];
     }
 }
 
@@ -261,10 +261,11 @@ void ff_assemble_density(ff_sim *sim, double s, const double *x_old,
                          const double *rho_old, double *b)
 {
     const ff_mesh *m = &sim->mesh;
+    double *Dx = sim->dens.D.x;
     ff_csc_zero(&sim->dens.D);
     memset(b, 0, sizeof *b * (size_t)m->nn);
     for (int t = 0; t < m->nt; t++) {
-        const int *tn = m->tri + 3 * t;
+        const int *tn = m->tri + 3 * t, *at = sim->dens.at_tri + 9 * t;
         double xm[3][2], g[3][2], gd[3][2], w[3][2];
         flux_element(sim, tn, x_old, x_new, v, u, xm, w);
         double Am = ff_p1_gradients(xm[0], xm[1], xm[2], g);
@@ -283,12 +284,12 @@ void ff_assemble_density(ff_sim *sim, double s, const double *x_old,
                     iw[c] = Am / 12.0 *
                             (w[bb][c] + w[0][c] + w[1][c] + w[2][c]);
                 double cab = g[a][0] * iw[0] + g[a][1] * iw[1];
-                ff_csc_add(&sim->dens.D, tn[a], tn[bb], s * An * mass - cab);
+                Dx[at[3 * a + bb]] += s * An * mass - cab;
             }
             b[tn[a]] += bo;
         }
     }
-    if (sim->scene->cip > 0) cip_rows(sim, x_old, &sim->dens.D, 1, 0);
+    if (sim->scene->cip > 0) cip_rows(sim, x_old, &sim->dens.D, sim->dens.at_cip);
 }
 
 /* The parts of the coupled step's Jacobian at fixed node positions
@@ -367,16 +368,16 @@ int ff_assemble_coupled(ff_sim *sim, double s, const double *v,
                         }
             }
         }
+        /* at[27 a + 9 b + 3 c + d]: J(FF_ZB tn[a] + c, FF_ZB tn[b] + d) */
+        const int *at = sim->coupled.at_tri + 81 * t;
+        double *Jx = J->x;
         for (int a = 0; a < 3; a++)
-            for (int c = 0; c < 2; c++) {
-                int row = FF_ZB * tn[a] + c;
+            for (int c = 0; c < 2; c++)
                 for (int b = 0; b < 3; b++) {
-                    for (int d = 0; d < 2; d++)
-                        ff_csc_add(J, row, FF_ZB * tn[b] + d, Ke[2 * a + c][2 * b + d]);
-                    ff_csc_add(J, row, FF_ZB * tn[b] + 2,
-                               gp[b] * area / 3.0 * g[a][c] + Kr[2 * a + c][b]);
+                    const int *ab = at + 27 * a + 9 * b + 3 * c;
+                    for (int d = 0; d < 2; d++) Jx[ab[d]] += Ke[2 * a + c][2 * b + d];
+                    Jx[ab[2]] += gp[b] * area / 3.0 * g[a][c] + Kr[2 * a + c][b];
                 }
-            }
         /* density rows on the mid-step and new meshes */
         double xm[3][2], gm[3][2], gd[3][2], w[3][2];
         flux_element(sim, tn, x_old, x_new, v, u, xm, w);
@@ -385,21 +386,20 @@ int ff_assemble_coupled(ff_sim *sim, double s, const double *v,
                                     x_new + 2 * tn[2], gd);
         double rsum = r[0] + r[1] + r[2];
         for (int a = 0; a < 3; a++) {
-            int row = FF_ZB * tn[a] + 2;
             for (int b = 0; b < 3; b++) {
+                const int *ab = at + 27 * a + 9 * b + 6; /* row FF_ZB tn[a] + 2 */
                 double mass = (a == b ? 2.0 : 1.0) / 12.0, iw[2];
                 for (int c = 0; c < 2; c++)
                     iw[c] = Am / 12.0 * (w[b][c] + w[0][c] + w[1][c] + w[2][c]);
                 double cab = gm[a][0] * iw[0] + gm[a][1] * iw[1];
-                ff_csc_add(J, row, FF_ZB * tn[b] + 2, s * An * mass - cab);
+                Jx[ab[2]] += s * An * mass - cab;
                 /* -d_c phi_a int rho phi_b */
                 double irb = Am / 12.0 * (r[b] + rsum);
-                for (int c = 0; c < 2; c++)
-                    ff_csc_add(J, row, FF_ZB * tn[b] + c, -gm[a][c] * irb);
+                for (int c = 0; c < 2; c++) Jx[ab[c]] += -gm[a][c] * irb;
             }
         }
     }
-    if (sim->scene->cip > 0) cip_rows(sim, x_old, J, FF_ZB, 2);
+    if (sim->scene->cip > 0) cip_rows(sim, x_old, J, sim->coupled.at_cip);
     return FF_OK;
 }
 

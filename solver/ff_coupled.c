@@ -316,6 +316,69 @@ static int pattern(ff_sim *sim, ff_err *err)
     return rc;
 }
 
+/* The scatter maps of J's pattern (ff_coupled.h says what they hold). */
+static int scatter_maps(ff_sim *sim, ff_err *err)
+{
+    const ff_mesh *m = &sim->mesh;
+    ff_coupled *co = &sim->coupled;
+    const ff_csc *J = &co->J;
+    const ff_cip *cip = &sim->cip;
+    int nn = m->nn;
+    const char *where = "ff_coupled_init (scatter maps of J)";
+    co->at_tri = malloc(sizeof *co->at_tri * 81 * (size_t)(m->nt > 0 ? m->nt : 1));
+    co->at_ring = malloc(sizeof *co->at_ring * 9 * (size_t)(co->ring_ptr[nn] > 0 ? co->ring_ptr[nn] : 1));
+    co->at_lap = malloc(sizeof *co->at_lap * 18 * (size_t)(m->nt > 0 ? m->nt : 1));
+    co->at_W = malloc(sizeof *co->at_W * 2 * (size_t)(nn > 0 ? nn : 1));
+    co->at_mass = malloc(sizeof *co->at_mass * 3 * (size_t)(nn > 0 ? nn : 1));
+    co->mass_all = malloc(sizeof *co->mass_all * (size_t)(J->n > 0 ? J->n : 1));
+    if (cip->ne > 0) co->at_cip = malloc(sizeof *co->at_cip * 16 * (size_t)cip->ne);
+    if (!co->at_tri || !co->at_ring || !co->at_lap || !co->at_W || !co->at_mass ||
+        !co->mass_all || (cip->ne > 0 && !co->at_cip))
+        return ff_err_set(err, FF_ENOMEM, "%s: out of memory", where);
+    for (int t = 0; t < m->nt; t++) {
+        const int *tn = m->tri + 3 * t;
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++) {
+                for (int c = 0; c < 3; c++)
+                    for (int d = 0; d < 3; d++)
+                        FF_TRY(ff_csc_index(J, FF_ZB * tn[a] + c, FF_ZB * tn[b] + d,
+                                            co->at_tri + 81 * t + 27 * a + 9 * b + 3 * c + d,
+                                            where, err));
+                for (int k = 0; k < 2; k++)
+                    FF_TRY(ff_csc_index(J, FF_ZB * tn[a] + 3 + k, FF_ZB * tn[b] + 3 + k,
+                                        co->at_lap + 18 * t + 9 * k + 3 * a + b, where, err));
+            }
+    }
+    for (int i = 0; i < nn; i++)
+        for (int c = 0; c < 2; c++)
+            FF_TRY(ff_csc_index(J, FF_ZB * i + 2, FF_ZB * nn + c, co->at_W + 2 * i + c,
+                                where, err));
+    for (int e = 0; e < cip->ne; e++)
+        for (int a = 0; a < 4; a++)
+            for (int b = 0; b < 4; b++)
+                FF_TRY(ff_csc_index(J, FF_ZB * cip->node[4 * e + a] + 2,
+                                    FF_ZB * cip->node[4 * e + b] + 2,
+                                    co->at_cip + 16 * e + 4 * a + b, where, err));
+    for (int j = 0; j < nn; j++)
+        for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1]; p++)
+            for (int k = 0; k < 3; k++)
+                for (int c = 0; c < 3; c++)
+                    FF_TRY(ff_csc_index(J, FF_ZB * co->ring[p] + c,
+                                        FF_ZB * j + (k < 2 ? 3 + k : 2),
+                                        co->at_ring + 9 * p + 3 * k + c, where, err));
+    int r = FF_ZB * co->mass_node + 2;
+    for (int j = 0; j < nn; j++)
+        for (int e = 0; e < 3; e++)
+            FF_TRY(ff_csc_index(J, r, FF_ZB * j + 2 + e, co->at_mass + 3 * j + e,
+                                where, err));
+    co->n_mass_all = 0;
+    for (int j = 0; j < J->n; j++) {
+        long e = ff_csc_find(J, r, j);
+        if (e >= 0) co->mass_all[co->n_mass_all++] = (int)e;
+    }
+    return FF_OK;
+}
+
 /* ---- Jacobian ----------------------------------------------------------- */
 
 static void set(ff_csc *J, int r, int c, double v)
@@ -360,9 +423,9 @@ static int field_columns(ff_sim *sim, double s, const double *z,
                 if (co->color[j] != col) continue;
                 for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1]; p++) {
                     int i = co->ring[p];
+                    const int *at = co->at_ring + 9 * p + 3 * c;
                     for (int e = 0; e < 3; e++)
-                        set(J, FF_ZB * i + e, FF_ZB * j + 3 + c,
-                            (Fq[3 * i + e] - F3[3 * i + e]) / co->hx[j]);
+                        J->x[at[e]] = (Fq[3 * i + e] - F3[3 * i + e]) / co->hx[j];
                 }
             }
         }
@@ -385,9 +448,9 @@ static int field_columns(ff_sim *sim, double s, const double *z,
                 if (co->color[j] != col) continue;
                 for (int p = co->ring_ptr[j]; p < co->ring_ptr[j + 1]; p++) {
                     int i = co->ring[p];
+                    const int *at = co->at_ring + 9 * p + 6;
                     for (int e = 0; e < 3; e++)
-                        set(J, FF_ZB * i + e, FF_ZB * j + 2,
-                            (Fq[3 * i + e] - F3[3 * i + e]) / co->hx[j]);
+                        J->x[at[e]] = (Fq[3 * i + e] - F3[3 * i + e]) / co->hx[j];
                 }
             }
         }
@@ -423,7 +486,7 @@ static int field_columns(ff_sim *sim, double s, const double *z,
         double irho = Am * (sim->rho_new[tn[0]] + sim->rho_new[tn[1]] +
                             sim->rho_new[tn[2]]) / 3.0;
         for (int a = 0; a < 3; a++)
-            for (int c = 0; c < 2; c++) add(J, FF_ZB * tn[a] + 2, G + c, gm[a][c] * irho);
+            for (int c = 0; c < 2; c++) J->x[co->at_W[2 * tn[a] + c]] += gm[a][c] * irho;
     }
     return FF_OK;
 }
@@ -436,14 +499,15 @@ static void motion_jacobian(ff_sim *sim, double s, const double *z,
     ff_csc *J = &sim->coupled.J;
     int nn = m->nn, nb = m->nb, G = FF_ZB * nn;
     const double *d = sim->coupled.ray;
+    /* the reference mesh's triangles are the mesh's (same topology) */
     for (int t = 0; t < r->nt; t++) {
-        const int *tn = r->tri + 3 * t;
+        const int *tn = r->tri + 3 * t, *at = sim->coupled.at_lap + 18 * t;
         const double *kl = sim->coupled.klap + 9 * t;
         for (int a = 0; a < 3; a++) {
             if (r->bpos[tn[a]] >= 0) continue;
             for (int b = 0; b < 3; b++) {
-                add(J, FF_ZB * tn[a] + 3, FF_ZB * tn[b] + 3, kl[3 * a + b]);
-                add(J, FF_ZB * tn[a] + 4, FF_ZB * tn[b] + 4, kl[3 * a + b]);
+                J->x[at[3 * a + b]] += kl[3 * a + b];
+                J->x[at[9 + 3 * a + b]] += kl[3 * a + b];
             }
         }
     }
@@ -509,8 +573,8 @@ static void mass_row(ff_sim *sim)
     const ff_mesh *m = &sim->mesh;
     ff_csc *J = &sim->coupled.J;
     const double *x = sim->x_new, *rho = sim->rho_new;
-    int r = FF_ZB * sim->coupled.mass_node + 2;
-    for (int j = 0; j < J->n; j++) set(J, r, j, 0.0);
+    const int *at = sim->coupled.at_mass, *all = sim->coupled.mass_all;
+    for (int k = 0; k < sim->coupled.n_mass_all; k++) J->x[all[k]] = 0.0;
     for (int t = 0; t < m->nt; t++) {
         const int *tn = m->tri + 3 * t;
         double A = ff_geom_tri_area(m, x, t);
@@ -518,9 +582,10 @@ static void mass_row(ff_sim *sim)
         for (int a = 0; a < 3; a++) {
             /* 2A = (x_b - x_a) x (x_c - x_a): d(2A)/dx_a = (y_b - y_c, x_c - x_b) */
             const double *xb = x + 2 * tn[(a + 1) % 3], *xc = x + 2 * tn[(a + 2) % 3];
-            add(J, r, FF_ZB * tn[a] + 2, A / 3.0);
-            add(J, r, FF_ZB * tn[a] + 3, 0.5 * (xb[1] - xc[1]) * rb);
-            add(J, r, FF_ZB * tn[a] + 4, 0.5 * (xc[0] - xb[0]) * rb);
+            const int *aa = at + 3 * tn[a];
+            J->x[aa[0]] += A / 3.0;
+            J->x[aa[1]] += 0.5 * (xb[1] - xc[1]) * rb;
+            J->x[aa[2]] += 0.5 * (xc[0] - xb[0]) * rb;
         }
     }
 }
@@ -653,6 +718,7 @@ int ff_coupled_init(ff_sim *sim, ff_err *err)
     ff_csc_free(&A);
     if (rc || sim->scene->solver != FF_SOLVER_COUPLED) return rc;
     FF_TRY(pattern(sim, err));
+    FF_TRY(scatter_maps(sim, err));
     FF_TRY(ff_lu_analyze(&co->lu, &co->J, err));
     /* no iterative refinement of the Newton solves: the outer iteration
      * corrects them (UMFPACK's default 2 steps took 3/4 of the solve
@@ -670,6 +736,8 @@ void ff_coupled_free(ff_coupled *co)
 {
     ff_lu_free(&co->lu);
     ff_csc_free(&co->J);
+    free(co->at_tri); free(co->at_cip); free(co->at_ring); free(co->at_lap);
+    free(co->at_W); free(co->at_mass); free(co->mass_all);
     free(co->ray); free(co->ring_ptr); free(co->ring); free(co->color);
     free(co->klap);
     free(co->Fp); free(co->Fz3); free(co->Fd); free(co->xp); free(co->up);

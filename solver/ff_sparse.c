@@ -146,6 +146,17 @@ long ff_csc_find(const ff_csc *A, int r, int c)
     return -1;
 }
 
+int ff_csc_index(const ff_csc *A, int r, int c, int *k, const char *where,
+                 ff_err *err)
+{
+    long e = ff_csc_find(A, r, c);
+    if (e < 0)
+        return ff_err_set(err, FF_ENUM, "%s: entry (%d, %d) outside the "
+                          "pattern", where, r, c);
+    *k = (int)e;
+    return FF_OK;
+}
+
 void ff_csc_mult(const ff_csc *A, const double *x, double *y)
 {
     memset(y, 0, sizeof *y * (size_t)A->n);

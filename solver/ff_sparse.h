@@ -32,8 +32,16 @@ int ff_csc_pairs(ff_csc *A, int n, long np, const int *row, const int *col,
 void ff_csc_free(ff_csc *A);
 void ff_csc_zero(ff_csc *A);
 
-/* Index into x of entry (r, c), or -1 if outside the pattern. */
+/* Index into x of entry (r, c), or -1 if outside the pattern (a binary
+ * search in column c). */
 long ff_csc_find(const ff_csc *A, int r, int c);
+
+/* *k = the index into x of entry (r, c), which must be in the pattern
+ * (else FF_ENUM, "where: ..."): for the scatter maps of the assemblies,
+ * built once per pattern so that assembling a matrix adds through
+ * x[map[...]] with no search per entry. */
+int ff_csc_index(const ff_csc *A, int r, int c, int *k, const char *where,
+                 ff_err *err);
 
 /* A(r, c) += v; for an upper matrix, entries below the diagonal are
  * dropped (callers add symmetric contributions whole). */
