@@ -276,8 +276,11 @@ static int run(const ff_scene *s, const char *out, int argc, char **argv,
     if (!rc && s->mode == FF_MODE_STEADY) {
         steady_ctx sc = {&ck, h, &mon, verbose};
         /* a saved state (time.init = FILE) is a warm start: steady.method
-         * = auto takes Newton from it */
-        ff_steady_opts o = {sim.dt_resume, steady_hook, &sc, s->init == FF_INIT_FILE};
+         * = auto takes Newton from it; a checkpoint of this run (its
+         * series rows taken over) resumes the pseudo-time steps instead,
+         * so that a resumed run equals the uninterrupted one */
+        ff_steady_opts o = {sim.dt_resume, steady_hook, &sc,
+                            s->init == FF_INIT_FILE && !rows};
         rc = ff_steady_run(&sim, &o, &rep, err);
         if (!rc) {
             sm.have_rep = 1;
