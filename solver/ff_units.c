@@ -88,6 +88,9 @@ static const entry curve[] = {
                     "ramp), 1 from a neighbour's steady state with the step "
                     "steady.dt0_continue, 2 that step rejected and the ramp "
                     "taken, 3 not converged and solved again with the ramp"}},
+    {"newton", {"1", "which path produced the state: 0 pseudo-time steps, 1 "
+                     "Newton on the steady equations, 2 Newton failed and "
+                     "pseudo-time did (steady.method)"}},
     {"lambda_re", {"k/mu", "growth rate Re lambda of the linearised "
                            "equations' modes nearest stability.shift, "
                            "decreasing (ff_stab.h; > 0: unstable)"}},
