@@ -104,7 +104,9 @@ interrupt sig_term TERM 143 "$ffsim" "$tmp/long.ini" -q
 interrupt sig_hup HUP 129 "$ffsim" "$tmp/long.ini" -q
 printf '%s\n[sweep]\nparam = model.zeta\nvalues = 1 2 3 4 5 6 7 8\ncoarsen = 0\n[curve a]\nlabel = a\n' \
     "$steady" > "$tmp/longsweep.ini"
-interrupt sig_sweep INT 130 "$ffsweep" "$tmp/longsweep.ini" --curve a
+# pseudo-time from the ramp at every point: Newton finishes the 8 points
+# before the signal arrives
+interrupt sig_sweep INT 130 "$ffsweep" "$tmp/longsweep.ini" --curve a -s steady.method=pseudo -s steady.dt0_continue=0
 
 echo "-- 3: a failed write: exit 3, one line, nothing left"
 printf '%s\n' "$steady" | sed 's/^h = 0.25/h = 0.12/' > "$tmp/big.ini"
@@ -339,7 +341,8 @@ chk i26_check_memory 2 "mesh.max_memory = 1000 MB" "$good" -s mesh.h_edge=0.0005
 # item 11: ffplot stats on an incomplete sweep checkpoint says the estimates are missing
 printf '%s\n[output]\ncheckpoint_every = 1\n[sweep]\nparam = model.zeta\nvalues = 1 2 3 4 5 6 7 8 9 10 11 12\ncoarsen = 0\n[curve a]\nlabel = a\n' \
     "$steady" > "$tmp/i26sw.ini"
-"$ffsweep" "$tmp/i26sw.ini" --curve a -o "$tmp/i26sw.h5" -q 2>/dev/null & pid=$!
+"$ffsweep" "$tmp/i26sw.ini" --curve a -o "$tmp/i26sw.h5" -q -s steady.method=pseudo \
+    -s steady.dt0_continue=0 2>/dev/null & pid=$!  # pseudo-time: slow enough to kill
 n=0; while [ ! -f "$tmp/i26sw.ckpt.h5" ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n + 1)); done
 kill $pid; wait $pid
 "$bin/ffplot" stats "$tmp/i26sw.ckpt.h5" > "$tmp/i26_stats.out" 2>&1
