@@ -17,6 +17,8 @@ for p in "$@"; do
         'BEGIN { printf "== %s: %.1f s wall (fine + coarse, make -j2)\n", p, b - a }'
     "$build/ffplot" stats "$build/$p.h5"
 done
+echo "== steady solver per panel (figures/bench_steady.py)"
+/usr/bin/python3 figures/bench_steady.py $(for p in "$@"; do echo "$build/$p.h5"; done)
 total1=$(date +%s.%N)
 awk -v a="$total0" -v b="$total1" \
     'BEGIN { printf "== all panels, one after the other: %.1f s wall\n", b - a }'
