@@ -275,7 +275,7 @@ $(BUILD)/tests/h5poke: tests/h5poke.c | $(BUILD)/tests
 # runs, an invalid one stops with exit 2 and FILE:LINE, leaving nothing.
 $(BUILD)/tests/fuzz_scene: tests/fuzz_scene.c | $(BUILD)/tests
 	$(CC) $(ALL_CFLAGS) $< -o $@
-fuzz: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/tests/fuzz_scene
+fuzz: $(BUILD)/ffsim $(BUILD)/ffsweep $(BUILD)/tests/fuzz_scene $(BUILD)/tests/h5poke
 	$(BUILD)/tests/fuzz_scene $(BUILD) $(FUZZ_SEED) $(FUZZ_CASES)
 FUZZ_SEED ?= 12
 FUZZ_CASES ?= 200

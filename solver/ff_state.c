@@ -123,6 +123,10 @@ static int read_open(hid_t f, ff_state *st, ff_err *err)
     FF_TRY(read_attr(f, st, "origin_x", NAN, &st->origin[0], err));
     FF_TRY(read_attr(f, st, "origin_y", NAN, &st->origin[1], err));
     FF_TRY(read_attr(f, st, "R_ref", NAN, &st->R_ref, err));
+    /* absent: the rest radius (older files); present, it must be one */
+    if (!isfinite(st->R_ref) && H5Aexists_by_name(f, st->group, "R_ref", H5P_DEFAULT) > 0)
+        return ff_err_set(err, FF_EINPUT, "%s: %s: R_ref = %g is not a disk "
+                          "radius in (0, 1e3)", st->file, st->group, st->R_ref);
     FF_TRY(read_attr(f, st, "dt_next", NAN, &st->dt_next, err));
     for (int i = 0; i < 3 * st->nt; i++)
         if (st->tri[i] < 0 || st->tri[i] >= st->nn)

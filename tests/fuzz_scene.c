@@ -18,8 +18,9 @@
  * that a key may be given once, that numbers are decimal, that a line has
  * at most 197 bytes and no control bytes, that indentation and CRLF do not
  * matter.  Every case that runs is also given to ffsim --check first:
- * --check exit 0 must imply that the run does not exit 2.  Prints the
- * counts and "N passed, M failed". */
+ * --check exit 0 must imply that the run does not exit 2.  Then CASES/5
+ * mutated checkpoints (fuzz_checkpoints, through BUILD/tests/h5poke).
+ * Prints the counts and "N passed, M failed". */
 #define _POSIX_C_SOURCE 200809L
 
 #include <dirent.h>
@@ -265,6 +266,7 @@ static int save(const file *f, const char *path)
 /* Run argv with stdout to /dev/null and stderr to err; exit status or -1. */
 static int run(char *const argv[], const char *err)
 {
+    fflush(stdout); /* else the child's freopen writes our buffer again */
     pid_t pid = fork();
     if (pid < 0) return -1;
     if (pid == 0) {
@@ -290,6 +292,109 @@ static int count_prefix(const char *dir, const char *prefix)
         if (!strncmp(e->d_name, prefix, strlen(prefix))) n++;
     closedir(d);
     return n;
+}
+
+static int copy_file(const char *from, const char *to)
+{
+    FILE *a = fopen(from, "rb"), *b = a ? fopen(to, "wb") : NULL;
+    char buf[1 << 16];
+    size_t n;
+    int rc = a && b ? 0 : -1;
+    while (!rc && (n = fread(buf, 1, sizeof buf, a)) > 0)
+        if (fwrite(buf, 1, n, b) != n) rc = -1;
+    if (a) fclose(a);
+    if (b && fclose(b)) rc = -1;
+    return rc;
+}
+
+/* Mutated checkpoints: a saved transient run (7 series rows, frames 0..3)
+ * edited by h5poke with one or two mutations that each break what a
+ * restart reads (step not an integer >= 0 or inconsistent, t not finite
+ * or outside [0, t_end), a non-finite series entry, a missing frame or
+ * field, a radius that is no disk's); ffsim --check and the run with
+ * time.init = that file must both exit 2 with one line and leave no
+ * output.  Returns the failures; *n the cases. */
+static int fuzz_checkpoints(const char *build, const char *dir, int cases, int *n)
+{
+    char sim[512], poke[512], ini[600], base[600];
+    snprintf(sim, sizeof sim, "%s/ffsim", build);
+    snprintf(poke, sizeof poke, "%s/tests/h5poke", build);
+    snprintf(ini, sizeof ini, "%s/ck.ini", dir);
+    snprintf(base, sizeof base, "%s/ck_base.h5", dir);
+    FILE *f = fopen(ini, "w");
+    if (!f) return 1;
+    fputs("[model]\nnu = 0.2\nalpha = 0.5\nzeta = 1\n[mesh]\nh = 0.25\n"
+          "[time]\ndt = 0.5\nt_end = 3\n[output]\nsnapshot_every = 2\n", f);
+    if (fclose(f)) return 1;
+    char err0[600];
+    snprintf(err0, sizeof err0, "%s/ck_base.err", dir);
+    char *a0[] = {sim, ini, "-o", base, "-q", NULL};
+    if (run(a0, err0) != 0) { printf("FAIL checkpoint fuzz: the base run failed\n"); return 1; }
+    static const char *const what[][4] = {
+        {"attr", "/final", "step", "-5"},     {"attr", "/final", "step", "2.5"},
+        {"attr", "/final", "step", "1e12"},   {"attr", "/final", "step", "nan"},
+        {"attr", "/final", "step", "2"},      {"attr", "/final", "t", "nan"},
+        {"attr", "/final", "t", "-1"},        {"attr", "/final", "t", "1e9"},
+        {"attr", "/final", "t", "inf"},       {"attr", "/final", "R_ref", "0"},
+        {"attr", "/final", "R_ref", "-1"},    {"attr", "/final", "R_ref", "nan"},
+        {"attr", "/final", "R_ref", "1e6"},   {"elem", "/series/V", "*", "nan"},
+        {"elem", "/series/t", "*", "nan"},    {"elem", "/series/t", "*", "inf"},
+        {"unlink", "/frames/frame_000*", NULL, NULL},
+        {"unlink", "/final/rho", NULL, NULL}, {"unlink", "/final/x", NULL, NULL},
+        {"unlink", "/final/v", NULL, NULL}};
+    int nw = (int)(sizeof what / sizeof what[0]), failed = 0;
+    for (int c = 0; c < cases; c++) {
+        char src[600], out[600], err[600], prefix[64], desc[256] = "", init[700];
+        snprintf(src, sizeof src, "%s/ck%d_src.h5", dir, c);
+        snprintf(out, sizeof out, "%s/ck%d.h5", dir, c);
+        snprintf(err, sizeof err, "%s/ck%d.err", dir, c);
+        snprintf(prefix, sizeof prefix, "ck%d.h5", c);
+        snprintf(init, sizeof init, "time.init=%s", src);
+        if (copy_file(base, src)) return failed + 1;
+        int nm = 1 + pick(2);
+        for (int k = 0; k < nm; k++) {
+            const char *const *w = what[pick(nw)];
+            char obj[64], idx[16];
+            snprintf(obj, sizeof obj, "%s", w[1]);
+            char *star = strchr(obj, '*');
+            if (star) *star = (char)('0' + pick(4)); /* frames 0..3 */
+            snprintf(idx, sizeof idx, "%d", pick(7)); /* series rows 0..6 */
+            const char *field = w[2] && !strcmp(w[2], "*") ? idx : w[2];
+            char *pa[] = {poke, src, (char *)w[0], obj, (char *)field, (char *)w[3], NULL};
+            if (!w[2]) pa[4] = NULL;
+            run(pa, err);
+            snprintf(desc + strlen(desc), sizeof desc - strlen(desc), "%s %s %s %s; ",
+                     w[0], obj, field ? field : "", w[3] ? w[3] : "");
+        }
+        char *ac[] = {sim, ini, "--check", "-s", init, "-s", "time.t_end=6", NULL};
+        int rc_check = run(ac, err);
+        char *ar[] = {sim, ini, "-o", out, "-q", "-s", init, "-s", "time.t_end=6", NULL};
+        int rc = run(ar, err);
+        FILE *e = fopen(err, "r");
+        char msg[2048] = "";
+        int lines = 0;
+        if (e) {
+            size_t m = fread(msg, 1, sizeof msg - 1, e);
+            msg[m] = '\0';
+            fclose(e);
+            for (size_t i = 0; i < m; i++) lines += msg[i] == '\n';
+        }
+        int left = count_prefix(dir, prefix);
+        if (rc_check == 2 && rc == 2 && lines == 1 && left == 0) {
+            unlink(src);
+        } else {
+            failed++;
+            printf("FAIL checkpoint case %d (%s): --check exit %d, run exit %d, %d "
+                   "line(s), %d file(s) left\n  %s", c, desc, rc_check, rc, lines,
+                   left, msg);
+        }
+        unlink(err);
+    }
+    *n = cases;
+    unlink(ini);
+    unlink(base);
+    unlink(err0);
+    return failed;
 }
 
 int main(int argc, char **argv)
@@ -412,6 +517,11 @@ int main(int argc, char **argv)
     printf("fuzz: mutations:");
     for (int m = 0; m < NMUT; m++) printf(" %s %d", mut_names[m], used[m]);
     printf("\n");
+    int n_ck = 0, ck_failed = fuzz_checkpoints(build, dir, cases / 5, &n_ck);
+    printf("fuzz: %d mutated checkpoints, %d refused at --check and at the run "
+           "(exit 2, one line, nothing left)\n", n_ck, n_ck - ck_failed);
+    failed += ck_failed;
+    passed += n_ck - ck_failed;
     if (!failed) rmdir(dir);
     else printf("fuzz: failing inputs kept in %s\n", dir);
     printf("%d passed, %d failed\n", passed, failed);
