@@ -688,7 +688,8 @@ static int finish(ff_scene *s, ff_err *err)
                           where_key(s, culprit(s, "friction.contrast", "model.zeta"),
                                     w, sizeof w), s->contrast,
                           s->zeta * s->contrast, origin(s, "model", "zeta", o, sizeof o));
-    FF_TRY(check_reach(s, 0.0, 0, err));
+    /* from a saved state the restart checks (ff_restart.c) take its t */
+    if (s->init != FF_INIT_FILE) FF_TRY(check_reach(s, 0.0, 0, err));
     FF_TRY(check_rest_state(s, err));
     if (!s->line[find_key("mesh", "h_edge")]) s->h_edge = s->h;
     if (!(s->h_edge > 0) || s->h_edge > s->h)

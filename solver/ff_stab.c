@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ff_cip.h"
 #include "ff_clock.h"
 #include "ff_eig.h"
 #include "ff_parts.h"
@@ -42,6 +43,51 @@ static int pencil(ff_sim *sim, const double *z, double *F, ff_csc *J0,
     for (int c = 0; c < B->n; c++)
         for (int k = B->p[c]; k < B->p[c + 1]; k++)
             B->x[k] = B->i[k] == mrow ? 0.0 : B->x[k] - J0->x[k];
+    return FF_OK;
+}
+
+/* The density rows' CIP term, sum_e gamma |w_e| K_e(x) rho (ff_assemble.c,
+ * cip_rows), takes its weight |w_e|, w_e = (v_a + v_b)/2 - V e_y at the
+ * edge's ends, from the state the step starts from, and the coupled
+ * Jacobian holds it fixed.  As a function of the state it varies with v
+ * and the frame velocity: d/dv_{a,c} = d/dv_{b,c} = gamma w_c / (2 |w|)
+ * K rho, d/dW_y = -gamma w_y / |w| K rho.  Added to J0 here, so that the
+ * pencil is the linearisation of the equations with the weights at the
+ * current state (their geometry K_e(x) is still held). */
+static int cip_weights(ff_sim *sim, ff_csc *J0, ff_err *err)
+{
+    const ff_cip *c = &sim->cip;
+    const double gamma = sim->scene->cip;
+    int nn = sim->mesh.nn, G = FF_ZB * nn;
+    if (!(gamma > 0)) return FF_OK;
+    for (int e = 0; e < c->ne; e++) {
+        const int *n = c->node + 4 * e;
+        double w[2] = {0.5 * (sim->v[2 * n[0]] + sim->v[2 * n[1]]),
+                       0.5 * (sim->v[2 * n[0] + 1] + sim->v[2 * n[1] + 1]) - sim->Vf};
+        double wn = hypot(w[0], w[1]), K[4][4];
+        if (!(wn > 0)) continue;
+        ff_cip_edge(c, e, sim->mesh.x, K);
+        for (int a = 0; a < 4; a++) {
+            double kr = 0;
+            for (int b = 0; b < 4; b++) kr += K[a][b] * sim->rho[n[b]];
+            int row = FF_ZB * n[a] + 2;
+            if (row == FF_ZB * sim->coupled.mass_node + 2) continue; /* the mass row */
+            for (int end = 0; end < 2; end++)
+                for (int q = 0; q < 2; q++) {
+                    long k = ff_csc_find(J0, row, FF_ZB * n[end] + q);
+                    if (k < 0)
+                        return ff_err_set(err, FF_ENUM, "ff_stab: CIP weight entry "
+                                          "(%d, %d) outside J's pattern", row,
+                                          FF_ZB * n[end] + q);
+                    J0->x[k] += gamma * w[q] / (2 * wn) * kr;
+                }
+            long k = ff_csc_find(J0, row, G + 1);
+            if (k < 0)
+                return ff_err_set(err, FF_ENUM, "ff_stab: CIP weight entry (%d, W_y) "
+                                  "outside J's pattern", row);
+            J0->x[k] -= gamma * w[1] / wn * kr;
+        }
+    }
     return FF_OK;
 }
 
@@ -86,6 +132,7 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
     sim->coupled.mass0 = ff_coupled_mass(m, m->x, sim->rho);
     ff_coupled_state_z(sim, W, z);
     if ((rc = pencil(sim, z, F, &J0, &B, err))) goto done;
+    if ((rc = cip_weights(sim, &J0, err))) goto done;
     double theta = s->stab_shift, jmax = 0;
     long nnz = J0.p[J0.n];
     for (long k = 0; k < nnz; k++) {
