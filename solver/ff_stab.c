@@ -48,47 +48,109 @@ static int pencil(ff_sim *sim, const double *z, double *F, ff_csc *J0,
 
 /* The density rows' CIP term, sum_e gamma |w_e| K_e(x) rho (ff_assemble.c,
  * cip_rows), takes its weight |w_e|, w_e = (v_a + v_b)/2 - V e_y at the
- * edge's ends, from the state the step starts from, and the coupled
- * Jacobian holds it fixed.  As a function of the state it varies with v
- * and the frame velocity: d/dv_{a,c} = d/dv_{b,c} = gamma w_c / (2 |w|)
- * K rho, d/dW_y = -gamma w_y / |w| K rho.  Added to J0 here, so that the
- * pencil is the linearisation of the equations with the weights at the
- * current state (their geometry K_e(x) is still held). */
-static int cip_weights(ff_sim *sim, ff_csc *J0, ff_err *err)
+ * edge's ends, and its geometry K_e(x) from the state the step starts
+ * from; the coupled Jacobian holds both fixed.  As functions of the state
+ * they vary with v, the frame velocity W and the positions:
+ *   d/dv_{a,c} = d/dv_{b,c} = gamma w_c / (2 |w|) K rho,
+ *   d/dW_y = -gamma w_y / |w| K rho,
+ *   d/dx_{q,c} = gamma |w| (dK/dx_{q,c}) rho   (central differences of
+ *                K_e, step 1e-7 R*, for the edge's four nodes q).
+ * A position column reaches the rows of all four nodes of the edge's two
+ * triangles, one pair (the two opposite vertices) beyond J's pattern: the
+ * pencil is built on J's pattern widened by those pairs. */
+typedef struct {
+    int row, col;
+    double v;
+} entry;
+
+static int cip_entries(ff_sim *sim, entry **out, long *n_out, ff_err *err)
 {
     const ff_cip *c = &sim->cip;
-    const double gamma = sim->scene->cip;
-    int nn = sim->mesh.nn, G = FF_ZB * nn;
+    const double gamma = sim->scene->cip, h = 1e-7 * sim->R_star;
+    int nn = sim->mesh.nn, G = FF_ZB * nn, mrow = FF_ZB * sim->coupled.mass_node + 2;
+    *out = NULL;
+    *n_out = 0;
     if (!(gamma > 0)) return FF_OK;
-    for (int e = 0; e < c->ne; e++) {
-        const int *n = c->node + 4 * e;
+    entry *e = malloc(sizeof *e * (size_t)c->ne * 4 * (4 + 1 + 8));
+    double *x = malloc(sizeof(double) * 2 * (size_t)nn);
+    if (!e || !x) {
+        free(e); free(x);
+        return ff_err_set(err, FF_ENOMEM, "ff_stab: out of memory");
+    }
+    memcpy(x, sim->mesh.x, sizeof(double) * 2 * (size_t)nn);
+    long k = 0;
+    for (int ed = 0; ed < c->ne; ed++) {
+        const int *n = c->node + 4 * ed;
         double w[2] = {0.5 * (sim->v[2 * n[0]] + sim->v[2 * n[1]]),
                        0.5 * (sim->v[2 * n[0] + 1] + sim->v[2 * n[1] + 1]) - sim->Vf};
-        double wn = hypot(w[0], w[1]), K[4][4];
+        double wn = hypot(w[0], w[1]), K[4][4], Kp[4][4], Km[4][4];
         if (!(wn > 0)) continue;
-        ff_cip_edge(c, e, sim->mesh.x, K);
+        ff_cip_edge(c, ed, x, K);
+        double kr[4], dkr[4][4][2];
         for (int a = 0; a < 4; a++) {
-            double kr = 0;
-            for (int b = 0; b < 4; b++) kr += K[a][b] * sim->rho[n[b]];
-            int row = FF_ZB * n[a] + 2;
-            if (row == FF_ZB * sim->coupled.mass_node + 2) continue; /* the mass row */
-            for (int end = 0; end < 2; end++)
-                for (int q = 0; q < 2; q++) {
-                    long k = ff_csc_find(J0, row, FF_ZB * n[end] + q);
-                    if (k < 0)
-                        return ff_err_set(err, FF_ENUM, "ff_stab: CIP weight entry "
-                                          "(%d, %d) outside J's pattern", row,
-                                          FF_ZB * n[end] + q);
-                    J0->x[k] += gamma * w[q] / (2 * wn) * kr;
+            kr[a] = 0;
+            for (int b = 0; b < 4; b++) kr[a] += K[a][b] * sim->rho[n[b]];
+        }
+        for (int q = 0; q < 4; q++)
+            for (int cc = 0; cc < 2; cc++) {
+                double x0 = x[2 * n[q] + cc];
+                x[2 * n[q] + cc] = x0 + h;
+                ff_cip_edge(c, ed, x, Kp);
+                x[2 * n[q] + cc] = x0 - h;
+                ff_cip_edge(c, ed, x, Km);
+                x[2 * n[q] + cc] = x0;
+                for (int a = 0; a < 4; a++) {
+                    double d = 0;
+                    for (int b = 0; b < 4; b++)
+                        d += (Kp[a][b] - Km[a][b]) / (2 * h) * sim->rho[n[b]];
+                    dkr[a][q][cc] = d;
                 }
-            long k = ff_csc_find(J0, row, G + 1);
-            if (k < 0)
-                return ff_err_set(err, FF_ENUM, "ff_stab: CIP weight entry (%d, W_y) "
-                                  "outside J's pattern", row);
-            J0->x[k] -= gamma * w[1] / wn * kr;
+            }
+        for (int a = 0; a < 4; a++) {
+            int row = FF_ZB * n[a] + 2;
+            if (row == mrow) continue; /* the mass row */
+            for (int end = 0; end < 2; end++)
+                for (int q = 0; q < 2; q++)
+                    e[k++] = (entry){row, FF_ZB * n[end] + q, gamma * w[q] / (2 * wn) * kr[a]};
+            e[k++] = (entry){row, G + 1, -gamma * w[1] / wn * kr[a]};
+            for (int q = 0; q < 4; q++)
+                for (int cc = 0; cc < 2; cc++)
+                    e[k++] = (entry){row, FF_ZB * n[q] + 3 + cc, gamma * wn * dkr[a][q][cc]};
         }
     }
+    free(x);
+    *out = e;
+    *n_out = k;
     return FF_OK;
+}
+
+/* The pattern of J widened by the entries e; values zero. */
+static int widen(const ff_csc *J, const entry *e, long ne, ff_csc *P, ff_err *err)
+{
+    long nj = J->p[J->n], np = nj + ne;
+    int *row = malloc(sizeof(int) * (size_t)np), *col = malloc(sizeof(int) * (size_t)np);
+    if (!row || !col) {
+        free(row); free(col);
+        return ff_err_set(err, FF_ENOMEM, "ff_stab: out of memory");
+    }
+    long q = 0;
+    for (int c = 0; c < J->n; c++)
+        for (int k = J->p[c]; k < J->p[c + 1]; k++) row[q] = J->i[k], col[q++] = c;
+    for (long k = 0; k < ne; k++) row[q] = e[k].row, col[q++] = e[k].col;
+    int rc = ff_csc_pairs(P, J->n, np, row, col, err);
+    free(row);
+    free(col);
+    return rc;
+}
+
+/* A += the values of S (S's pattern inside A's). */
+static void add_into(ff_csc *A, const ff_csc *S, double f)
+{
+    for (int c = 0; c < S->n; c++)
+        for (int k = S->p[c]; k < S->p[c + 1]; k++) {
+            long at = ff_csc_find(A, S->i[k], c);
+            if (at >= 0) A->x[at] += f * S->x[k];
+        }
 }
 
 /* Sort the eigenvalues by decreasing real part (permutation in perm). */
@@ -117,7 +179,12 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
                           "time.solver = coupled");
     double t0 = ff_clock_now();
     long f0 = ff_sim_factorizations(sim);
-    ff_csc J0 = {0}, B = {0}, M = {0};
+    ff_csc J0 = {0}, B = {0}, M = {0}, Jw = {0}, Bw = {0}, Mw = {0};
+    entry *ce = NULL;
+    long nce = 0;
+    ff_lu lu;
+    int lu_live = 0;
+    memset(&lu, 0, sizeof lu);
     ff_eig_result e;
     memset(&e, 0, sizeof e);
     double *z = malloc(sizeof(double) * (size_t)n), *F = malloc(sizeof(double) * (size_t)n);
@@ -132,16 +199,23 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
     sim->coupled.mass0 = ff_coupled_mass(m, m->x, sim->rho);
     ff_coupled_state_z(sim, W, z);
     if ((rc = pencil(sim, z, F, &J0, &B, err))) goto done;
-    if ((rc = cip_weights(sim, &J0, err))) goto done;
+    if ((rc = cip_entries(sim, &ce, &nce, err))) goto done;
+    if ((rc = widen(&J0, ce, nce, &Jw, err)) || (rc = widen(&J0, ce, nce, &Bw, err)) ||
+        (rc = widen(&J0, ce, nce, &Mw, err)))
+        goto done;
+    add_into(&Jw, &J0, 1.0);
+    for (long k = 0; k < nce; k++) Jw.x[ff_csc_find(&Jw, ce[k].row, ce[k].col)] += ce[k].v;
+    add_into(&Bw, &B, 1.0);
     double theta = s->stab_shift, jmax = 0;
-    long nnz = J0.p[J0.n];
+    long nnz = Jw.p[Jw.n];
     for (long k = 0; k < nnz; k++) {
-        M.x[k] = J0.x[k] + theta * B.x[k];
-        jmax = fmax(jmax, fabs(J0.x[k]));
+        Mw.x[k] = Jw.x[k] + theta * Bw.x[k];
+        jmax = fmax(jmax, fabs(Jw.x[k]));
     }
-    if ((rc = ff_lu_factor(&sim->coupled.lu, &M, err))) goto done;
+    if ((rc = ff_lu_analyze(&lu, &Mw, err)) || (rc = ff_lu_factor(&lu, &Mw, err))) goto done;
+    lu_live = 1;
     ff_eig_opts o = {s->stab_modes, 0, 0, 0, NULL};
-    if ((rc = ff_eig_pencil(&sim->coupled.lu, &M, &B, theta, 0, NULL, &o, &e, err)))
+    if ((rc = ff_eig_pencil(&lu, &Mw, &Bw, theta, 0, NULL, &o, &e, err)))
         goto done;
     int k = e.nconv;
     r->re = malloc(sizeof(double) * (size_t)k);
@@ -184,7 +258,10 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
     }
     r->nops = e.nops;
 done:
-    r->factorizations = ff_sim_factorizations(sim) - f0;
+    r->factorizations = ff_sim_factorizations(sim) - f0 + (lu_live ? lu.n_factor : 0);
+    if (lu_live) ff_lu_free(&lu);
+    ff_csc_free(&Jw); ff_csc_free(&Bw); ff_csc_free(&Mw);
+    free(ce);
     r->wall = ff_clock_now() - t0;
     ff_eig_result_free(&e);
     free(J0.x); free(B.x); free(M.x);

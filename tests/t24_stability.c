@@ -11,11 +11,9 @@
  * driver's step (backward Euler, flux on the new mesh, recentred) would
  * map the amplitude by mu = 1 / (1 - dt lambda) per step if the step's
  * linearisation were the pencil's; the rate (1 - 1/mu) / dt is printed
- * with the decay in physical time.  They disagree with the default
- * continuous interior penalty (time.cip = 0.05): the step lags its
- * weights |v - V e_y| and geometry at the old state and the pencil freezes
- * them, so neither differentiates them.  The cip = 0 case shows what is
- * left without it. */
+ * with the decay in physical time.  They disagree: phi is not an
+ * eigenvector of the step map (paper/stability.md has the measurements
+ * and what was ruled out). */
 #include "tutil.h"
 #include "ff_stab.h"
 #include "ff_steady.h"
