@@ -211,9 +211,8 @@ static const key_def keys[] = {
     {"stability", "modes", FF_KEY_INT, OFF(stab_modes), 0, 0, 0, 50, 0, 0, NULL,
      "eigenvalues of the steady equations' pencil computed at every steady "
      "state (ff_stab.h: J phi = -lambda B phi, shift-invert Arnoldi, one "
-     "factorisation; the CIP weights frozen, so not yet the time stepping's "
-     "decay rates: paper/stability.md); 0: none.  time.solver = coupled "
-     "only"},
+     "factorisation; checked against time stepping: paper/stability.md); "
+     "0: none.  time.solver = coupled only"},
     {"stability", "shift", FF_KEY_REAL, OFF(stab_shift), 0, 0, -1e3, 1e3, 0, 0,
      NULL, "the eigenvalues nearest this growth rate (k/mu) are found: 0, "
      "the slowest modes"},

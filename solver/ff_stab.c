@@ -198,7 +198,14 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
     double W[2] = {0.0, sim->Vf};
     sim->coupled.mass0 = ff_coupled_mass(m, m->x, sim->rho);
     ff_coupled_state_z(sim, W, z);
-    if ((rc = pencil(sim, z, F, &J0, &B, err))) goto done;
+    /* the density flux on X, x_f = X: the semi-discrete equations' (a
+     * flux mesh between x^n and X would halve its geometric derivative
+     * and make S depend on x^n) */
+    double theta_flux = sim->flux_theta;
+    sim->flux_theta = 1.0;
+    rc = pencil(sim, z, F, &J0, &B, err);
+    sim->flux_theta = theta_flux;
+    if (rc) goto done;
     if ((rc = cip_entries(sim, &ce, &nce, err))) goto done;
     if ((rc = widen(&J0, ce, nce, &Jw, err)) || (rc = widen(&J0, ce, nce, &Bw, err)) ||
         (rc = widen(&J0, ce, nce, &Mw, err)))

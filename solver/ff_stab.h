@@ -21,7 +21,10 @@
  * factorisation of M, the Arnoldi iteration by back-substitutions.  With
  * theta = 0 these are the slowest modes.  An unstable mode far from theta
  * (a fast oscillation) can lie beyond the nev found: "stable" means no
- * Re lambda > 0 among them.  Needs time.solver = coupled. */
+ * Re lambda > 0 among them.  The density flux is taken on X (x_f = X,
+ * as in the steady driver), and the CIP weights and geometry, which the
+ * step takes from its starting state, are differentiated (ff_stab.c).
+ * Needs time.solver = coupled. */
 #ifndef FF_STAB_H
 #define FF_STAB_H
 

@@ -6,14 +6,12 @@
  * leading eigenvalue converges under mesh refinement (h_edge 0.057, 0.04,
  * 0.028, observed order printed).
  *
- * Measured, not asserted (paper/stability.md, "eigenvalues"): the decay
- * rate under time stepping against lambda.  From z* + eps phi the steady
- * driver's step (backward Euler, flux on the new mesh, recentred) would
- * map the amplitude by mu = 1 / (1 - dt lambda) per step if the step's
- * linearisation were the pencil's; the rate (1 - 1/mu) / dt is printed
- * with the decay in physical time.  They disagree: phi is not an
- * eigenvector of the step map (paper/stability.md has the measurements
- * and what was ruled out). */
+ * Asserted against time stepping, which does not use the eigen-solver:
+ * from z* + eps phi the steady driver's step (backward Euler, flux on the
+ * new mesh, recentred) maps the amplitude by mu = 1 / (1 - dt lambda)
+ * per step; over K steps of dt = 1/|lambda| the rate (1 - 1/mu) / dt,
+ * mu = (a_K / a_0)^(1/K), must equal lambda within 1%.  Physical time
+ * (mid-step flux mesh, dt 0.1) is printed beside it. */
 #include "tutil.h"
 #include "ff_stab.h"
 #include "ff_steady.h"
@@ -90,8 +88,9 @@ static void observe(const ff_sim *sim, double q[4])
 
 /* The perturbation's ratio a_K / a_0 after K steps of dt from
  * z* + eps phi (flux theta: the steady driver's 1, or physical time's
- * 1/2), by the observable the mode changes most (relative to the
- * steady value); which[0] its index. */
+ * 1/2): the projection on phi (the observables, printed, tell whether
+ * the perturbation stayed along it); which[0] the observable the mode
+ * changes most. */
 static double decay(ff_sim *sim, const state *st, const ff_stab_result *r,
                     double theta, double dt, int K, const double qs[4], int *which)
 {
@@ -116,7 +115,7 @@ static double decay(ff_sim *sim, const state *st, const ff_stab_result *r,
            (q[1] - qs[1]) / (q0[1] - qs[1]), (q[2] - qs[2]) / (q0[2] - qs[2]),
            (q[3] - qs[3]) / (q0[3] - qs[3]), amplitude(sim, st, r) / eps);
     *which = w;
-    return (q[w] - qs[w]) / (q0[w] - qs[w]);
+    return amplitude(sim, st, r) / eps; /* the projection on phi */
 }
 
 static void check_state(const char *name, const char *const *over)
@@ -154,6 +153,7 @@ static void check_state(const char *name, const char *const *over)
            lam_phys / lam - 1);
     for (int j = 0; j < r.n; j++) assert_true(r.res[j] < 1e-10);
     assert_int_equal(r.n_unstable, 0);
+    assert_true(fabs(lam_step / lam - 1) <= 0.01);
     free(st.x);
     free(st.rho);
     ff_stab_free(&r);
