@@ -179,7 +179,7 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
                           "time.solver = coupled");
     double t0 = ff_clock_now();
     long f0 = ff_sim_factorizations(sim);
-    ff_csc J0 = {0}, B = {0}, M = {0}, Jw = {0}, Bw = {0}, Mw = {0};
+    ff_csc J0 = {0}, B = {0}, Jw = {0}, Bw = {0}, Mw = {0};
     entry *ce = NULL;
     long nce = 0;
     ff_lu lu;
@@ -190,8 +190,7 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
     double *z = malloc(sizeof(double) * (size_t)n), *F = malloc(sizeof(double) * (size_t)n);
     int *perm = NULL, rc = FF_OK;
     if (!z || !F) { rc = ff_err_set(err, FF_ENOMEM, "ff_stab: out of memory"); goto done; }
-    if ((rc = like(&sim->coupled.J, &J0, err)) || (rc = like(&sim->coupled.J, &B, err)) ||
-        (rc = like(&sim->coupled.J, &M, err)))
+    if ((rc = like(&sim->coupled.J, &J0, err)) || (rc = like(&sim->coupled.J, &B, err)))
         goto done;
     /* the state as the steady equations' unknowns, the mass row at its
      * own mass, the frame velocity the state's V */
@@ -207,8 +206,9 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
     sim->flux_theta = theta_flux;
     if (rc) goto done;
     if ((rc = cip_entries(sim, &ce, &nce, err))) goto done;
-    if ((rc = widen(&J0, ce, nce, &Jw, err)) || (rc = widen(&J0, ce, nce, &Bw, err)) ||
-        (rc = widen(&J0, ce, nce, &Mw, err)))
+    /* one widened pattern; Bw and Mw share its p and i */
+    if ((rc = widen(&J0, ce, nce, &Jw, err)) || (rc = like(&Jw, &Bw, err)) ||
+        (rc = like(&Jw, &Mw, err)))
         goto done;
     add_into(&Jw, &J0, 1.0);
     for (long k = 0; k < nce; k++) Jw.x[ff_csc_find(&Jw, ce[k].row, ce[k].col)] += ce[k].v;
@@ -267,11 +267,12 @@ int ff_stab_compute(ff_sim *sim, ff_stab_result *r, ff_err *err)
 done:
     r->factorizations = ff_sim_factorizations(sim) - f0 + (lu_live ? lu.n_factor : 0);
     if (lu_live) ff_lu_free(&lu);
-    ff_csc_free(&Jw); ff_csc_free(&Bw); ff_csc_free(&Mw);
+    free(Bw.x); free(Mw.x); /* p, i: Jw's */
+    ff_csc_free(&Jw);
     free(ce);
     r->wall = ff_clock_now() - t0;
     ff_eig_result_free(&e);
-    free(J0.x); free(B.x); free(M.x);
+    free(J0.x); free(B.x);
     free(z); free(F); free(perm);
     return rc;
 }

@@ -88,20 +88,11 @@ static int iterate_coupled(ff_sim *sim, double dt, double *vk, ff_err *err)
     size_t nz = G + 4;
     const ff_scene *s = sim->scene;
     double *z = sim->it.z, *gz = sim->it.gz, *dz = sim->it.dz, *F = sim->it.F;
-    double ctr[2], ymin, ymax;
-    for (size_t i = 0; i < nn; i++) {
-        z[FF_ZB * i] = sim->v[2 * i];
-        z[FF_ZB * i + 1] = sim->v[2 * i + 1];
-        z[FF_ZB * i + 2] = sim->rho[i];
-        z[FF_ZB * i + 3] = z[FF_ZB * i + 4] = 0.0;
-    }
-    ff_geom_area(m, m->x, ctr);
     const double sinv = 1.0 / dt;
-    z[G] = 0.0;
-    z[G + 1] = sim->Vf; /* frame velocity guess: the last V */
-    z[G + 2] = ctr[1];  /* comoving: the centroid does not translate */
-    ff_geom_extent_y(m, m->x, &ymin, &ymax);
-    z[G + 3] = ff_edge_extent(&sim->edge, ymin, ymax, ctr[1]);
+    /* the state, no displacement; frame velocity guess: the last V
+     * (comoving: the centroid does not translate) */
+    const double W0[2] = {0.0, sim->Vf};
+    ff_coupled_state_z(sim, W0, z);
     double *z_ok = sim->it.z_ok, e_prev = HUGE_VAL, e_anchor = HUGE_VAL;
     int last_refresh = 0, stalled = 0, it_anchor = 0;
     ff_accel_reset(&sim->it.accel, (int)nz);
